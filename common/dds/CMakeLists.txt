@@ -1,0 +1,1 @@
+# typed Fast DDS layer (filled in by the foundation work)

@@ -1,0 +1,1 @@
+# IDL -> fastddsgen / idlc
