@@ -1,2 +1,7 @@
 # One folder per process: core/ is its DDS-free library, main.cpp its thin DDS shell.
-add_subdirectory(robot_sim)
+set(NR5G_SKIP_DIRS "" CACHE STRING "developer aid: service folders to leave out of this build")
+foreach(dir robot_sim evaluator batch_runner)
+  if(NOT dir IN_LIST NR5G_SKIP_DIRS)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,3 +1,7 @@
 # Unit tests per core library, then multi-process DDS tests.
 add_subdirectory(common)
-add_subdirectory(robot_sim)
+foreach(dir robot_sim)
+  if(NOT dir IN_LIST NR5G_SKIP_DIRS)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,7 +1,9 @@
 add_library(nr5g_common
   src/config.cpp
   src/log.cpp
-  src/time.cpp)
+  src/time.cpp
+  src/shutdown.cpp
+  src/scenario.cpp)
 add_library(nr5g::common ALIAS nr5g_common)
 target_include_directories(nr5g_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_common

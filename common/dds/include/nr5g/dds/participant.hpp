@@ -1,0 +1,245 @@
+// A small typed layer over Fast DDS 2.9.
+//
+// - Participants, writers and readers are created from named XML profiles
+//   (config/dds/qos.xml for endpoint intents, one transport file such as
+//   config/dds/local.xml for the participant); code names topics and intents,
+//   never QoS numbers.
+// - Every endpoint gets a listener that logs matches, QoS mismatches, missed
+//   deadlines and lost samples loudly (rate-limited) and counts them; the
+//   StatusPublisher reports the counters on nr5g/status once per second.
+// - Reader callbacks of one participant are serialised by one mutex, so a
+//   service's state needs no locking of its own.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "nr5g/common/log.hpp"
+#include "nr5g/common/time.hpp"
+#include "nr5g/dds/counters.hpp"
+#include "nr5g/dds/topics.hpp"
+#include "nr5g/dds/types.hpp"
+
+namespace nr5g::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  /// Transport / participant profile file; empty: $NR5G_DDS_PROFILES, else
+  /// config/dds/local.xml of the source tree.
+  std::string profiles_file;
+  /// Participant profile name inside profiles_file; empty: $NR5G_DDS_PARTICIPANT,
+  /// else "nr5g_local".
+  std::string participant_profile;
+  /// DDS domain; < 0: $NR5G_DOMAIN, else 0.
+  int domain = -1;
+};
+
+/// Name of a QoS policy id, for mismatch messages.
+const char* qos_policy_name(uint32_t id);
+
+namespace detail {
+
+class WriterListener : public fdds::DataWriterListener {
+ public:
+  explicit WriterListener(std::shared_ptr<EndpointCounters> c) : c_(std::move(c)) {}
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override;
+  void on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& s) override;
+  void on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) override;
+
+ private:
+  std::shared_ptr<EndpointCounters> c_;
+  log::RateLimiter deadline_log_;
+};
+
+class ReaderListenerBase : public fdds::DataReaderListener {
+ public:
+  explicit ReaderListenerBase(std::shared_ptr<EndpointCounters> c) : c_(std::move(c)) {}
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override;
+  void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& s) override;
+  void on_requested_incompatible_qos(fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) override;
+  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) override;
+  void on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) override;
+
+ protected:
+  std::shared_ptr<EndpointCounters> c_;
+  log::RateLimiter deadline_log_;
+  log::RateLimiter lost_log_;
+};
+
+}  // namespace detail
+
+/// Where a sample came from and when it arrived (for latency accounting).
+struct ReceiveInfo {
+  time::Ns source_wall_ns;   // writer's DDS source timestamp (system clock)
+  time::Ns receive_wall_ns;  // when our callback took it (system clock)
+};
+
+template <class T>
+class Writer {
+ public:
+  /// Stamps header.seq with this writer's sequence and publishes.
+  /// Returns false (and counts nothing) when DDS refuses the sample.
+  bool write(T& sample) {
+    sample.header().seq(seq_++);
+    if (writer_->write(&sample) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return false;
+    counters_->samples.fetch_add(1, std::memory_order_relaxed);
+    return true;
+  }
+  /// Waits until every matched reliable reader acknowledged what was written.
+  bool flush(double timeout_s = 2.0) {
+    const auto sec = static_cast<int32_t>(timeout_s);
+    const auto nsec = static_cast<uint32_t>((timeout_s - sec) * 1e9);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, nsec)) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+  int matched() const { return counters_->matched.load(); }
+  EndpointCounters& counters() { return *counters_; }
+  const std::string& topic() const { return counters_->topic(); }
+  ~Writer() {
+    if (alive_.lock()) const_cast<fdds::Publisher*>(writer_->get_publisher())->delete_datawriter(writer_);
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+ private:
+  friend class Participant;
+  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointCounters> c, std::unique_ptr<detail::WriterListener> l,
+         std::weak_ptr<void> alive)
+      : writer_(w), counters_(std::move(c)), listener_(std::move(l)), alive_(std::move(alive)) {}
+  fdds::DataWriter* writer_;
+  std::shared_ptr<EndpointCounters> counters_;
+  std::unique_ptr<detail::WriterListener> listener_;
+  std::weak_ptr<void> alive_;  // expires when the Participant is destroyed
+  uint32_t seq_ = 0;
+};
+
+template <class T>
+class Reader {
+ public:
+  using Callback = std::function<void(const T&, const ReceiveInfo&)>;
+  int matched() const { return counters_->matched.load(); }
+  EndpointCounters& counters() { return *counters_; }
+  /// Counts a sample the service refused (bad input); shows in nr5g/status.
+  void reject() { counters_->rejected.fetch_add(1, std::memory_order_relaxed); }
+  ~Reader() {
+    if (alive_.lock() && reader_) const_cast<fdds::Subscriber*>(reader_->get_subscriber())->delete_datareader(reader_);
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+ private:
+  friend class Participant;
+  class Listener : public detail::ReaderListenerBase {
+   public:
+    Listener(std::shared_ptr<EndpointCounters> c, Callback cb, std::mutex* m)
+        : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m) {}
+    void on_data_available(fdds::DataReader* reader) override {
+      fdds::SampleInfo info;
+      while (reader->take_next_sample(&sample_, &info) ==
+             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns()};
+        c_->samples.fetch_add(1, std::memory_order_relaxed);
+        c_->add_latency_us(static_cast<double>(ri.receive_wall_ns - ri.source_wall_ns) * 1e-3);
+        std::lock_guard<std::mutex> lock(*mutex_);
+        cb_(sample_, ri);
+      }
+    }
+
+   private:
+    T sample_;
+    Callback cb_;
+    std::mutex* mutex_;
+  };
+  Reader(std::shared_ptr<EndpointCounters> c, std::weak_ptr<void> alive)
+      : counters_(std::move(c)), alive_(std::move(alive)) {}
+  fdds::DataReader* reader_ = nullptr;
+  std::shared_ptr<EndpointCounters> counters_;
+  std::unique_ptr<Listener> listener_;
+  std::weak_ptr<void> alive_;
+};
+
+class Participant {
+ public:
+  /// Loads config/dds/qos.xml and the transport profile file, then creates
+  /// the participant from its named profile. Throws DdsError naming the file
+  /// or profile that failed.
+  Participant(std::string process_name, const Options& options = {});
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  template <class T>
+  std::unique_ptr<Writer<T>> writer(const TopicSpec& spec) {
+    auto counters = make_counters(spec.name, true);
+    auto listener = std::make_unique<detail::WriterListener>(counters);
+    fdds::DataWriter* w = create_writer(spec, topic_for<T>(spec.name), listener.get());
+    return std::unique_ptr<Writer<T>>(new Writer<T>(w, counters, std::move(listener), alive_));
+  }
+
+  template <class T>
+  std::unique_ptr<Reader<T>> reader(const TopicSpec& spec, typename Reader<T>::Callback cb) {
+    auto counters = make_counters(spec.name, false);
+    std::unique_ptr<Reader<T>> r(new Reader<T>(counters, alive_));
+    r->listener_ = std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_);
+    r->reader_ = create_reader(spec, topic_for<T>(spec.name), r->listener_.get());
+    return r;
+  }
+
+  const std::string& process_name() const { return process_name_; }
+  int domain() const { return domain_; }
+  const std::string& profiles_file() const { return profiles_file_; }
+  /// The mutex that serialises reader callbacks (lock it to touch service
+  /// state from another thread, e.g. a timer).
+  std::mutex& callback_mutex() { return callback_mutex_; }
+  /// Every endpoint's counters, for the status publisher.
+  std::vector<std::shared_ptr<EndpointCounters>> counters() const;
+
+ private:
+  template <class T>
+  fdds::Topic* topic_for(const std::string& name) {
+    if (fdds::Topic* t = find_topic(name)) return t;
+    fdds::TypeSupport type(new typename TypeSupport<T>::PubSub());
+    return create_topic(name, type);
+  }
+  std::shared_ptr<EndpointCounters> make_counters(const std::string& topic, bool is_writer);
+  fdds::Topic* find_topic(const std::string& name);
+  fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport& type);
+  fdds::DataWriter* create_writer(const TopicSpec& spec, fdds::Topic* t, fdds::DataWriterListener* l);
+  fdds::DataReader* create_reader(const TopicSpec& spec, fdds::Topic* t, fdds::DataReaderListener* l);
+
+  std::string process_name_;
+  std::string profiles_file_;
+  int domain_ = 0;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  std::vector<fdds::Topic*> topics_;
+  mutable std::mutex counters_mutex_;
+  std::vector<std::shared_ptr<EndpointCounters>> counters_;
+  std::mutex callback_mutex_;
+  std::shared_ptr<void> alive_ = std::make_shared<int>(0);
+};
+
+}  // namespace nr5g::dds

@@ -1,0 +1,42 @@
+// The shell every DDS process shares: command line (CLI11), logging,
+// scenario loading, shutdown handling and error reporting. A bad
+// configuration stops the process with a message naming the key (exit 2);
+// nothing else about the process is special.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "nr5g/common/scenario.hpp"
+#include "nr5g/dds/participant.hpp"
+
+namespace nr5g::dds {
+
+struct ServiceArgs {
+  std::string scenario = "paper_fr1";  // name under config/scenarios/ or a path
+  std::string profile = "default";
+  std::string log_level = "info";
+  Options dds;
+};
+
+class Service {
+ public:
+  explicit Service(std::string name, std::string description);
+  CLI::App& cli() { return app_; }
+  const ServiceArgs& args() const { return args_; }
+  const std::string& name() const { return name_; }
+
+  /// Parses the command line, sets up logging and signal handlers, loads the
+  /// scenario and calls body(scenario). Returns the process exit code:
+  /// body's, 2 for configuration errors, 3 for DDS errors, 1 otherwise.
+  int run(int argc, char** argv, const std::function<int(const Scenario&)>& body);
+
+ private:
+  std::string name_;
+  CLI::App app_;
+  ServiceArgs args_;
+};
+
+}  // namespace nr5g::dds

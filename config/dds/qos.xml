@@ -1,0 +1,187 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  nr5g-sam QoS intents: one data_writer and one data_reader profile per intent.
+  Code names intents (common/dds/include/nr5g/dds/topics.hpp maps each topic to
+  one), never numbers. Loaded by every process together with one transport
+  file (local.xml by default). docs/topics.md explains each choice.
+  Matching rules: reliability and durability requested <= offered; deadline
+  offered <= requested - writer and reader of an intent are identical.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+
+    <!-- 200 Hz sensor streams (IMU): no loss on a quiet host, bounded queue (2 s at 1x), deadline 2 periods -->
+    <data_writer profile_name="sensor_200hz">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>400</depth></historyQos>
+        <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="sensor_200hz">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>400</depth></historyQos>
+        <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- 50 Hz sensor streams (wheel odometry): as sensor_200hz, deadline 2 periods -->
+    <data_writer profile_name="sensor_50hz">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+        <resourceLimitsQos><max_samples>6400</max_samples><max_instances>64</max_instances><max_samples_per_instance>100</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>40000000</nanosec></period></deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="sensor_50hz">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+        <resourceLimitsQos><max_samples>6400</max_samples><max_instances>64</max_instances><max_samples_per_instance>100</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>40000000</nanosec></period></deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- IMU-rate estimates (ue_pose, localization): the product's main output -->
+    <data_writer profile_name="estimate_200hz">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>400</depth></historyQos>
+        <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="estimate_200hz">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>400</depth></historyQos>
+        <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- ground truth for evaluation only: reliable, deep queue, no deadline -->
+    <data_writer profile_name="evaluation">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos>
+        <resourceLimitsQos><max_samples>128000</max_samples><max_instances>64</max_instances><max_samples_per_instance>2000</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="evaluation">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2000</depth></historyQos>
+        <resourceLimitsQos><max_samples>128000</max_samples><max_instances>64</max_instances><max_samples_per_instance>2000</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- per-epoch radio data (prs, ue_measurements, ue_fix, rssi_pose): reliable, bounded -->
+    <data_writer profile_name="radio_epoch">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="radio_epoch">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- state a late joiner needs (cell_info, radio_map): reliable, transient-local, keep-last 1 per instance -->
+    <data_writer profile_name="latched">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="latched">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- nr5g/status: reliable, transient-local, keep-last 1 per process -->
+    <data_writer profile_name="status">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="status">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+    </data_reader>
+  </profiles>
+</dds>

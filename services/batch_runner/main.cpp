@@ -1,0 +1,69 @@
+// batch_runner: the cores of every service chained in one process, without
+// DDS, as fast as the CPU allows and bit-for-bit deterministic. It writes the
+// same results layout as a DDS run (docs/evaluation.md), so the two can be
+// compared. Today it drives robot_sim's core; later stages plug in here.
+#include <variant>
+
+#include <CLI/CLI.hpp>
+
+#include "nr5g/common/log.hpp"
+#include "nr5g/common/scenario.hpp"
+#include "nr5g/evaluator/results.hpp"
+#include "nr5g/evaluator/tum.hpp"
+#include "nr5g/robot_sim/csv_log.hpp"
+#include "nr5g/robot_sim/sim_source.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app("nr5g-sam batch runner: the whole pipeline in one process, no DDS", "batch_runner");
+  std::vector<std::string> scenarios{"paper_fr1"};
+  std::vector<std::string> profiles{"default"};
+  std::string out = "results/batch";
+  std::string export_csv;
+  double duration_s = 0.0;
+  app.add_option("--scenario,-s", scenarios, "scenario names or paths (several allowed)")->capture_default_str();
+  app.add_option("--profile,-p", profiles, "profiles: default, paper (several allowed)")->capture_default_str();
+  app.add_option("--out,-o", out, "run directory")->capture_default_str();
+  app.add_option("--export-csv", export_csv, "also write the sensor streams as replayable CSV into DIR/<scenario>");
+  app.add_option("--duration", duration_s, "stop after this much scenario time, s (0 = whole scenario)")
+      ->check(CLI::NonNegativeNumber);
+  CLI11_PARSE(app, argc, argv);
+  nr5g::log::init("batch_runner");
+
+  try {
+    for (const auto& scenario_name : scenarios) {
+      for (const auto& profile : profiles) {
+        const nr5g::Scenario scenario = nr5g::load_scenario(scenario_name, profile);
+        const auto cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
+        const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
+        const nr5g::time::Ns end_ns = duration_s > 0 ? nr5g::time::from_sec(duration_s) : INT64_MAX;
+        auto source = nr5g::sim::make_sim_source(cfg);
+        nr5g::eval::TumWriter gt(layout.ground_truth_tum());
+        uint64_t imu = 0, odom = 0;
+        while (auto ev = source->next()) {
+          if (nr5g::sim::stamp_of(*ev) > end_ns) break;
+          if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev))
+            gt.write({s->stamp_ns, s->p_BinW, s->q_BtoW});
+          else if (std::holds_alternative<nr5g::sim::ImuSample>(*ev))
+            ++imu;
+          else
+            ++odom;
+        }
+        gt.close();
+        spdlog::info("{} / {}: {} ground-truth poses, {} IMU, {} odometry samples -> {}", scenario.name, profile,
+                     gt.count(), imu, odom, layout.scenario_dir());
+        if (!export_csv.empty()) {
+          auto src = nr5g::sim::make_sim_source(cfg);
+          nr5g::sim::write_csv(export_csv + "/" + scenario.name, *src);
+          spdlog::info("sensor streams exported to {}/{}", export_csv, scenario.name);
+        }
+      }
+    }
+  } catch (const nr5g::config::ConfigError& e) {
+    spdlog::critical("configuration error: {}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::critical("fatal: {}", e.what());
+    return 1;
+  }
+  return 0;
+}
