@@ -3,3 +3,4 @@
 #   dds/  - the typed Fast DDS layer (nr5g_dds)
 add_subdirectory(core)
 add_subdirectory(dds)
+add_subdirectory(radio)

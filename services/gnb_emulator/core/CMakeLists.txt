@@ -1,0 +1,8 @@
+# nr5g_gnb_emulator_core: DDS-free PRS/RSSI emulation (signal model: docs/radio.md).
+add_library(nr5g_gnb_emulator_core
+  src/channel_config.cpp
+  src/shadow_field.cpp
+  src/gnb_emulator.cpp)
+add_library(nr5g::gnb_emulator_core ALIAS nr5g_gnb_emulator_core)
+target_include_directories(nr5g_gnb_emulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nr5g_gnb_emulator_core PUBLIC nr5g::radio nr5g::common PRIVATE nr5g_warnings)

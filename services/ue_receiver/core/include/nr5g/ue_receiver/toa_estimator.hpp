@@ -1,0 +1,68 @@
+// PRS time-of-arrival estimation for one gNB (docs/radio.md, "Estimator"):
+// least-squares channel estimate at the PRS REs (Y_k·r_k*), zero-padded IFFT
+// to a delay profile, then either
+//   FirstPathSubsample (`default`): the earliest peak above a detection
+//     threshold, refined to the maximum of the matched-filter output
+//     |Σ_k H_k e^{j2π f_k τ}|² (Newton steps) - the ML delay for one path; or
+//   WholeSamplePeak (`paper`): the strongest correlation peak on the N_FFT
+//     sample grid, no interpolation (error ≈ uniform over one sample).
+#pragma once
+
+#include <complex>
+#include <limits>
+#include <vector>
+
+#include "nr5g/radio/cells.hpp"
+#include "nr5g/radio/prs.hpp"
+
+namespace nr5g::ue_receiver {
+
+enum class ToaMethod { FirstPathSubsample, WholeSamplePeak };
+
+struct ToaEstimatorConfig {
+  ToaMethod method = ToaMethod::FirstPathSubsample;
+  int oversample = 2;               // zero-padding factor over the next power of two >= N_sc
+  double first_path_rel_db = 10.0;  // first path within this of the strongest peak
+  double first_path_snr_db = 12.0;  // ... and this far above the noise floor (false alarms)
+  double search_back_ns = 300.0;    // how far before the strongest peak to look
+  int refine_iterations = 4;        // Newton steps on the matched-filter output
+  double min_snr_db = 10.0;         // below: no ToA (the bound no longer holds)
+  double range_sigma_floor_m = 0.01;
+};
+
+struct ToaEstimate {
+  bool ok = false;
+  double toa_s = std::numeric_limits<double>::quiet_NaN();  // unwrapped when expected given
+  double snr_out_db = 0.0;      // estimated, after combining all REs
+  double range_crlb_m = 0.0;    // the bound at the estimated SNR
+  double range_sigma_m = 0.0;   // reported σ: max(floor, bound) (+ Δ/√12 for whole-sample)
+};
+
+class ToaEstimator {
+ public:
+  ToaEstimator(const radio::RadioConfig& radio, ToaEstimatorConfig cfg);
+
+  /// `res` in the order of `reference` (prs_resource_elements()). The delay
+  /// is ambiguous modulo T_u = 1/Δf; when expected_toa_s is finite the
+  /// estimate is unwrapped to the nearest candidate (3GPP's expected RSTD
+  /// and its uncertainty play this role in LPP assistance data).
+  ToaEstimate estimate(const std::vector<std::complex<float>>& res,
+                       const std::vector<radio::PrsRe>& reference,
+                       double expected_toa_s = std::numeric_limits<double>::quiet_NaN());
+
+  const ToaEstimatorConfig& config() const { return cfg_; }
+  /// Sample period of the whole-sample grid (1 / (N_FFT·Δf)).
+  double sample_period_s() const { return 1.0 / num_.sample_rate_hz(); }
+  double rms_bandwidth_hz() const { return beta_hz_; }
+
+ private:
+  radio::Numerology num_;
+  ToaEstimatorConfig cfg_;
+  double beta_hz_ = 0.0;
+  int n_sc_ = 0;
+  std::vector<std::complex<double>> h_, x_, tmp_;
+  std::vector<int> count_;
+  std::vector<double> p_, scratch_;
+};
+
+}  // namespace nr5g::ue_receiver

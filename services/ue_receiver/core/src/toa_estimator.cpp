@@ -1,0 +1,160 @@
+#include "nr5g/ue_receiver/toa_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <unsupported/Eigen/FFT>
+
+#include "nr5g/radio/bounds.hpp"
+
+namespace nr5g::ue_receiver {
+namespace {
+
+int next_pow2(int n) {
+  int p = 1;
+  while (p < n) p <<= 1;
+  return p;
+}
+
+Eigen::FFT<double>& fft_engine() {
+  // kissfft plans are cached per size inside the object; one per thread.
+  thread_local Eigen::FFT<double> fft = [] {
+    Eigen::FFT<double> f;
+    f.SetFlag(Eigen::FFT<double>::Unscaled);
+    return f;
+  }();
+  return fft;
+}
+
+}  // namespace
+
+ToaEstimator::ToaEstimator(const radio::RadioConfig& radio, ToaEstimatorConfig cfg)
+    : num_(radio.numerology), cfg_(cfg) {
+  if (cfg_.oversample < 1 || cfg_.oversample > 64)
+    throw std::invalid_argument("ToA oversample must be 1..64");
+  n_sc_ = radio::kSubcarriersPerPrb * radio.prs.n_prb;
+  beta_hz_ = radio::rms_bandwidth_hz(radio.prs, num_);
+  const int n = cfg_.method == ToaMethod::WholeSamplePeak ? num_.n_fft
+                                                           : cfg_.oversample * next_pow2(n_sc_);
+  h_.assign(static_cast<std::size_t>(n_sc_), {});
+  count_.assign(static_cast<std::size_t>(n_sc_), 0);
+  x_.assign(static_cast<std::size_t>(n), {});
+  tmp_.assign(static_cast<std::size_t>(n), {});
+  p_.assign(static_cast<std::size_t>(n), 0.0);
+  scratch_.assign(static_cast<std::size_t>(n), 0.0);
+}
+
+ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
+                                   const std::vector<radio::PrsRe>& reference,
+                                   double expected_toa_s) {
+  ToaEstimate out;
+  if (res.size() != reference.size() || res.empty()) return out;
+  const double scs = num_.scs_hz();
+  const double t_u = 1.0 / scs;
+
+  // 1. LS channel estimate per subcarrier (|r| = 1), averaging repeats (L > K).
+  std::fill(h_.begin(), h_.end(), std::complex<double>{});
+  std::fill(count_.begin(), count_.end(), 0);
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    const auto k = static_cast<std::size_t>(reference[i].k);
+    if (k >= h_.size()) return out;
+    const std::complex<double> y(res[i].real(), res[i].imag());
+    const std::complex<double> r(reference[i].r.real(), reference[i].r.imag());
+    h_[k] += y * std::conj(r);
+    ++count_[k];
+  }
+  for (std::size_t k = 0; k < h_.size(); ++k)
+    if (count_[k] > 1) h_[k] /= static_cast<double>(count_[k]);
+
+  // 2. Zero-padded IFFT: x[n] = Σ_k H_k e^{j2πkn/N} samples g(τ) at τ = n/(N·Δf).
+  const std::size_t n = x_.size();
+  std::fill(x_.begin(), x_.end(), std::complex<double>{});
+  std::copy(h_.begin(), h_.end(), x_.begin());
+  fft_engine().inv(tmp_.data(), x_.data(), static_cast<Eigen::Index>(n));
+  std::size_t n_max = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p_[i] = std::norm(tmp_[i]);
+    if (p_[i] > p_[n_max]) n_max = i;
+  }
+  // Noise floor: the median of an exponential variable is ln2 times its mean;
+  // the channel occupies few bins, so the median is the noise's.
+  std::copy(p_.begin(), p_.end(), scratch_.begin());
+  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                   scratch_.end());
+  const double noise_mean = std::max(scratch_[n / 2] / std::log(2.0), 1e-300);
+  const double bin_s = 1.0 / (static_cast<double>(n) * scs);
+
+  double tau_s = 0.0, peak = 0.0;
+  if (cfg_.method == ToaMethod::WholeSamplePeak) {
+    tau_s = static_cast<double>(n_max) * bin_s;
+    peak = p_[n_max];
+  } else {
+    // 3. First path: earliest local maximum above both thresholds within the
+    // search window before the strongest peak.
+    const double thr = std::max(p_[n_max] * std::pow(10.0, -0.1 * cfg_.first_path_rel_db),
+                                noise_mean * std::pow(10.0, 0.1 * cfg_.first_path_snr_db));
+    const auto back = static_cast<std::size_t>(
+        std::min(static_cast<double>(n / 2), std::ceil(cfg_.search_back_ns * 1e-9 / bin_s)));
+    std::size_t first = n_max;
+    for (std::size_t j = back; j > 0; --j) {
+      const std::size_t i = (n_max + n - j) % n;
+      const double pm = p_[(i + n - 1) % n], pp = p_[(i + 1) % n];
+      if (p_[i] >= thr && p_[i] >= pm && p_[i] >= pp) {
+        first = i;
+        break;
+      }
+    }
+    const double pm = p_[(first + n - 1) % n], p0 = p_[first], pp = p_[(first + 1) % n];
+    const double den = pm - 2.0 * p0 + pp;
+    const double frac = den < 0.0 ? std::clamp(0.5 * (pm - pp) / den, -0.5, 0.5) : 0.0;
+    tau_s = (static_cast<double>(first) + frac) * bin_s;
+
+    // 4. Newton on J(τ) = |g(τ)|², g(τ) = Σ_k H_k e^{j2π f_k τ}, f_k centred.
+    const double c = 0.5 * static_cast<double>(n_sc_ - 1);
+    for (int it = 0; it <= cfg_.refine_iterations; ++it) {
+      const std::complex<double> w = std::polar(1.0, 2.0 * M_PI * scs * tau_s);
+      std::complex<double> z = std::polar(1.0, -2.0 * M_PI * c * scs * tau_s);
+      std::complex<double> g0{}, g1{}, g2{};
+      for (int k = 0; k < n_sc_; ++k) {
+        const double wk = 2.0 * M_PI * (static_cast<double>(k) - c) * scs;
+        const std::complex<double> he = h_[static_cast<std::size_t>(k)] * z;
+        g0 += he;
+        g1 += wk * he;
+        g2 += wk * wk * he;
+        z *= w;
+      }
+      peak = std::norm(g0);
+      if (it == cfg_.refine_iterations) break;
+      // g' = j·g1, g'' = −g2: J' = 2Re(g0* j g1), J'' = 2(|g1|² − Re(g0* g2)).
+      const double d1 = 2.0 * std::real(std::conj(g0) * std::complex<double>(0.0, 1.0) * g1);
+      const double d2 = 2.0 * (std::norm(g1) - std::real(std::conj(g0) * g2));
+      if (!(d2 < 0.0)) break;
+      const double step = std::clamp(-d1 / d2, -bin_s, bin_s);
+      tau_s += step;
+      if (std::abs(step) < 1e-16) {
+        // converged: one more pass only to refresh `peak`
+        it = cfg_.refine_iterations - 1;
+      }
+    }
+  }
+
+  tau_s = std::fmod(tau_s, t_u);
+  if (tau_s < 0.0) tau_s += t_u;
+  if (std::isfinite(expected_toa_s)) tau_s += std::round((expected_toa_s - tau_s) / t_u) * t_u;
+
+  const double snr = peak / noise_mean;
+  out.snr_out_db = 10.0 * std::log10(std::max(snr, 1e-30));
+  out.range_crlb_m = radio::range_crlb_m(beta_hz_, snr);
+  double sigma = out.range_crlb_m;
+  if (cfg_.method == ToaMethod::WholeSamplePeak) {
+    const double q = radio::kSpeedOfLight_mps * sample_period_s();
+    sigma = std::sqrt(sigma * sigma + q * q / 12.0);
+  }
+  out.range_sigma_m = std::max(sigma, cfg_.range_sigma_floor_m);
+  out.toa_s = tau_s;
+  out.ok = std::isfinite(tau_s) && out.snr_out_db >= cfg_.min_snr_db;
+  return out;
+}
+
+}  // namespace nr5g::ue_receiver
