@@ -17,11 +17,15 @@
         <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="sensor_200hz">
       <topic>
@@ -29,11 +33,11 @@
         <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- 50 Hz sensor streams (wheel odometry): as sensor_200hz, deadline 2 periods -->
@@ -43,11 +47,15 @@
         <resourceLimitsQos><max_samples>6400</max_samples><max_instances>64</max_instances><max_samples_per_instance>100</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>40000000</nanosec></period></deadline>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="sensor_50hz">
       <topic>
@@ -55,11 +63,11 @@
         <resourceLimitsQos><max_samples>6400</max_samples><max_instances>64</max_instances><max_samples_per_instance>100</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>40000000</nanosec></period></deadline>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- IMU-rate estimates (ue_pose, localization): the product's main output -->
@@ -69,11 +77,15 @@
         <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="estimate_200hz">
       <topic>
@@ -81,11 +93,11 @@
         <resourceLimitsQos><max_samples>25600</max_samples><max_instances>64</max_instances><max_samples_per_instance>400</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <deadline><period><sec>0</sec><nanosec>10000000</nanosec></period></deadline>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- ground truth for evaluation only: reliable, deep queue, no deadline -->
@@ -95,10 +107,14 @@
         <resourceLimitsQos><max_samples>128000</max_samples><max_instances>64</max_instances><max_samples_per_instance>2000</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="evaluation">
       <topic>
@@ -106,10 +122,10 @@
         <resourceLimitsQos><max_samples>128000</max_samples><max_instances>64</max_instances><max_samples_per_instance>2000</max_samples_per_instance><allocated_samples>100</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- per-epoch radio data (prs, ue_measurements, ue_fix, rssi_pose): reliable, bounded -->
@@ -119,10 +135,14 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="radio_epoch">
       <topic>
@@ -130,10 +150,10 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>VOLATILE_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- state a late joiner needs (cell_info, radio_map): reliable, transient-local, keep-last 1 per instance -->
@@ -143,10 +163,14 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="latched">
       <topic>
@@ -154,10 +178,10 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
     <!-- nr5g/status: reliable, transient-local, keep-last 1 per process -->
@@ -167,10 +191,14 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <times>
+        <!-- readers acknowledge within ~0.1 s, so flush() at the end of a run is quick -->
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="status">
       <topic>
@@ -178,10 +206,10 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>4096</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE_RELIABILITY_QOS</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL_DURABILITY_QOS</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC_MEMORY_MODE</historyMemoryPolicy>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
   </profiles>
 </dds>

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   app.add_option("--profile,-p", profiles, "profiles: default, paper (several allowed)")->capture_default_str();
   app.add_option("--out,-o", out, "run directory")->capture_default_str();
   app.add_option("--export-csv", export_csv, "also write the sensor streams as replayable CSV into DIR/<scenario>");
-  app.add_option("--duration", duration_s, "stop after this much scenario time, s (0 = whole scenario)")
+  app.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   nr5g::log::init("batch_runner");
@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
         const nr5g::Scenario scenario = nr5g::load_scenario(scenario_name, profile);
         const auto cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
         const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
-        const nr5g::time::Ns end_ns = duration_s > 0 ? nr5g::time::from_sec(duration_s) : INT64_MAX;
+        const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
+        const nr5g::time::Ns end_ns = limit_s > 0 ? nr5g::time::from_sec(limit_s) : INT64_MAX;
         auto source = nr5g::sim::make_sim_source(cfg);
         nr5g::eval::TumWriter gt(layout.ground_truth_tum());
         uint64_t imu = 0, odom = 0;

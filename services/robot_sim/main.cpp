@@ -13,18 +13,16 @@
 
 namespace {
 
-using namespace nr5g;
-
-msg::Vector3 v3(const Eigen::Vector3d& v) {
-  msg::Vector3 m;
+nr5g::msg::Vector3 v3(const Eigen::Vector3d& v) {
+  nr5g::msg::Vector3 m;
   m.x(v.x());
   m.y(v.y());
   m.z(v.z());
   return m;
 }
 
-msg::Quaternion q4(const Eigen::Quaterniond& q) {
-  msg::Quaternion m;
+nr5g::msg::Quaternion q4(const Eigen::Quaterniond& q) {
+  nr5g::msg::Quaternion m;
   m.x(q.x());
   m.y(q.y());
   m.z(q.z());
@@ -40,20 +38,20 @@ struct WaitSpec {
 WaitSpec parse_wait(const std::string& s) {
   const auto colon = s.rfind(':');
   if (colon == std::string::npos || colon == 0)
-    throw config::ConfigError("--wait '" + s + "': expected TOPIC:COUNT, e.g. nr5g/imu:1");
+    throw nr5g::config::ConfigError("--wait '" + s + "': expected TOPIC:COUNT, e.g. nr5g/imu:1");
   try {
     const int n = std::stoi(s.substr(colon + 1));
     if (n < 1) throw std::invalid_argument("");
     return {s.substr(0, colon), n};
   } catch (const std::exception&) {
-    throw config::ConfigError("--wait '" + s + "': COUNT must be an integer >= 1");
+    throw nr5g::config::ConfigError("--wait '" + s + "': COUNT must be an integer >= 1");
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
+  nr5g::dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
   double rate = 1.0;
   double duration_s = 0.0;
   double wait_timeout_s = 60.0;
@@ -63,47 +61,48 @@ int main(int argc, char** argv) {
   cli.add_option("--rate,-r", rate, "rate factor: scenario seconds per wall second (0 = as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
-  cli.add_option("--duration", duration_s, "stop after this much scenario time, s (0 = whole scenario)")
+  cli.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--replay", replay_dir, "replay ground_truth.csv, imu.csv, wheel_odom.csv from DIR");
   cli.add_option("--wait", waits, "before starting, wait until TOPIC has COUNT matched readers (TOPIC:COUNT)");
   cli.add_option("--wait-timeout", wait_timeout_s, "give up waiting after this many wall seconds")
       ->capture_default_str();
 
-  return service.run(argc, argv, [&](const Scenario& scenario) {
+  return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     std::vector<WaitSpec> wait_specs;
     for (const auto& w : waits) wait_specs.push_back(parse_wait(w));
     // Parse (and so validate) the configuration before touching DDS.
-    const sim::RobotSimConfig cfg = sim::parse_robot_sim_config(scenario.root);
-    std::unique_ptr<sim::SensorSource> source;
-    time::Ns end_ns = 0;
+    const nr5g::sim::RobotSimConfig cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
+    std::unique_ptr<nr5g::sim::SensorSource> source;
+    nr5g::time::Ns end_ns = 0;
     if (replay_dir.empty()) {
-      source = sim::make_sim_source(cfg);
-      end_ns = sim::Trajectory(cfg).duration_ns();
-      spdlog::info("simulating {}: {:.1f} s of scenario time", scenario.name, time::to_sec(end_ns));
+      source = nr5g::sim::make_sim_source(cfg);
+      end_ns = nr5g::sim::Trajectory(cfg).duration_ns();
+      spdlog::info("simulating {}: {:.1f} s of scenario time", scenario.name, nr5g::time::to_sec(end_ns));
     } else {
-      source = sim::make_csv_replay_source(replay_dir);
+      source = nr5g::sim::make_csv_replay_source(replay_dir);
       spdlog::info("replaying {}", replay_dir);
     }
-    if (duration_s > 0.0) end_ns = end_ns > 0 ? std::min(end_ns, time::from_sec(duration_s)) : time::from_sec(duration_s);
+    if (duration_s <= 0.0) duration_s = scenario.duration_s;
+    if (duration_s > 0.0) end_ns = end_ns > 0 ? std::min(end_ns, nr5g::time::from_sec(duration_s)) : nr5g::time::from_sec(duration_s);
 
-    dds::Participant participant("robot_sim", service.args().dds);
-    dds::StatusPublisher status(participant);
-    auto gt_w = participant.writer<msg::GroundTruth>(dds::topic::kGroundTruth);
-    auto imu_w = participant.writer<msg::Imu>(dds::topic::kImu);
-    auto odom_w = participant.writer<msg::WheelOdom>(dds::topic::kWheelOdom);
+    nr5g::dds::Participant participant("robot_sim", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    auto gt_w = participant.writer<nr5g::msg::GroundTruth>(nr5g::dds::topic::kGroundTruth);
+    auto imu_w = participant.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);
+    auto odom_w = participant.writer<nr5g::msg::WheelOdom>(nr5g::dds::topic::kWheelOdom);
 
     auto matched = [&](const std::string& topic) {
       if (topic == gt_w->topic()) return gt_w->matched();
       if (topic == imu_w->topic()) return imu_w->matched();
       if (topic == odom_w->topic()) return odom_w->matched();
-      throw config::ConfigError("--wait: robot_sim does not publish '" + topic + "'");
+      throw nr5g::config::ConfigError("--wait: robot_sim does not publish '" + topic + "'");
     };
-    const time::Ns wait_start = time::steady_now_ns();
+    const nr5g::time::Ns wait_start = nr5g::time::steady_now_ns();
     for (const auto& w : wait_specs) {
       while (matched(w.topic) < w.count) {
-        if (shutdown_requested()) return 0;
-        if (time::to_sec(time::steady_now_ns() - wait_start) > wait_timeout_s) {
+        if (nr5g::shutdown_requested()) return 0;
+        if (nr5g::time::to_sec(nr5g::time::steady_now_ns() - wait_start) > wait_timeout_s) {
           spdlog::error("{} has {} of {} expected readers after {:.0f} s: giving up", w.topic, matched(w.topic),
                         w.count, wait_timeout_s);
           return 4;
@@ -113,29 +112,29 @@ int main(int argc, char** argv) {
     }
     status.set_state("running");
 
-    time::Pacer pacer(rate);
+    nr5g::time::Pacer pacer(rate);
     bool started = false;
-    msg::GroundTruth gt;
-    msg::Imu imu;
-    msg::WheelOdom odom;
+    nr5g::msg::GroundTruth gt;
+    nr5g::msg::Imu imu;
+    nr5g::msg::WheelOdom odom;
     gt.robot_id(scenario.robot_id);
     imu.robot_id(scenario.robot_id);
     odom.robot_id(scenario.robot_id);
     uint64_t published = 0;
     int next_progress = 1;
-    time::Ns last_ns = 0;
+    nr5g::time::Ns last_ns = 0;
     while (auto ev = source->next()) {
-      const time::Ns t = sim::stamp_of(*ev);
+      const nr5g::time::Ns t = nr5g::sim::stamp_of(*ev);
       if (end_ns > 0 && t > end_ns) break;
       if (!started) {
         pacer.start(t);
         started = true;
       }
       pacer.wait_until(t);
-      if (shutdown_requested()) break;
+      if (nr5g::shutdown_requested()) break;
       status.set_scenario_time(t);
       last_ns = t;
-      if (const auto* s = std::get_if<sim::TruthSample>(&*ev)) {
+      if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev)) {
         gt.header().stamp_ns(t);
         gt.p_BinW(v3(s->p_BinW));
         gt.q_BtoW(q4(s->q_BtoW));
@@ -143,12 +142,12 @@ int main(int argc, char** argv) {
         gt.w_BinB(v3(s->w_BinB));
         gt.a_BinW(v3(s->a_BinW));
         gt_w->write(gt);
-      } else if (const auto* i = std::get_if<sim::ImuSample>(&*ev)) {
+      } else if (const auto* i = std::get_if<nr5g::sim::ImuSample>(&*ev)) {
         imu.header().stamp_ns(t);
         imu.f_B(v3(i->f_B));
         imu.w_B(v3(i->w_B));
         imu_w->write(imu);
-      } else if (const auto* o = std::get_if<sim::OdomSample>(&*ev)) {
+      } else if (const auto* o = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
         odom.header().stamp_ns(t);
         odom.v_B(v3(o->v_B));
         odom.w_B(v3(o->w_B));
@@ -159,14 +158,14 @@ int main(int argc, char** argv) {
       ++published;
       if (end_ns > 0 && t >= end_ns * next_progress / 10) {
         spdlog::info("{:3d} %  t = {:7.1f} s  ({} samples, {:.3f} s behind schedule)", next_progress * 10,
-                     time::to_sec(t), published, pacer.lag_s(t));
+                     nr5g::time::to_sec(t), published, pacer.lag_s(t));
         ++next_progress;
       }
     }
     status.set_state("stopping");
     // Reliable readers get everything before we leave.
     const bool acked = gt_w->flush(5.0) && imu_w->flush(5.0) && odom_w->flush(5.0);
-    spdlog::info("published {} samples up to t = {:.2f} s{}", published, time::to_sec(last_ns),
+    spdlog::info("published {} samples up to t = {:.2f} s{}", published, nr5g::time::to_sec(last_ns),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

@@ -9,7 +9,7 @@ namespace {
 // Top-level sections and who owns them (docs/configuration.md).
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> s{
-      "name", "description", "seed", "robot_id", "profiles",
+      "name", "description", "seed", "robot_id", "duration_s", "profiles",
       // robot_sim
       "world", "trajectory", "imu", "wheel_odom", "ground_truth", "replay",
       // gnb_emulator / ue_receiver (radio)
@@ -50,7 +50,8 @@ Scenario load_scenario(const std::string& file, const std::string& profile) {
                                 "docs/configuration.md)");
   Scenario s{root.text("name"), profile,
              static_cast<uint32_t>(root.integer("robot_id", 0, 1'000'000, 1)),
-             static_cast<uint64_t>(root.integer("seed", 0, INT64_MAX, 1)), root};
+             static_cast<uint64_t>(root.integer("seed", 0, INT64_MAX, 1)),
+             root.number("duration_s", 0.0, 1e6, 0.0, "s"), root};
   return s;
 }
 

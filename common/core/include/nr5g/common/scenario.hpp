@@ -21,6 +21,9 @@ struct Scenario {
   std::string profile;     // default | paper
   uint32_t robot_id = 1;
   uint64_t seed = 1;
+  /// `duration_s:` - cut the scenario after this much time (0: the whole
+  /// trajectory). Used by short scenarios such as smoke.
+  double duration_s = 0.0;
   config::Node root;       // profile overlay applied
 };
 

@@ -1,0 +1,31 @@
+# What a real farm adds at FR1: TR 38.901 multipath, shadow fading, 1-3 ns gNB sync error, NLoS near the barn, one 30 s outage of every gNB.
+# Every section and key: docs/configuration.md; robot_sim keys and defaults:
+# config/scenarios/robot_sim_defaults.yaml (absent keys take the defaults).
+name: field_fr1
+description: "What a real farm adds at FR1: TR 38.901 multipath, shadow fading, 1-3 ns gNB sync error, NLoS near the barn, one 30 s outage of every gNB."
+seed: 201
+robot_id: 1
+duration_s: 0              # 0: the whole trajectory
+
+world:
+  field_x_m: [-60, 60]
+  field_y_m: [-45, 45]
+  terrain:
+    enabled: true
+
+trajectory:
+  max_speed_mps: 1.0
+  max_accel_mps2: 0.5
+  max_lateral_accel_mps2: 0.3
+  start_still_s: 5.0
+
+imu:
+  rate_hz: 200.0
+  noise: true
+
+wheel_odom:
+  rate_hz: 50.0
+  noise: true
+
+ground_truth:
+  rate_hz: 200.0

@@ -1,0 +1,18 @@
+# robot_sim alone with the recorder: the world and its ground truth.
+name: sim
+description: robot_sim and the evaluator's recorder on this host
+vars:
+  scenario: smoke
+  profile: default
+  rate: "1"
+  out: results/sim
+  domain: "0"
+env:
+  NR5G_DDS_PROFILES: ${source}/config/dds/local.xml
+  NR5G_DOMAIN: ${domain}
+processes:
+  - name: robot_sim
+    command: [robot_sim, --scenario, "${scenario}", --rate, "${rate}", --wait, "nr5g/ground_truth:1"]
+    ends_stack: true
+  - name: evaluator
+    command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]

@@ -1,0 +1,37 @@
+// Trajectory metrics. The 2D error of an estimate is taken against ground
+// truth linearly interpolated at the estimate's stamp (paper Eq. 17 uses x, y
+// only); estimates outside the ground truth's span are not scored.
+#pragma once
+
+#include <vector>
+
+#include "nr5g/evaluator/tum.hpp"
+
+namespace nr5g::eval {
+
+struct TrackSummary {
+  std::size_t count = 0;
+  double duration_s = 0.0;
+  double rate_hz = 0.0;       // (count - 1) / duration
+  double path_length_m = 0.0; // 3D
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0, z_min = 0, z_max = 0;
+};
+
+TrackSummary summarize(const std::vector<TumPose>& track);
+
+struct Error2d {
+  std::size_t count = 0;      // estimates scored
+  double rmse_m = 0.0;        // sqrt(mean |e_xy|^2), Eq. 17
+  double mean_m = 0.0;        // mean |e_xy|
+  double std_m = 0.0;         // std of |e_xy|
+  double max_m = 0.0;
+};
+
+/// Interpolated ground-truth position at `t`; false when outside the span.
+bool interpolate(const std::vector<TumPose>& gt, time::Ns t, Eigen::Vector3d& p);
+
+/// 2D errors of `est` against `gt` over stamps in [t_from, t_to].
+Error2d error_2d(const std::vector<TumPose>& gt, const std::vector<TumPose>& est,
+                 time::Ns t_from = INT64_MIN, time::Ns t_to = INT64_MAX);
+
+}  // namespace nr5g::eval
