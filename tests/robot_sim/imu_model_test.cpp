@@ -65,8 +65,8 @@ const Trajectory& trajectory() {
 
 // Stated tolerances (docs/robot_sim.md): 30 s windows at 200 Hz.
 constexpr double kWindowS = 30.0;
-constexpr double kPositionTolM = 0.01;
-constexpr double kAngleTolRad = 1e-5;
+constexpr double kPositionTolM = 1e-3;
+constexpr double kAngleTolRad = 2e-6;
 
 std::vector<time::Ns> window_starts(const Trajectory& tr) {
   std::vector<time::Ns> out;

@@ -84,3 +84,5 @@ double SpeedProfile::time_at(double s) const {
   }
   return hi;
 }
+
+}  // namespace nr5g::sim
