@@ -1,6 +1,7 @@
 # Unit tests per core library, then multi-process DDS tests.
+add_subdirectory(support)
 add_subdirectory(common)
-foreach(dir robot_sim radio dds)
+foreach(dir robot_sim radio evaluator launcher dds)
   if(NOT dir IN_LIST NR5G_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()

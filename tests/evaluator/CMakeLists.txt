@@ -1,0 +1,3 @@
+add_executable(evaluator_core_tests tum_test.cpp metrics_test.cpp)
+target_link_libraries(evaluator_core_tests PRIVATE nr5g::evaluator_core GTest::gtest_main nr5g_warnings)
+gtest_discover_tests(evaluator_core_tests)
