@@ -46,7 +46,8 @@ ue_receiver:
     oversample: 2
     first_path_rel_db: 10
     first_path_snr_db: 12
-    search_back_ns: 300
+    search_back_ns: 300         # first path at most this before the strongest
+    search_window_ns: 500       # +- around the expected delay (timing assistance)
     refine_iterations: 4
     min_snr_db: 10
     range_sigma_floor_m: 0.01

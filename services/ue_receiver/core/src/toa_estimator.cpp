@@ -69,12 +69,21 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
 
   // 2. Zero-padded IFFT: x[n] = Σ_k H_k e^{j2πkn/N} samples g(τ) at τ = n/(N·Δf).
   const std::size_t n = x_.size();
-  std::fill(x_.begin(), x_.end(), std::complex<double>{});
-  std::copy(h_.begin(), h_.end(), x_.begin());
-  fft_engine().inv(tmp_.data(), x_.data(), static_cast<Eigen::Index>(n));
-  std::size_t n_max = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    p_[i] = std::norm(tmp_[i]);
+  delay_profile(h_, p_);
+  const double bin_s = 1.0 / (static_cast<double>(n) * scs);
+  // Search window around the expected delay (the receiver's timing
+  // assistance); everywhere when none is given.
+  std::size_t w_lo = 0, w_len = n;
+  if (std::isfinite(expected_toa_s) && cfg_.search_window_ns > 0.0) {
+    const double half = std::min(0.5 * static_cast<double>(n), cfg_.search_window_ns * 1e-9 / bin_s);
+    double centre = std::fmod(expected_toa_s / bin_s, static_cast<double>(n));
+    if (centre < 0.0) centre += static_cast<double>(n);
+    w_lo = static_cast<std::size_t>(std::fmod(centre - half + static_cast<double>(n), static_cast<double>(n)));
+    w_len = std::min(n, static_cast<std::size_t>(2.0 * half) + 1);
+  }
+  std::size_t n_max = w_lo;
+  for (std::size_t j = 0; j < w_len; ++j) {
+    const std::size_t i = (w_lo + j) % n;
     if (p_[i] > p_[n_max]) n_max = i;
   }
   // Noise floor: the median of an exponential variable is ln2 times its mean;
@@ -83,58 +92,44 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
   std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(n / 2),
                    scratch_.end());
   const double noise_mean = std::max(scratch_[n / 2] / std::log(2.0), 1e-300);
-  const double bin_s = 1.0 / (static_cast<double>(n) * scs);
 
   double tau_s = 0.0, peak = 0.0;
   if (cfg_.method == ToaMethod::WholeSamplePeak) {
     tau_s = static_cast<double>(n_max) * bin_s;
     peak = p_[n_max];
   } else {
-    // 3. First path: earliest local maximum above both thresholds within the
-    // search window before the strongest peak.
-    const double thr = std::max(p_[n_max] * std::pow(10.0, -0.1 * cfg_.first_path_rel_db),
-                                noise_mean * std::pow(10.0, 0.1 * cfg_.first_path_snr_db));
-    const auto back = static_cast<std::size_t>(
-        std::min(static_cast<double>(n / 2), std::ceil(cfg_.search_back_ns * 1e-9 / bin_s)));
-    std::size_t first = n_max;
-    for (std::size_t j = back; j > 0; --j) {
-      const std::size_t i = (n_max + n - j) % n;
-      const double pm = p_[(i + n - 1) % n], pp = p_[(i + 1) % n];
-      if (p_[i] >= thr && p_[i] >= pm && p_[i] >= pp) {
-        first = i;
-        break;
-      }
-    }
-    const double pm = p_[(first + n - 1) % n], p0 = p_[first], pp = p_[(first + 1) % n];
-    const double den = pm - 2.0 * p0 + pp;
-    const double frac = den < 0.0 ? std::clamp(0.5 * (pm - pp) / den, -0.5, 0.5) : 0.0;
-    tau_s = (static_cast<double>(first) + frac) * bin_s;
-
-    // 4. Newton on J(τ) = |g(τ)|², g(τ) = Σ_k H_k e^{j2π f_k τ}, f_k centred.
+    // 3. Strongest path: refine, then cancel it from the channel estimate.
+    std::complex<double> g;
+    tau_s = refine(h_, p_, n_max, peak, g);
     const double c = 0.5 * static_cast<double>(n_sc_ - 1);
-    for (int it = 0; it <= cfg_.refine_iterations; ++it) {
-      const std::complex<double> w = std::polar(1.0, 2.0 * M_PI * scs * tau_s);
-      std::complex<double> z = std::polar(1.0, -2.0 * M_PI * c * scs * tau_s);
-      std::complex<double> g0{}, g1{}, g2{};
-      for (int k = 0; k < n_sc_; ++k) {
-        const double wk = 2.0 * M_PI * (static_cast<double>(k) - c) * scs;
-        const std::complex<double> he = h_[static_cast<std::size_t>(k)] * z;
-        g0 += he;
-        g1 += wk * he;
-        g2 += wk * wk * he;
+    const std::complex<double> a = g / static_cast<double>(n_sc_);
+    h_res_.resize(h_.size());
+    {
+      const std::complex<double> w = std::polar(1.0, -2.0 * M_PI * scs * tau_s);
+      std::complex<double> z = std::polar(1.0, 2.0 * M_PI * c * scs * tau_s);
+      for (std::size_t k = 0; k < h_.size(); ++k) {
+        h_res_[k] = h_[k] - a * z;
         z *= w;
       }
-      peak = std::norm(g0);
-      if (it == cfg_.refine_iterations) break;
-      // g' = j·g1, g'' = −g2: J' = 2Re(g0* j g1), J'' = 2(|g1|² − Re(g0* g2)).
-      const double d1 = 2.0 * std::real(std::conj(g0) * std::complex<double>(0.0, 1.0) * g1);
-      const double d2 = 2.0 * (std::norm(g1) - std::real(std::conj(g0) * g2));
-      if (!(d2 < 0.0)) break;
-      const double step = std::clamp(-d1 / d2, -bin_s, bin_s);
-      tau_s += step;
-      if (std::abs(step) < 1e-16) {
-        // converged: one more pass only to refresh `peak`
-        it = cfg_.refine_iterations - 1;
+    }
+    delay_profile(h_res_, scratch_);
+    // 4. Earliest residual peak before it, above both thresholds, outside
+    // the strongest path's resolution cell.
+    const double thr = std::max(peak * std::pow(10.0, -0.1 * cfg_.first_path_rel_db),
+                                noise_mean * std::pow(10.0, 0.1 * cfg_.first_path_snr_db));
+    const double strongest_bin = tau_s / bin_s;
+    const double guard = 0.75 / (static_cast<double>(n_sc_) * scs) / bin_s;
+    const double back = std::min(0.5 * static_cast<double>(n), cfg_.search_back_ns * 1e-9 / bin_s);
+    for (double j = std::ceil(back); j > guard; j -= 1.0) {
+      const auto i = static_cast<std::size_t>(
+          std::fmod(std::round(strongest_bin - j) + 2.0 * static_cast<double>(n), static_cast<double>(n)));
+      const double pm = scratch_[(i + n - 1) % n], pp = scratch_[(i + 1) % n];
+      if (scratch_[i] >= thr && scratch_[i] >= pm && scratch_[i] >= pp) {
+        double peak_first = 0.0;
+        std::complex<double> g_first;
+        tau_s = refine(h_res_, scratch_, i, peak_first, g_first);
+        peak = peak_first;
+        break;
       }
     }
   }
@@ -155,6 +150,53 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
   out.toa_s = tau_s;
   out.ok = std::isfinite(tau_s) && out.snr_out_db >= cfg_.min_snr_db;
   return out;
+}
+
+void ToaEstimator::delay_profile(const std::vector<std::complex<double>>& h,
+                                 std::vector<double>& p) {
+  std::fill(x_.begin(), x_.end(), std::complex<double>{});
+  std::copy(h.begin(), h.end(), x_.begin());
+  fft_engine().inv(tmp_.data(), x_.data(), static_cast<Eigen::Index>(x_.size()));
+  for (std::size_t i = 0; i < x_.size(); ++i) p[i] = std::norm(tmp_[i]);
+}
+
+double ToaEstimator::refine(const std::vector<std::complex<double>>& h,
+                            const std::vector<double>& p, std::size_t bin, double& peak,
+                            std::complex<double>& g) const {
+  const std::size_t n = p.size();
+  const double scs = num_.scs_hz();
+  const double bin_s = 1.0 / (static_cast<double>(n) * scs);
+  // Parabolic start on the padded profile, then Newton on J(τ) = |g(τ)|²,
+  // g(τ) = Σ_k H_k e^{j2π f_k τ} with f_k centred on the allocation.
+  const double pm = p[(bin + n - 1) % n], p0 = p[bin], pp = p[(bin + 1) % n];
+  const double den = pm - 2.0 * p0 + pp;
+  const double frac = den < 0.0 ? std::clamp(0.5 * (pm - pp) / den, -0.5, 0.5) : 0.0;
+  double tau_s = (static_cast<double>(bin) + frac) * bin_s;
+  const double c = 0.5 * static_cast<double>(n_sc_ - 1);
+  for (int it = 0; it <= cfg_.refine_iterations; ++it) {
+    const std::complex<double> w = std::polar(1.0, 2.0 * M_PI * scs * tau_s);
+    std::complex<double> z = std::polar(1.0, -2.0 * M_PI * c * scs * tau_s);
+    std::complex<double> g0{}, g1{}, g2{};
+    for (int k = 0; k < n_sc_; ++k) {
+      const double wk = 2.0 * M_PI * (static_cast<double>(k) - c) * scs;
+      const std::complex<double> he = h[static_cast<std::size_t>(k)] * z;
+      g0 += he;
+      g1 += wk * he;
+      g2 += wk * wk * he;
+      z *= w;
+    }
+    g = g0;
+    peak = std::norm(g0);
+    if (it == cfg_.refine_iterations) break;
+    // g' = j·g1, g'' = −g2: J' = 2Re(g0* j g1), J'' = 2(|g1|² − Re(g0* g2)).
+    const double d1 = 2.0 * std::real(std::conj(g0) * std::complex<double>(0.0, 1.0) * g1);
+    const double d2 = 2.0 * (std::norm(g1) - std::real(std::conj(g0) * g2));
+    if (!(d2 < 0.0)) break;
+    const double step = std::clamp(-d1 / d2, -bin_s, bin_s);
+    tau_s += step;
+    if (std::abs(step) < 1e-15) it = std::max(it, cfg_.refine_iterations - 1);  // one more pass refreshes g
+  }
+  return tau_s;
 }
 
 }  // namespace nr5g::ue_receiver

@@ -30,6 +30,7 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   c.toa.first_path_rel_db = t.number("first_path_rel_db", 0.0, 40.0, 10.0, "dB");
   c.toa.first_path_snr_db = t.number("first_path_snr_db", 0.0, 40.0, 12.0, "dB");
   c.toa.search_back_ns = t.number("search_back_ns", 0.0, 5000.0, 300.0, "ns");
+  c.toa.search_window_ns = t.number("search_window_ns", 0.0, 1e5, 500.0, "ns");
   c.toa.refine_iterations = static_cast<int>(t.integer("refine_iterations", 0, 50, 4));
   c.toa.min_snr_db = t.number("min_snr_db", -20.0, 60.0, 10.0, "dB");
   c.toa.range_sigma_floor_m = t.number("range_sigma_floor_m", 1e-4, 100.0, 0.01, "m");

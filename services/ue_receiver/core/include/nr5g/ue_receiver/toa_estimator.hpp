@@ -1,9 +1,12 @@
 // PRS time-of-arrival estimation for one gNB (docs/radio.md, "Estimator"):
 // least-squares channel estimate at the PRS REs (Y_k·r_k*), zero-padded IFFT
 // to a delay profile, then either
-//   FirstPathSubsample (`default`): the earliest peak above a detection
-//     threshold, refined to the maximum of the matched-filter output
-//     |Σ_k H_k e^{j2π f_k τ}|² (Newton steps) - the ML delay for one path; or
+//   FirstPathSubsample (`default`): the strongest path is refined to the
+//     maximum of the matched-filter output |Σ_k H_k e^{j2π f_k τ}|² (Newton
+//     steps: the ML delay for one path) and cancelled; an earlier path in the
+//     residual above the detection thresholds replaces it (refined the same
+//     way on the residual) - first-path detection without sidelobe false
+//     alarms; or
 //   WholeSamplePeak (`paper`): the strongest correlation peak on the N_FFT
 //     sample grid, no interpolation (error ≈ uniform over one sample).
 #pragma once
@@ -25,6 +28,7 @@ struct ToaEstimatorConfig {
   double first_path_rel_db = 10.0;  // first path within this of the strongest peak
   double first_path_snr_db = 12.0;  // ... and this far above the noise floor (false alarms)
   double search_back_ns = 300.0;    // how far before the strongest peak to look
+  double search_window_ns = 500.0;  // ± around the expected delay when one is given (0: all)
   int refine_iterations = 4;        // Newton steps on the matched-filter output
   double min_snr_db = 10.0;         // below: no ToA (the bound no longer holds)
   double range_sigma_floor_m = 0.01;
@@ -63,6 +67,11 @@ class ToaEstimator {
   std::vector<std::complex<double>> h_, x_, tmp_;
   std::vector<int> count_;
   std::vector<double> p_, scratch_;
+  std::vector<std::complex<double>> h_res_;
+
+  double refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p,
+                std::size_t bin, double& peak, std::complex<double>& g) const;
+  void delay_profile(const std::vector<std::complex<double>>& h, std::vector<double>& p);
 };
 
 }  // namespace nr5g::ue_receiver
