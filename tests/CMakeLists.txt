@@ -2,7 +2,7 @@
 add_subdirectory(support)
 add_subdirectory(common)
 foreach(dir robot_sim radio evaluator launcher dds)
-  if(NOT dir IN_LIST NR5G_SKIP_DIRS)
+  if(NOT dir IN_LIST NR5G_SKIP_DIRS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
