@@ -45,7 +45,7 @@ ue_receiver:
   min_gnbs: 3
   gate: {max_age_ms: 200, max_future_ms: 5}
   toa:
-    oversample: 2
+    oversample: 1               # 3168 subcarriers: 4096-point IFFT (2 would be 8192: 2x time); SNR is high
     first_path_rel_db: 10
     first_path_snr_db: 12
     search_back_ns: 300         # first path at most this before the strongest

@@ -42,7 +42,7 @@ ue_receiver:
   min_gnbs: 3
   gate: {max_age_ms: 200, max_future_ms: 5}
   toa:
-    oversample: 2
+    oversample: 2               # IFFT of nextpow2(N_sc)·this; Newton does the sub-sample part
     first_path_rel_db: 10
     first_path_snr_db: 12
     search_back_ns: 300         # first path at most this before the strongest
