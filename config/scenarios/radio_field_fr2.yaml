@@ -52,11 +52,11 @@ ue_receiver:
     search_window_ns: 500       # +- around the expected delay (timing assistance)
     refine_iterations: 4
     min_snr_db: 10
-    range_sigma_floor_m: 0.01
+    range_sigma_floor_m: 0.3    # the 1-3 ns sync-error budget (1 ns = 0.3 m): honest covariance
   multilateration:
     mode: toa                   # toa | tdoa (unknown UE clock)
     z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}   # antenna 1 m above terrain (relief +-0.5 m)
-    huber_k: 3
+    huber_k: 0                  # 0: plain weighted LS (Huber hurt on field_*: docs/radio.md)
     max_iterations: 20
   ga:                           # `paper` profile (docs/radio.md: why these numbers)
     population: 200

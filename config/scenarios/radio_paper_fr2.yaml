@@ -54,7 +54,7 @@ ue_receiver:
   multilateration:
     mode: toa                   # toa | tdoa (unknown UE clock)
     z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}   # antenna 1 m above terrain (relief +-0.5 m)
-    huber_k: 3
+    huber_k: 0                  # 0: plain weighted LS (Huber hurt on field_*: docs/radio.md)
     max_iterations: 20
   ga:                           # `paper` profile (docs/radio.md: why these numbers)
     population: 200

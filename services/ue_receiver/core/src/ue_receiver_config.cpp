@@ -42,7 +42,7 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
                  : Solver::LeastSquares;
   c.ls.model = m.choice("mode", {"toa", "tdoa"}, "toa") == "tdoa" ? RangeModel::Tdoa
                                                                   : RangeModel::Toa;
-  c.ls.huber_k = m.number("huber_k", 0.0, 100.0, 3.0);
+  c.ls.huber_k = m.number("huber_k", 0.0, 100.0, 0.0);
   c.ls.max_iterations = static_cast<int>(m.integer("max_iterations", 1, 500, 20));
   const config::Node z = m.child_or_empty("z_prior");
   c.z_prior_mode = z.choice("mode", {"fixed", "last_fix"}, "fixed") == "last_fix"

@@ -15,7 +15,7 @@ namespace nr5g::ue_receiver {
 struct LeastSquaresConfig {
   RangeModel model = RangeModel::Toa;
   double z_prior_sigma_m = 0.1;  // <= 0: z free (the bound then shows VDOP)
-  double huber_k = 3.0;          // Huber threshold in σ units; <= 0: plain squares
+  double huber_k = 0.0;          // Huber threshold in σ units; <= 0: plain squares (default)
   int max_iterations = 20;
 };
 
