@@ -1,0 +1,120 @@
+// pose_fusion: an error-state EKF in the role of the paper's robot_localization
+// EKF (sec. 3.2), with IMU bias states. Predict with every IMU sample; update
+// with 5G position fixes (their covariance), wheel-odometry body velocity
+// (non-holonomic option) and the gravity direction of a 6-axis IMU; chi^2
+// gating; heading initialised from the motion; a 2D mode.
+// Design and maths: docs/estimation.md ("EKF").
+#pragma once
+
+#include <deque>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "nr5g/common/config.hpp"
+#include "nr5g/common/time.hpp"
+#include "nr5g/pose_fusion/counters.hpp"
+#include "nr5g/pose_fusion/imu_noise.hpp"
+#include "nr5g/pose_fusion/measurements.hpp"
+#include "nr5g/pose_fusion/nav_state.hpp"
+#include "nr5g/robot_sim/samples.hpp"
+
+namespace nr5g::pose_fusion {
+
+struct EkfConfig {
+  ImuNoise imu;
+  Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};  ///< UE antenna lever arm in B (m)
+  double gate_probability = 0.999;        ///< chi^2 gate; 1 disables gating
+  int max_consecutive_fix_rejects = 10;   ///< then the position is reset to the fix
+  double max_fix_latency_s = 0.2;         ///< older fixes (vs the IMU state) are TooOld
+  // Wheel odometry
+  bool use_odometry = true;
+  bool nonholonomic = true;          ///< measure (v_x, 0, 0) instead of v_B
+  double nonholonomic_sigma_mps = 0.05;
+  double odom_sigma_scale = 1.0;     ///< multiplies the sample's v_sigma_mps
+  // Gravity (roll/pitch) from the accelerometer
+  bool use_gravity = true;
+  double gravity_sigma_mps2 = 0.3;   ///< covers the robot's accelerations
+  double gravity_max_deviation_mps2 = 0.3;  ///< use only when | |f| - g | below this
+  double gravity_max_rate_radps = 0.2;      ///< and |w| below this
+  double gravity_period_s = 0.1;
+  // Initialisation
+  int level_samples = 20;               ///< IMU samples averaged for the initial roll/pitch
+  double heading_init_distance_m = 2.0; ///< travel needed to initialise yaw from fixes
+  double heading_min_speed_mps = 0.2;   ///< fixes used only while odometry says moving
+  double initial_yaw_sigma_rad = 3.0;   ///< until the heading is initialised
+  std::optional<double> initial_yaw_rad;  ///< known start heading: no motion initialisation
+  double initial_velocity_sigma_mps = 0.5;
+  // Input validation
+  double max_imu_gap_s = 1.0;       ///< larger gaps: hold the last sample, inflate noise
+  double gap_noise_scale = 30.0;    ///< IMU noise multiplier across a gap
+  // 2D mode: x, y from the fixes; z and v_z held by pseudo-measurements
+  bool two_d_mode = false;
+  double two_d_z_m = 0.0;
+  double two_d_z_sigma_m = 0.5;
+  double two_d_vz_sigma_mps = 0.1;
+};
+
+/// Reads the `pose_fusion` section of the scenario root (all keys optional;
+/// check_unknown on the section). Throws config::ConfigError naming the key.
+EkfConfig parse_ekf_config(const config::Node& scenario_root);
+
+class Ekf {
+ public:
+  explicit Ekf(const EkfConfig& cfg);
+
+  /// Predict to the sample's stamp (the first samples level the filter).
+  void process_imu(const sim::ImuSample& imu);
+  /// Position update (antenna or base, full covariance).
+  void process_fix(const PositionFix& fix);
+  /// Body-velocity update (and zero-velocity while still before heading init).
+  void process_odom(const sim::OdomSample& odom);
+
+  /// The state at the last IMU stamp; valid once a fix initialised it.
+  PoseWithCov state() const;
+  const NavState& nav() const { return x_; }
+  const Mat15& covariance() const { return P_; }
+  time::Ns stamp_ns() const { return stamp_ns_; }
+  bool initialised() const { return initialised_; }
+  bool heading_initialised() const { return heading_initialised_; }
+  const Counters& counters() const { return counters_; }
+  const EkfConfig& config() const { return cfg_; }
+
+  /// Sets the full state and covariance (tests, and the smoother's recovery).
+  void reset(time::Ns stamp_ns, const NavState& x, const Mat15& P, bool heading_known);
+
+ private:
+  /// The one update routine: chi^2 gate, Joseph-form update, error injection.
+  /// Returns false when gated.
+  bool update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
+              Stream stream, bool gate = true);
+  void initialise_from_fix(const PositionFix& fix);
+  void try_heading_init(const PositionFix& fix);
+  void apply_two_d();
+
+  EkfConfig cfg_;
+  NavState x_;
+  Mat15 P_ = Mat15::Identity();
+  time::Ns stamp_ns_ = 0;
+  bool have_imu_ = false;
+  sim::ImuSample last_imu_;
+  Eigen::Vector3d level_sum_ = Eigen::Vector3d::Zero();
+  int level_count_ = 0;
+  bool initialised_ = false;
+  bool heading_initialised_ = false;
+  time::Ns last_fix_ns_ = -1;
+  time::Ns last_odom_ns_ = -1;
+  time::Ns last_gravity_ns_ = -1;
+  int consecutive_fix_rejects_ = 0;
+  double odom_vx_ = 0.0;
+  double odom_sigma_ = 0.05;
+  struct Pt {
+    double t;
+    Eigen::Vector2d xy;
+  };
+  std::deque<Pt> heading_track_;
+  double gate_thresh_[7] = {};
+  Counters counters_;
+};
+
+}  // namespace nr5g::pose_fusion

@@ -1,0 +1,320 @@
+#include "nr5g/pose_fusion/ekf.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "nr5g/pose_fusion/chi2.hpp"
+#include "nr5g/pose_fusion/measurement_models.hpp"
+#include "nr5g/pose_fusion/so3.hpp"
+
+namespace nr5g::pose_fusion {
+
+namespace {
+
+const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
+
+template <typename M>
+bool finite(const M& m) {
+  return m.allFinite();
+}
+
+bool spd(const Eigen::MatrixXd& C) {
+  if (!C.allFinite()) return false;
+  if ((C - C.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + C.cwiseAbs().maxCoeff()))
+    return false;
+  Eigen::LLT<Eigen::MatrixXd> llt(C);
+  return llt.info() == Eigen::Success;
+}
+
+/// The fix point's offset from B, in W.
+Eigen::Vector3d lever_W(const PositionFix& fix, const Eigen::Matrix3d& R_BtoW,
+                        const Eigen::Vector3d& p_AinB) {
+  if (fix.point == FixPoint::Antenna) return R_BtoW * p_AinB;
+  return Eigen::Vector3d::Zero();
+}
+
+}  // namespace
+
+Ekf::Ekf(const EkfConfig& cfg) : cfg_(cfg) {
+  for (int m = 1; m <= 6; ++m)
+    gate_thresh_[m] = cfg_.gate_probability < 1.0
+                          ? chi2_quantile(cfg_.gate_probability, static_cast<double>(m))
+                          : 1e300;
+}
+
+void Ekf::reset(time::Ns stamp_ns, const NavState& x, const Mat15& P, bool heading_known) {
+  x_ = x;
+  P_ = P;
+  stamp_ns_ = stamp_ns;
+  initialised_ = true;
+  heading_initialised_ = heading_known;
+  heading_track_.clear();
+}
+
+void Ekf::process_imu(const sim::ImuSample& imu) {
+  if (!finite(imu.f_B) || !finite(imu.w_B)) {
+    counters_.count(Stream::Imu, Reason::NonFinite);
+    return;
+  }
+  if (have_imu_ && imu.stamp_ns <= last_imu_.stamp_ns) {
+    counters_.count(Stream::Imu, Reason::OutOfOrder);
+    return;
+  }
+  counters_.accept(Stream::Imu);
+  if (!initialised_) {
+    // Before the first fix: average the specific force for the initial level.
+    if (level_count_ < cfg_.level_samples) {
+      level_sum_ += imu.f_B;
+      ++level_count_;
+    }
+    last_imu_ = imu;
+    have_imu_ = true;
+    stamp_ns_ = imu.stamp_ns;
+    return;
+  }
+  const double dt = time::to_sec(imu.stamp_ns - last_imu_.stamp_ns);
+  if (dt > cfg_.max_imu_gap_s) {
+    // Gap policy: no data to integrate, so hold the last sample across the gap
+    // with inflated noise; the radio updates that follow pull the state back.
+    counters_.count(Stream::Imu, Reason::ImuGap);
+    propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, last_imu_.f_B, last_imu_.w_B, dt, cfg_.imu,
+              cfg_.gap_noise_scale);
+  } else if (imu.stamp_ns > stamp_ns_) {
+    propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, imu.f_B, imu.w_B,
+              time::to_sec(imu.stamp_ns - stamp_ns_), cfg_.imu);
+  }
+  last_imu_ = imu;
+  stamp_ns_ = imu.stamp_ns;
+
+  if (cfg_.use_gravity && (last_gravity_ns_ < 0 ||
+                           time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
+    last_gravity_ns_ = imu.stamp_ns;
+    const Eigen::Vector3d f = imu.f_B - x_.b_a;
+    if (std::fabs(f.norm() - 9.80665) < cfg_.gravity_max_deviation_mps2 &&
+        (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps) {
+      const Linearized L = gravity_model(x_, imu.f_B, cfg_.gravity_sigma_mps2);
+      update(L.r, L.H, L.R, Stream::Gravity);
+    } else {
+      counters_.count(Stream::Gravity, Reason::Dynamic);
+    }
+  }
+}
+
+void Ekf::initialise_from_fix(const PositionFix& fix) {
+  const Eigen::Matrix3d level =
+      level_count_ > 0 ? so3::level_from_specific_force(level_sum_ / static_cast<double>(level_count_))
+                       : Eigen::Matrix3d::Identity();
+  const Eigen::Vector2d rp = so3::roll_pitch_of(level);
+  heading_initialised_ = cfg_.initial_yaw_rad.has_value();
+  x_ = NavState{};
+  x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), cfg_.initial_yaw_rad.value_or(0.0));
+  x_.p_BinW = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB);
+  P_.setZero();
+  const double s_rp = 0.03;
+  const double s_y = heading_initialised_ ? 0.05 : cfg_.initial_yaw_sigma_rad;
+  P_.block<3, 3>(kTh, kTh) = Eigen::Vector3d(s_rp * s_rp, s_rp * s_rp, s_y * s_y).asDiagonal();
+  P_.block<3, 3>(kP, kP) = fix.cov;
+  if (fix.planar) P_(kP + 2, kP + 2) = 1.0;
+  P_.block<3, 3>(kP, kP) += Eigen::Matrix3d::Identity() * 1e-4;
+  P_.block<3, 3>(kV, kV) = Eigen::Matrix3d::Identity() * cfg_.initial_velocity_sigma_mps *
+                           cfg_.initial_velocity_sigma_mps;
+  const double sbg = cfg_.imu.gyroscope_bias_sigma0, sba = cfg_.imu.accelerometer_bias_sigma0;
+  P_.block<3, 3>(kBg, kBg) = Eigen::Matrix3d::Identity() * sbg * sbg;
+  P_.block<3, 3>(kBa, kBa) = Eigen::Matrix3d::Identity() * sba * sba;
+  stamp_ns_ = last_imu_.stamp_ns;
+  initialised_ = true;
+}
+
+void Ekf::try_heading_init(const PositionFix& fix) {
+  // Heading from the direction of travel: while the wheels say "moving
+  // forward", collect base positions; once they span heading_init_distance_m,
+  // the least-squares velocity direction of the track is the heading
+  // (docs/estimation.md, "Heading initialisation").
+  if (odom_vx_ < cfg_.heading_min_speed_mps) {
+    heading_track_.clear();
+    return;
+  }
+  const Eigen::Vector3d p_B = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB);
+  heading_track_.push_back({time::to_sec(fix.stamp_ns), p_B.head<2>()});
+  if ((heading_track_.back().xy - heading_track_.front().xy).norm() <
+          cfg_.heading_init_distance_m ||
+      heading_track_.size() < 3)
+    return;
+  const double n = static_cast<double>(heading_track_.size());
+  double tm = 0.0;
+  Eigen::Vector2d pm = Eigen::Vector2d::Zero();
+  for (const auto& q : heading_track_) {
+    tm += q.t / n;
+    pm += q.xy / n;
+  }
+  double stt = 0.0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& q : heading_track_) {
+    stt += (q.t - tm) * (q.t - tm);
+    stp += (q.t - tm) * (q.xy - pm);
+  }
+  const Eigen::Vector2d vel = stp / stt;
+  const double yaw = std::atan2(vel.y(), vel.x());
+  const double sig_xy = std::sqrt(0.5 * fix.cov.topLeftCorner<2, 2>().trace());
+  const double sig_noise = sig_xy / std::sqrt(stt) / std::max(vel.norm(), 0.05);
+  // the regression gives the mean heading of the track; turning adds |w| T / 2
+  const double turn = std::fabs((last_imu_.w_B - x_.b_g).z()) *
+                      (heading_track_.back().t - heading_track_.front().t) * 0.5;
+  const double s_y = std::max(0.01, std::sqrt(sig_noise * sig_noise + turn * turn));
+  const Eigen::Vector2d rp = so3::roll_pitch_of(x_.R_BtoW);
+  x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
+  x_.v_BinW = x_.R_BtoW * Eigen::Vector3d(odom_vx_, 0.0, 0.0);
+  const double prr = P_(kTh, kTh), ppp = P_(kTh + 1, kTh + 1);
+  // The old attitude and velocity are discarded with their correlations.
+  P_.block<3, 15>(kTh, 0).setZero();
+  P_.block<15, 3>(0, kTh).setZero();
+  P_.block<3, 15>(kV, 0).setZero();
+  P_.block<15, 3>(0, kV).setZero();
+  P_.block<3, 3>(kTh, kTh) = Eigen::Vector3d(prr, ppp, s_y * s_y).asDiagonal();
+  const double sv = odom_sigma_, snh = cfg_.nonholonomic_sigma_mps;
+  P_.block<3, 3>(kV, kV) = x_.R_BtoW * Eigen::Vector3d(sv * sv, snh * snh, snh * snh).asDiagonal() *
+                           x_.R_BtoW.transpose();
+  heading_initialised_ = true;
+  heading_track_.clear();
+}
+
+void Ekf::process_fix(const PositionFix& fix_in) {
+  PositionFix fix = fix_in;
+  if (cfg_.two_d_mode) fix.planar = true;
+  const int m = fix.planar ? 2 : 3;
+  if (!finite(fix.p_inW.head(m)) || !finite(fix.cov.topLeftCorner(m, m))) {
+    counters_.count(Stream::Fix, Reason::NonFinite);
+    return;
+  }
+  if (!spd(fix.cov.topLeftCorner(m, m))) {
+    counters_.count(Stream::Fix, Reason::BadCovariance);
+    return;
+  }
+  if (last_fix_ns_ >= 0 && fix.stamp_ns <= last_fix_ns_) {
+    counters_.count(Stream::Fix, Reason::OutOfOrder);
+    return;
+  }
+  last_fix_ns_ = fix.stamp_ns;
+  if (!have_imu_) {
+    counters_.count(Stream::Fix, Reason::NotInitialised);
+    return;
+  }
+  if (!initialised_) {
+    initialise_from_fix(fix);
+    counters_.accept(Stream::Fix);
+    return;
+  }
+  const double dt = time::to_sec(fix.stamp_ns - stamp_ns_);
+  if (std::fabs(dt) > cfg_.max_fix_latency_s) {
+    counters_.count(Stream::Fix, Reason::TooOld);
+    return;
+  }
+  if (!heading_initialised_) try_heading_init(fix);
+  const Linearized L = position_model(x_, fix, cfg_.p_AinB, dt);
+  if (update(L.r, L.H, L.R, Stream::Fix)) {
+    consecutive_fix_rejects_ = 0;
+  } else if (++consecutive_fix_rejects_ >= cfg_.max_consecutive_fix_rejects) {
+    // The filter has lost the fixes (or they jumped for good): re-anchor.
+    const Eigen::Vector3d p_new =
+        fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB) - x_.v_BinW * dt;
+    x_.p_BinW.head(m) = p_new.head(m);
+    P_.block<3, 15>(kP, 0).setZero();
+    P_.block<15, 3>(0, kP).setZero();
+    P_.block<3, 3>(kP, kP) = Eigen::Matrix3d::Identity();
+    P_.block(kP, kP, m, m) = fix.cov.topLeftCorner(m, m);
+    counters_.count(Stream::Fix, Reason::ForcedReset);
+    consecutive_fix_rejects_ = 0;
+  }
+  if (cfg_.two_d_mode) apply_two_d();
+}
+
+void Ekf::apply_two_d() {
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2, 15);
+  H(0, kP + 2) = 1.0;
+  H(1, kV + 2) = 1.0;
+  Eigen::VectorXd r(2);
+  r << cfg_.two_d_z_m - x_.p_BinW.z(), -x_.v_BinW.z();
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(2, 2);
+  R(0, 0) = cfg_.two_d_z_sigma_m * cfg_.two_d_z_sigma_m;
+  R(1, 1) = cfg_.two_d_vz_sigma_mps * cfg_.two_d_vz_sigma_mps;
+  update(r, H, R, Stream::Fix, false);
+}
+
+void Ekf::process_odom(const sim::OdomSample& odom) {
+  if (!finite(odom.v_B) || !finite(odom.w_B) || !std::isfinite(odom.v_sigma_mps)) {
+    counters_.count(Stream::Odom, Reason::NonFinite);
+    return;
+  }
+  if (odom.v_sigma_mps <= 0.0) {
+    counters_.count(Stream::Odom, Reason::BadCovariance);
+    return;
+  }
+  if (last_odom_ns_ >= 0 && odom.stamp_ns <= last_odom_ns_) {
+    counters_.count(Stream::Odom, Reason::OutOfOrder);
+    return;
+  }
+  last_odom_ns_ = odom.stamp_ns;
+  odom_vx_ = odom.v_B.x();
+  odom_sigma_ = odom.v_sigma_mps * cfg_.odom_sigma_scale;
+  if (!initialised_ || !cfg_.use_odometry) {
+    counters_.count(Stream::Odom, Reason::NotInitialised);
+    return;
+  }
+  if (!heading_initialised_) {
+    // Without a heading a body velocity says nothing about the world
+    // velocity, except when it is zero (a zero-velocity update).
+    if (odom.v_B.norm() > 0.02) {
+      counters_.count(Stream::Odom, Reason::NotInitialised);
+      return;
+    }
+    const Linearized L = body_velocity_model(x_, odom.v_B, odom_sigma_, false, 0.0);
+    update(L.r, L.H, L.R, Stream::Odom);
+    return;
+  }
+  const Linearized L = body_velocity_model(x_, odom.v_B, odom_sigma_, cfg_.nonholonomic,
+                                           cfg_.nonholonomic_sigma_mps);
+  update(L.r, L.H, L.R, Stream::Odom);
+}
+
+bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
+                 Stream stream, bool gate) {
+  const Eigen::MatrixXd PHt = P_ * H.transpose();
+  const Eigen::MatrixXd S = H * PHt + R;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
+  const double d2 = r.dot(ldlt.solve(r));
+  const auto m = static_cast<std::size_t>(r.size());
+  if (!std::isfinite(d2) || (gate && m <= 6 && d2 > gate_thresh_[m])) {
+    counters_.count(stream, Reason::Gated);
+    return false;
+  }
+  const Eigen::MatrixXd K = ldlt.solve(PHt.transpose()).transpose();
+  const Vec15 dx = K * r;
+  const Mat15 IKH = Mat15::Identity() - K * H;
+  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose());
+  x_ = boxplus(x_, dx);
+  counters_.accept(stream);
+  return true;
+}
+
+PoseWithCov Ekf::state() const {
+  PoseWithCov out;
+  out.stamp_ns = stamp_ns_;
+  out.valid = initialised_;
+  out.p_BinW = x_.p_BinW;
+  out.q_BtoW = Eigen::Quaterniond(x_.R_BtoW).normalized();
+  out.v_BinW = x_.v_BinW;
+  out.w_BinB = last_imu_.w_B - x_.b_g;
+  out.a_BinW = x_.R_BtoW * (last_imu_.f_B - x_.b_a) + kGravityW;
+  out.cov_p_theta.block<3, 3>(0, 0) = P_.block<3, 3>(kP, kP);
+  out.cov_p_theta.block<3, 3>(0, 3) = P_.block<3, 3>(kP, kTh);
+  out.cov_p_theta.block<3, 3>(3, 0) = P_.block<3, 3>(kTh, kP);
+  out.cov_p_theta.block<3, 3>(3, 3) = P_.block<3, 3>(kTh, kTh);
+  out.cov_v = P_.block<3, 3>(kV, kV);
+  out.b_g = x_.b_g;
+  out.b_a = x_.b_a;
+  return out;
+}
+
+}  // namespace nr5g::pose_fusion

@@ -1,0 +1,65 @@
+#include "nr5g/pose_fusion/nav_state.hpp"
+
+#include "nr5g/pose_fusion/so3.hpp"
+
+namespace nr5g::pose_fusion {
+
+namespace {
+const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
+}
+
+NavState boxplus(const NavState& x, const Vec15& dx) {
+  NavState y = x;
+  y.R_BtoW = x.R_BtoW * so3::exp_R(dx.segment<3>(kTh));
+  y.p_BinW += dx.segment<3>(kP);
+  y.v_BinW += dx.segment<3>(kV);
+  y.b_g += dx.segment<3>(kBg);
+  y.b_a += dx.segment<3>(kBa);
+  return y;
+}
+
+void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::Vector3d& w0_B,
+               const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt,
+               const ImuNoise& noise, double noise_scale) {
+  const Eigen::Vector3d w = 0.5 * (w0_B + w1_B) - x.b_g;
+  const Eigen::Matrix3d R0 = x.R_BtoW;
+  const Eigen::Matrix3d dR = so3::exp_R(w * dt);
+  const Eigen::Matrix3d R1 = R0 * dR;
+  const Eigen::Vector3d a0 = R0 * (f0_B - x.b_a) + kGravityW;
+  const Eigen::Vector3d a1 = R1 * (f1_B - x.b_a) + kGravityW;
+  x.p_BinW += x.v_BinW * dt + (a0 / 3.0 + a1 / 6.0) * dt * dt;
+  x.v_BinW += 0.5 * (a0 + a1) * dt;
+  x.R_BtoW = R1;
+
+  if (P == nullptr) return;
+  const Eigen::Vector3d acc = 0.5 * (f0_B + f1_B) - x.b_a;
+  const Eigen::Matrix3d Rm = R0 * so3::exp_R(0.5 * w * dt);  // mid-interval attitude
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Mat15 F = Mat15::Identity();
+  F.block<3, 3>(kTh, kTh) = dR.transpose();
+  F.block<3, 3>(kTh, kBg) = -so3::jr(w * dt) * dt;
+  const Eigen::Matrix3d RA = Rm * so3::skew(acc);
+  F.block<3, 3>(kV, kTh) = -RA * dt;
+  F.block<3, 3>(kV, kBa) = -Rm * dt;
+  F.block<3, 3>(kP, kTh) = -0.5 * RA * dt * dt;
+  F.block<3, 3>(kP, kV) = I * dt;
+  F.block<3, 3>(kP, kBa) = -0.5 * Rm * dt * dt;
+
+  const double s2 = noise_scale * noise_scale;
+  const double qa = s2 * noise.accelerometer_noise_density * noise.accelerometer_noise_density;
+  const double qg = s2 * noise.gyroscope_noise_density * noise.gyroscope_noise_density;
+  const double qba = noise.accelerometer_random_walk * noise.accelerometer_random_walk;
+  const double qbg = noise.gyroscope_random_walk * noise.gyroscope_random_walk;
+  Mat15 Q = Mat15::Zero();
+  Q.block<3, 3>(kTh, kTh) = qg * dt * I;
+  Q.block<3, 3>(kV, kV) = qa * dt * I;
+  Q.block<3, 3>(kP, kP) = qa * dt * dt * dt / 4.0 * I;
+  Q.block<3, 3>(kP, kV) = qa * dt * dt / 2.0 * I;
+  Q.block<3, 3>(kV, kP) = qa * dt * dt / 2.0 * I;
+  Q.block<3, 3>(kBg, kBg) = qbg * dt * I;
+  Q.block<3, 3>(kBa, kBa) = qba * dt * I;
+  *P = F * (*P) * F.transpose() + Q;
+  *P = 0.5 * (*P + P->transpose());
+}
+
+}  // namespace nr5g::pose_fusion
