@@ -13,6 +13,26 @@
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 
+namespace {
+
+/// Ends a source at `end_ns` (the scenario's duration_s cut).
+class CutSource : public nr5g::sim::SensorSource {
+ public:
+  CutSource(std::unique_ptr<nr5g::sim::SensorSource> inner, nr5g::time::Ns end_ns)
+      : inner_(std::move(inner)), end_ns_(end_ns) {}
+  std::optional<nr5g::sim::SensorEvent> next() override {
+    auto ev = inner_->next();
+    if (ev && nr5g::sim::stamp_of(*ev) > end_ns_) ev.reset();
+    return ev;
+  }
+
+ private:
+  std::unique_ptr<nr5g::sim::SensorSource> inner_;
+  nr5g::time::Ns end_ns_;
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app("nr5g-sam batch runner: the whole pipeline in one process, no DDS", "batch_runner");
   std::vector<std::string> scenarios{"paper_fr1"};
@@ -37,11 +57,10 @@ int main(int argc, char** argv) {
         const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
         const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
         const nr5g::time::Ns end_ns = limit_s > 0 ? nr5g::time::from_sec(limit_s) : INT64_MAX;
-        auto source = nr5g::sim::make_sim_source(cfg);
+        CutSource source(nr5g::sim::make_sim_source(cfg), end_ns);
         nr5g::eval::TumWriter gt(layout.ground_truth_tum());
         uint64_t imu = 0, odom = 0;
-        while (auto ev = source->next()) {
-          if (nr5g::sim::stamp_of(*ev) > end_ns) break;
+        while (auto ev = source.next()) {
           if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev))
             gt.write({s->stamp_ns, s->p_BinW, s->q_BtoW});
           else if (std::holds_alternative<nr5g::sim::ImuSample>(*ev))
@@ -53,8 +72,8 @@ int main(int argc, char** argv) {
         spdlog::info("{} / {}: {} ground-truth poses, {} IMU, {} odometry samples -> {}", scenario.name, profile,
                      gt.count(), imu, odom, layout.scenario_dir());
         if (!export_csv.empty()) {
-          auto src = nr5g::sim::make_sim_source(cfg);
-          nr5g::sim::write_csv(export_csv + "/" + scenario.name, *src);
+          CutSource src(nr5g::sim::make_sim_source(cfg), end_ns);
+          nr5g::sim::write_csv(export_csv + "/" + scenario.name, src);
           spdlog::info("sensor streams exported to {}/{}", export_csv, scenario.name);
         }
       }

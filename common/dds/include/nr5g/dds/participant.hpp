@@ -102,7 +102,7 @@ class Writer {
   /// Returns false (and counts nothing) when DDS refuses the sample.
   bool write(T& sample) {
     sample.header().seq(seq_++);
-    if (writer_->write(&sample) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return false;
+    if (!writer_->write(&sample)) return false;  // DataWriter::write(void*) returns bool in 2.9
     counters_->samples.fetch_add(1, std::memory_order_relaxed);
     return true;
   }

@@ -1,0 +1,101 @@
+// nr5g/status reports a process's endpoints; QoS mismatches are counted.
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "nr5g/dds/participant.hpp"
+#include "nr5g/dds/status.hpp"
+#include "process.hpp"
+
+namespace {
+
+template <class Pred>
+bool eventually(Pred pred, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return pred();
+}
+
+nr5g::dds::Options domain(int d) {
+  nr5g::dds::Options o;
+  o.domain = d;
+  return o;
+}
+
+}  // namespace
+
+TEST(Status, RobotSimReportsItsTopicsRatesAndMatches) {
+  const int d = 124;
+  nr5g::dds::Participant participant("status_probe", domain(d));
+  std::mutex m;
+  std::vector<nr5g::msg::ProcessStatus> seen;
+  auto reader = participant.reader<nr5g::msg::ProcessStatus>(
+      nr5g::dds::topic::kStatus, [&](const nr5g::msg::ProcessStatus& s, const nr5g::dds::ReceiveInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        seen.push_back(s);
+      });
+  auto imu = participant.reader<nr5g::msg::Imu>(nr5g::dds::topic::kImu,
+                                                [](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {});
+  nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "1", "--wait",
+                           "nr5g/imu:1", "--domain", std::to_string(d)});
+  // A status sample from the running robot_sim whose IMU writer has published at ~200 Hz.
+  const bool ok = eventually(
+      [&] {
+        std::lock_guard<std::mutex> lock(m);
+        for (const auto& s : seen) {
+          if (s.process() != "robot_sim" || s.state() != "running") continue;
+          for (const auto& t : s.topics())
+            if (t.topic() == "nr5g/imu" && t.is_writer() && t.matched() >= 1 && t.samples() > 100 &&
+                t.rate_hz() > 150.0 && t.rate_hz() < 250.0)
+              return true;
+        }
+        return false;
+      },
+      std::chrono::seconds(15));
+  sim.signal(SIGINT);
+  EXPECT_EQ(sim.wait(std::chrono::seconds(20)), 0) << sim.output();
+  EXPECT_TRUE(ok) << "no running robot_sim status with an IMU writer near 200 Hz; output:\n" << sim.output();
+  std::lock_guard<std::mutex> lock(m);
+  ASSERT_FALSE(seen.empty());
+  if (!ok)
+    for (const auto& s : seen) {
+      std::printf("status %s state=%s topics=%zu\n", s.process().c_str(), s.state().c_str(), s.topics().size());
+      for (const auto& t : s.topics())
+        std::printf("  %s writer=%d matched=%d samples=%llu rate=%.1f\n", t.topic().c_str(), t.is_writer(),
+                    t.matched(), static_cast<unsigned long long>(t.samples()), t.rate_hz());
+    }
+  EXPECT_EQ(seen.front().process_key(), nr5g::dds::process_key("robot_sim"));
+}
+
+TEST(QosMismatch, IsCountedOnBothSides) {
+  const int d = 125;
+  nr5g::dds::Participant a("mismatch_writer", domain(d));
+  nr5g::dds::Participant b("mismatch_reader", domain(d));
+  auto writer = a.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);  // volatile
+  // A reader asking for transient-local durability on the same topic cannot match.
+  const nr5g::dds::TopicSpec greedy{nr5g::dds::topic::kImu.name, "latched"};
+  auto reader = b.reader<nr5g::msg::Imu>(greedy, [](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {});
+  EXPECT_TRUE(eventually([&] { return writer->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(eventually([&] { return reader->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
+  EXPECT_EQ(writer->matched(), 0);
+  EXPECT_EQ(reader->matched(), 0);
+}
+
+TEST(LateJoiner, TransientLocalStatusReachesALateReader) {
+  const int d = 126;
+  nr5g::dds::Participant a("early", domain(d));
+  nr5g::dds::StatusPublisher status(a, 0.2);
+  status.set_state("running", "published before the reader existed");
+  status.publish_now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  nr5g::dds::Participant b("late", domain(d));
+  std::atomic<bool> got{false};
+  auto reader = b.reader<nr5g::msg::ProcessStatus>(
+      nr5g::dds::topic::kStatus, [&](const nr5g::msg::ProcessStatus& s, const nr5g::dds::ReceiveInfo&) {
+        if (s.process() == "early") got = true;
+      });
+  EXPECT_TRUE(eventually([&] { return got.load(); }, std::chrono::seconds(10)));
+}
