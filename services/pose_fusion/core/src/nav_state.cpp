@@ -18,6 +18,39 @@ NavState boxplus(const NavState& x, const Vec15& dx) {
   return y;
 }
 
+Mat15 error_transition(const Eigen::Matrix3d& Rm, const Eigen::Vector3d& acc,
+                       const Eigen::Vector3d& w, double dt) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Mat15 F = Mat15::Identity();
+  F.block<3, 3>(kTh, kTh) = so3::exp_R(w * dt).transpose();
+  F.block<3, 3>(kTh, kBg) = -so3::jr(w * dt) * dt;
+  const Eigen::Matrix3d RA = Rm * so3::skew(acc);
+  F.block<3, 3>(kV, kTh) = -RA * dt;
+  F.block<3, 3>(kV, kBa) = -Rm * dt;
+  F.block<3, 3>(kP, kTh) = -0.5 * RA * dt * dt;
+  F.block<3, 3>(kP, kV) = I * dt;
+  F.block<3, 3>(kP, kBa) = -0.5 * Rm * dt * dt;
+  return F;
+}
+
+Mat15 process_noise(double dt, const ImuNoise& noise, double noise_scale) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const double s2 = noise_scale * noise_scale;
+  const double qa = s2 * noise.accelerometer_noise_density * noise.accelerometer_noise_density;
+  const double qg = s2 * noise.gyroscope_noise_density * noise.gyroscope_noise_density;
+  const double qba = noise.accelerometer_random_walk * noise.accelerometer_random_walk;
+  const double qbg = noise.gyroscope_random_walk * noise.gyroscope_random_walk;
+  Mat15 Q = Mat15::Zero();
+  Q.block<3, 3>(kTh, kTh) = qg * dt * I;
+  Q.block<3, 3>(kV, kV) = qa * dt * I;
+  Q.block<3, 3>(kP, kP) = qa * dt * dt * dt / 4.0 * I;
+  Q.block<3, 3>(kP, kV) = qa * dt * dt / 2.0 * I;
+  Q.block<3, 3>(kV, kP) = qa * dt * dt / 2.0 * I;
+  Q.block<3, 3>(kBg, kBg) = qbg * dt * I;
+  Q.block<3, 3>(kBa, kBa) = qba * dt * I;
+  return Q;
+}
+
 void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::Vector3d& w0_B,
                const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt,
                const ImuNoise& noise, double noise_scale) {
@@ -34,30 +67,8 @@ void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::
   if (P == nullptr) return;
   const Eigen::Vector3d acc = 0.5 * (f0_B + f1_B) - x.b_a;
   const Eigen::Matrix3d Rm = R0 * so3::exp_R(0.5 * w * dt);  // mid-interval attitude
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  Mat15 F = Mat15::Identity();
-  F.block<3, 3>(kTh, kTh) = dR.transpose();
-  F.block<3, 3>(kTh, kBg) = -so3::jr(w * dt) * dt;
-  const Eigen::Matrix3d RA = Rm * so3::skew(acc);
-  F.block<3, 3>(kV, kTh) = -RA * dt;
-  F.block<3, 3>(kV, kBa) = -Rm * dt;
-  F.block<3, 3>(kP, kTh) = -0.5 * RA * dt * dt;
-  F.block<3, 3>(kP, kV) = I * dt;
-  F.block<3, 3>(kP, kBa) = -0.5 * Rm * dt * dt;
-
-  const double s2 = noise_scale * noise_scale;
-  const double qa = s2 * noise.accelerometer_noise_density * noise.accelerometer_noise_density;
-  const double qg = s2 * noise.gyroscope_noise_density * noise.gyroscope_noise_density;
-  const double qba = noise.accelerometer_random_walk * noise.accelerometer_random_walk;
-  const double qbg = noise.gyroscope_random_walk * noise.gyroscope_random_walk;
-  Mat15 Q = Mat15::Zero();
-  Q.block<3, 3>(kTh, kTh) = qg * dt * I;
-  Q.block<3, 3>(kV, kV) = qa * dt * I;
-  Q.block<3, 3>(kP, kP) = qa * dt * dt * dt / 4.0 * I;
-  Q.block<3, 3>(kP, kV) = qa * dt * dt / 2.0 * I;
-  Q.block<3, 3>(kV, kP) = qa * dt * dt / 2.0 * I;
-  Q.block<3, 3>(kBg, kBg) = qbg * dt * I;
-  Q.block<3, 3>(kBa, kBa) = qba * dt * I;
+  const Mat15 F = error_transition(Rm, acc, w, dt);
+  const Mat15 Q = process_noise(dt, noise, noise_scale);
   *P = F * (*P) * F.transpose() + Q;
   *P = 0.5 * (*P + P->transpose());
 }

@@ -28,6 +28,14 @@ struct NavState {
 /// x (+) dx on the error-state convention above.
 NavState boxplus(const NavState& x, const Vec15& dx);
 
+/// First-order transition of the error state over one step: attitude at
+/// mid-interval Rm, bias-corrected specific force acc and rate w (B).
+Mat15 error_transition(const Eigen::Matrix3d& Rm, const Eigen::Vector3d& acc,
+                       const Eigen::Vector3d& w, double dt);
+/// Discrete process noise of one step (white noise scaled by noise_scale^2,
+/// bias random walks unscaled).
+Mat15 process_noise(double dt, const ImuNoise& noise, double noise_scale = 1.0);
+
 /// One step from IMU sample 0 to sample 1 over dt seconds. Mean: gyro
 /// midpoint rotation, trapezoidal velocity, position exact for a linear
 /// a_W(t). Covariance (if P): first-order discrete transition and the

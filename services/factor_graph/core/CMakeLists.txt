@@ -1,0 +1,17 @@
+# factor_graph core: the Ceres fixed-lag smoother of the paper's FEB
+# (sec. 3.3): SO(3) manifold, IMU preintegration, one factor per file,
+# marginalisation, the 200 Hz output path. No DDS. Design: docs/estimation.md.
+add_library(nr5g_factor_graph_core
+  src/imu_factor.cpp
+  src/linear_prior.cpp
+  src/marginalizer.cpp
+  src/preintegration.cpp
+  src/range_factor.cpp
+  src/smoother.cpp
+  src/smoother_config.cpp
+  src/so3_manifold.cpp)
+add_library(nr5g::factor_graph_core ALIAS nr5g_factor_graph_core)
+target_include_directories(nr5g_factor_graph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nr5g_factor_graph_core
+  PUBLIC nr5g::common nr5g::pose_fusion_core Ceres::ceres
+  PRIVATE nr5g_warnings)

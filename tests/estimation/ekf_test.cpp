@@ -1,0 +1,211 @@
+// pose_fusion EKF: update Jacobians, convergence, gating, NEES, input validation.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "nr5g/pose_fusion/chi2.hpp"
+#include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/pose_fusion/measurement_models.hpp"
+#include "nr5g/pose_fusion/so3.hpp"
+#include "synthetic.hpp"
+
+namespace nr5g {
+namespace {
+
+using namespace pose_fusion;
+
+NavState some_state() {
+  NavState x;
+  x.R_BtoW = so3::from_rpy(0.05, -0.03, 1.2);
+  x.p_BinW = Eigen::Vector3d(3, -4, 0.2);
+  x.v_BinW = Eigen::Vector3d(0.7, 0.6, 0.02);
+  x.b_g = Eigen::Vector3d(1e-3, -2e-3, 5e-4);
+  x.b_a = Eigen::Vector3d(0.02, -0.01, 0.03);
+  return x;
+}
+
+// h(x (+) dx) vs h(x) + H dx, by central differences of the residual.
+void expect_jacobian(const std::function<Linearized(const NavState&)>& model) {
+  const NavState x = some_state();
+  const Linearized L = model(x);
+  for (int k = 0; k < 15; ++k) {
+    Vec15 d = Vec15::Zero();
+    d[k] = 1e-6;
+    const Eigen::VectorXd rp = model(boxplus(x, d)).r, rm = model(boxplus(x, -d)).r;
+    // r = z - h  ->  dh = -(dr)
+    const Eigen::VectorXd num = -(rp - rm) / 2e-6;
+    EXPECT_LT((num - L.H.col(k)).norm(), 1e-6) << "column " << k;
+  }
+}
+
+TEST(EkfModels, PositionJacobianMatchesNumeric) {
+  PositionFix fix;
+  fix.p_inW = Eigen::Vector3d(3, -4, 1.2);
+  expect_jacobian([&](const NavState& x) { return position_model(x, fix, {0.1, 0.2, 1.0}, 0.01); });
+}
+
+TEST(EkfModels, BodyVelocityJacobianMatchesNumeric) {
+  expect_jacobian([](const NavState& x) {
+    return body_velocity_model(x, {0.9, 0.0, 0.0}, 0.05, true, 0.05);
+  });
+}
+
+TEST(EkfModels, GravityJacobianMatchesNumeric) {
+  expect_jacobian([](const NavState& x) { return gravity_model(x, {0.1, -0.2, 9.8}, 0.3); });
+}
+
+struct EkfRun {
+  double rmse_2d = 0.0;
+  double anees_p = 0.0;  // position NEES per dof
+  std::size_t n = 0;
+  Counters counters;
+  bool heading = false;
+};
+
+EkfRun run_ekf(uint64_t seed, double duration_s, double outlier_at_s = -1.0,
+               EkfConfig cfg = EkfConfig{}) {
+  Ekf ekf(cfg);
+  test::SynthOptions o;
+  o.seed = seed;
+  o.duration_s = duration_s;
+  std::mt19937_64 rng(seed + 99);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double sf = 0.05;  // fix sigma per axis (x, y); z is poor for 5G geometry
+  const double sz = 0.5;
+  EkfRun out;
+  double se = 0.0, nees = 0.0;
+  sim::TruthSample truth;
+  test::SynthSink sink;
+  sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+  sink.imu = [&](const sim::ImuSample& s) { ekf.process_imu(s); };
+  sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
+  sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+    PositionFix f;
+    f.stamp_ns = e.stamp_ns;
+    f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), sz * n01(rng));
+    if (outlier_at_s > 0 && std::fabs(time::to_sec(e.stamp_ns) - outlier_at_s) < 0.02)
+      f.p_inW.x() += 5.0;
+    f.cov = Eigen::Vector3d(sf * sf, sf * sf, sz * sz).asDiagonal();
+    ekf.process_fix(f);
+    // score after the heading initialised and settled, at the fix stamps
+    if (ekf.heading_initialised() && time::to_sec(e.stamp_ns) > 15.0 && truth.stamp_ns == e.stamp_ns) {
+      const Eigen::Vector3d err = ekf.nav().p_BinW - truth.p_BinW;
+      se += err.head<2>().squaredNorm();
+      const Eigen::Matrix2d P = ekf.covariance().block<2, 2>(kP, kP);
+      nees += err.head<2>().dot(P.ldlt().solve(err.head<2>())) / 2.0;
+      ++out.n;
+    }
+  };
+  test::run_synthetic(o, sink);
+  out.rmse_2d = std::sqrt(se / static_cast<double>(std::max<std::size_t>(out.n, 1)));
+  out.anees_p = nees / static_cast<double>(std::max<std::size_t>(out.n, 1));
+  out.counters = ekf.counters();
+  out.heading = ekf.heading_initialised();
+  return out;
+}
+
+TEST(Ekf, ConvergesOnSyntheticFixes) {
+  const EkfRun r = run_ekf(1, 60.0);
+  RecordProperty("rmse_2d_m", std::to_string(r.rmse_2d));
+  std::printf("EKF 2D RMSE %.4f m over %zu fixes; %s\n", r.rmse_2d, r.n, r.counters.summary().c_str());
+  EXPECT_TRUE(r.heading);
+  EXPECT_GT(r.n, 1000u);
+  EXPECT_LT(r.rmse_2d, 0.05);  // fixes are 5 cm per axis (7 cm 2D): the filter beats them
+}
+
+TEST(Ekf, GatesAnOutlierFix) {
+  const EkfRun r = run_ekf(2, 30.0, 25.0);
+  EXPECT_GE(r.counters.get(Stream::Fix, Reason::Gated), 1u);
+  EXPECT_LT(r.rmse_2d, 0.05);
+}
+
+TEST(Ekf, PositionNeesInsideChiSquareBand) {
+  // Monte Carlo over seeds: the time-and-run averaged NEES (per dof).
+  const int runs = 6;
+  double sum = 0.0;
+  for (int k = 0; k < runs; ++k) sum += run_ekf(100 + k, 30.0).anees_p;
+  const double anees = sum / runs;
+  const double lo = chi2_quantile(0.025, 2.0 * runs) / (2.0 * runs);
+  const double hi = chi2_quantile(0.975, 2.0 * runs) / (2.0 * runs);
+  std::printf("EKF position ANEES %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
+  RecordProperty("anees", std::to_string(anees));
+  EXPECT_GT(anees, lo);
+  EXPECT_LT(anees, hi);
+}
+
+TEST(Ekf, RejectsNaNOutOfOrderAndHandlesGaps) {
+  Ekf ekf(EkfConfig{});
+  sim::ImuSample s;
+  s.f_B = Eigen::Vector3d(0, 0, 9.80665);
+  for (int k = 0; k < 100; ++k) {
+    s.stamp_ns = k * 5'000'000;
+    ekf.process_imu(s);
+  }
+  PositionFix f;
+  f.stamp_ns = 495'000'000;
+  f.p_inW = Eigen::Vector3d(0, 0, 1);
+  f.cov = Eigen::Matrix3d::Identity() * 0.01;
+  ekf.process_fix(f);
+  ASSERT_TRUE(ekf.initialised());
+  sim::ImuSample bad = s;
+  bad.stamp_ns += 5'000'000;
+  bad.f_B.x() = std::nan("");
+  ekf.process_imu(bad);                 // NaN
+  ekf.process_imu(s);                   // same stamp: out of order
+  s.stamp_ns += 1'500'000'000;          // 1.5 s gap
+  ekf.process_imu(s);
+  PositionFix nanfix = f;
+  nanfix.stamp_ns = s.stamp_ns;
+  nanfix.cov(0, 0) = std::nan("");
+  ekf.process_fix(nanfix);
+  PositionFix badcov = f;
+  badcov.stamp_ns = s.stamp_ns;
+  badcov.cov(0, 0) = -1.0;
+  ekf.process_fix(badcov);
+  sim::OdomSample o;
+  o.stamp_ns = s.stamp_ns;
+  o.v_sigma_mps = 0.0;
+  ekf.process_odom(o);
+  const Counters& c = ekf.counters();
+  EXPECT_EQ(c.get(Stream::Imu, Reason::NonFinite), 1u);
+  EXPECT_EQ(c.get(Stream::Imu, Reason::OutOfOrder), 1u);
+  EXPECT_EQ(c.get(Stream::Imu, Reason::ImuGap), 1u);
+  EXPECT_EQ(c.get(Stream::Fix, Reason::NonFinite), 1u);
+  EXPECT_EQ(c.get(Stream::Fix, Reason::BadCovariance), 1u);
+  EXPECT_EQ(c.get(Stream::Odom, Reason::BadCovariance), 1u);
+  EXPECT_TRUE(ekf.nav().p_BinW.allFinite());
+  EXPECT_TRUE(ekf.covariance().allFinite());
+  EXPECT_FALSE(c.summary().empty());
+}
+
+TEST(Ekf, TwoDModeHoldsHeightAndStillConverges) {
+  EkfConfig cfg;
+  cfg.two_d_mode = true;
+  const EkfRun r = run_ekf(3, 40.0, -1.0, cfg);
+  EXPECT_TRUE(r.heading);
+  EXPECT_LT(r.rmse_2d, 0.06);
+}
+
+TEST(EkfConfig, RefusesZeroOrNonsenseImuNoise) {
+  const auto bad = config::Node::from_string("pose_fusion:\n  accelerometer_noise_density: 0\n", "t.yaml");
+  try {
+    parse_ekf_config(bad);
+    FAIL() << "no ConfigError";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("accelerometer_noise_density"), std::string::npos);
+  }
+  const auto typo = config::Node::from_string("pose_fusion:\n  gyro_noise: 1e-4\n", "t.yaml");
+  EXPECT_THROW(parse_ekf_config(typo), config::ConfigError);
+  const auto ok = config::Node::from_string("pose_fusion:\n  two_d_mode: true\n  antenna_lever_arm_m: [0, 0, 0.8]\n", "t.yaml");
+  EXPECT_NEAR(parse_ekf_config(ok).p_AinB.z(), 0.8, 1e-12);
+}
+
+TEST(Chi2, QuantilesMatchTables) {
+  EXPECT_NEAR(chi2_quantile(0.999, 1), 10.828, 1e-3);
+  EXPECT_NEAR(chi2_quantile(0.999, 3), 16.266, 1e-3);
+  EXPECT_NEAR(chi2_quantile(0.95, 2), 5.991, 1e-3);
+}
+
+}  // namespace
+}  // namespace nr5g

@@ -1,0 +1,139 @@
+// Every factor's Jacobian against central differences on the manifold.
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "jacobian_check.hpp"
+#include "nr5g/factor_graph/imu_factor.hpp"
+#include "nr5g/factor_graph/linear_prior.hpp"
+#include "nr5g/factor_graph/odom_factor.hpp"
+#include "nr5g/factor_graph/position_factor.hpp"
+#include "nr5g/factor_graph/range_factor.hpp"
+#include "nr5g/pose_fusion/so3.hpp"
+
+namespace nr5g {
+namespace {
+
+using factor_graph::Preintegration;
+namespace so3 = pose_fusion::so3;
+
+struct State {
+  double q[4], p[3], v[3], b[6];
+  explicit State(int seed) {
+    std::srand(static_cast<unsigned>(seed));
+    const Eigen::Quaterniond qq = so3::exp_q(Eigen::Vector3d::Random() * 1.5);
+    Eigen::Map<Eigen::Quaterniond> qm(q);
+    qm = qq;
+    Eigen::Map<Eigen::Vector3d> pp(p), vv(v);
+    pp = Eigen::Vector3d::Random() * 20.0;
+    vv = Eigen::Vector3d::Random();
+    Eigen::Map<Eigen::Matrix<double, 6, 1>> bb(b);
+    bb = Eigen::Matrix<double, 6, 1>::Random() * 0.05;
+  }
+};
+
+std::shared_ptr<Preintegration> some_preintegration() {
+  pose_fusion::ImuNoise n;
+  auto pre = std::make_shared<Preintegration>(n, Eigen::Vector3d(0.01, -0.02, 0.005),
+                                              Eigen::Vector3d(0.1, 0.05, -0.1));
+  for (int k = 0; k < 40; ++k) {
+    const double t = k * 0.005;
+    const Eigen::Vector3d f0(0.3 * std::sin(t), 0.2, 9.8), f1(0.3 * std::sin(t + 0.005), 0.21, 9.81);
+    const Eigen::Vector3d w0(0.1, -0.05, 0.3 * std::cos(t)), w1(0.11, -0.05, 0.3 * std::cos(t + 0.005));
+    pre->integrate(0.005, f0, w0, f1, w1);
+  }
+  return pre;
+}
+
+TEST(ImuFactor, JacobianMatchesNumeric) {
+  auto pre = some_preintegration();
+  const factor_graph::ImuFactor f(pre);
+  State a(1), b(2);
+  // bring j near the prediction so the residual is small but not zero
+  const pose_fusion::NavState xi{Eigen::Map<Eigen::Quaterniond>(a.q).toRotationMatrix(),
+                                 Eigen::Map<Eigen::Vector3d>(a.p), Eigen::Map<Eigen::Vector3d>(a.v),
+                                 Eigen::Map<Eigen::Vector3d>(a.b), Eigen::Map<Eigen::Vector3d>(a.b + 3)};
+  const auto xj = pre->predict(xi);
+  Eigen::Map<Eigen::Quaterniond> qb(b.q);
+  qb = Eigen::Quaterniond(xj.R_BtoW * so3::exp_R(Eigen::Vector3d(0.02, -0.01, 0.03)));
+  Eigen::Map<Eigen::Vector3d> pb(b.p);
+  pb = xj.p_BinW + Eigen::Vector3d(0.1, 0.0, -0.05);
+  std::vector<double*> x{a.q, a.p, a.v, a.b, b.q, b.p, b.v, b.b};
+  // residuals are whitened (sigma ~ 1e-4): compare relative to their scale
+  EXPECT_LT(test::jacobian_error(f, x, {true, false, false, false, true, false, false, false}, 1e-7),
+            2e-3);
+}
+
+TEST(RangeFactor, JacobianMatchesNumericToaAndTdoa) {
+  State s(3);
+  pose_fusion::RangeMeasurement m{2, Eigen::Vector3d(800, -800, 25), 1130.0, 0.05};
+  const factor_graph::RangeFactor toa(m, Eigen::Vector3d(0.1, -0.2, 1.0), false);
+  EXPECT_LT(test::jacobian_error(toa, {s.q, s.p}, {true, false}), 1e-5);
+  double c[1] = {3.0};
+  const factor_graph::RangeFactor tdoa(m, Eigen::Vector3d(0.1, -0.2, 1.0), true);
+  EXPECT_LT(test::jacobian_error(tdoa, {s.q, s.p, c}, {true, false, false}), 1e-5);
+}
+
+TEST(PositionFactor, JacobianMatchesNumericAntennaPlanarAndBase) {
+  State s(4);
+  pose_fusion::PositionFix fix;
+  fix.p_inW = Eigen::Vector3d(1, 2, 3);
+  fix.cov << 0.01, 0.002, 0, 0.002, 0.02, 0.001, 0, 0.001, 0.5;
+  for (const bool planar : {false, true})
+    for (const auto pt : {pose_fusion::FixPoint::Antenna, pose_fusion::FixPoint::Base}) {
+      fix.planar = planar;
+      fix.point = pt;
+      std::unique_ptr<ceres::CostFunction> f(
+          factor_graph::PositionResidual::create(fix, Eigen::Vector3d(0, 0, 1), 0.013));
+      EXPECT_EQ(f->num_residuals(), planar ? 2 : 3);
+      EXPECT_LT(test::jacobian_error(*f, {s.q, s.p, s.v}, {true, false, false}), 1e-5);
+    }
+}
+
+TEST(OdomFactor, JacobianMatchesNumericNonholonomicAndFull) {
+  State s(5);
+  for (const bool nh : {true, false}) {
+    std::unique_ptr<ceres::CostFunction> f(
+        factor_graph::OdomResidual::create(Eigen::Vector3d(0.8, 0.01, -0.02), 0.05, nh, 0.05));
+    EXPECT_LT(test::jacobian_error(*f, {s.q, s.v}, {true, false}), 1e-5);
+  }
+}
+
+TEST(LinearPrior, JacobianMatchesNumericAwayFromLinearisationPoint) {
+  State s(6);
+  std::vector<factor_graph::PriorBlock> blocks{{s.q, true, 4}, {s.p, false, 3}, {s.b, false, 6}};
+  Eigen::MatrixXd J = Eigen::MatrixXd::Random(12, 12);
+  Eigen::VectorXd r0 = Eigen::VectorXd::Random(12);
+  const factor_graph::LinearPrior f(blocks, J, r0);
+  // move away from x0 so that Jr^-1 is not the identity
+  Eigen::Map<Eigen::Quaterniond> q(s.q);
+  q = (q * so3::exp_q(Eigen::Vector3d(0.3, -0.2, 0.4))).normalized();
+  s.p[0] += 0.5;
+  EXPECT_LT(test::jacobian_error(f, {s.q, s.p, s.b}, {true, false, false}), 1e-5);
+}
+
+TEST(So3Manifold, PlusMinusRoundTripAndPlusJacobianMatchesNumeric) {
+  factor_graph::So3Manifold m;
+  const Eigen::Quaterniond q = so3::exp_q(Eigen::Vector3d(0.4, -1.0, 2.0));
+  const Eigen::Vector3d d(0.3, 0.2, -0.5);
+  Eigen::Quaterniond y;
+  m.Plus(q.coeffs().data(), d.data(), y.coeffs().data());
+  Eigen::Vector3d back;
+  m.Minus(y.coeffs().data(), q.coeffs().data(), back.data());
+  EXPECT_LT((back - d).norm(), 1e-12);
+  Eigen::Matrix<double, 4, 3, Eigen::RowMajor> P;
+  m.PlusJacobian(q.coeffs().data(), P.data());
+  for (int k = 0; k < 3; ++k) {
+    const double h = 1e-7;
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[k] = h;
+    Eigen::Quaterniond a, b;
+    m.Plus(q.coeffs().data(), e.data(), a.coeffs().data());
+    e[k] = -h;
+    m.Plus(q.coeffs().data(), e.data(), b.coeffs().data());
+    EXPECT_LT(((a.coeffs() - b.coeffs()) / (2 * h) - P.col(k)).norm(), 1e-7);
+  }
+}
+
+}  // namespace
+}  // namespace nr5g

@@ -1,0 +1,251 @@
+// factor_graph fixed-lag smoother on synthetic paper-like data: convergence,
+// consistency (ANEES), outages, input validation, loose mode, RSSI gating.
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "nr5g/factor_graph/smoother.hpp"
+#include "nr5g/pose_fusion/chi2.hpp"
+#include "nr5g/pose_fusion/so3.hpp"
+#include "synthetic.hpp"
+
+namespace nr5g {
+namespace {
+
+using factor_graph::FixedLagSmoother;
+using factor_graph::SmootherConfig;
+using pose_fusion::Reason;
+using pose_fusion::Stream;
+
+struct Score {
+  double rmse_2d = 0.0, max_2d = 0.0;
+  double anees = 0.0;  ///< NEES of [p, theta] per dof at the 200 Hz output
+  std::size_t n = 0;
+  std::vector<std::pair<double, double>> err_t;  ///< (t, 2D error)
+  bool coasting_seen = false;
+};
+
+struct Hooks {
+  std::function<void(FixedLagSmoother&, const sim::ImuSample&)> imu;
+  std::function<bool(FixedLagSmoother&, pose_fusion::RangeEpoch&, const Eigen::Vector3d&)> ranges;
+};
+
+Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double score_after_s,
+                   const Hooks& h = {}) {
+  Score s;
+  double se = 0.0, nees = 0.0;
+  std::size_t n_nees = 0;
+  sim::TruthSample truth;
+  test::SynthSink sink;
+  sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+  sink.imu = [&](const sim::ImuSample& i) {
+    if (h.imu) h.imu(fg, i); else fg.add_imu(i);
+    if (!fg.initialised() || truth.stamp_ns != i.stamp_ns) return;
+    const auto out = fg.latest();
+    if (out.coasting) s.coasting_seen = true;
+    if (time::to_sec(i.stamp_ns) < score_after_s || out.stamp_ns != i.stamp_ns) return;
+    const Eigen::Vector3d e = out.p_BinW - truth.p_BinW;
+    const double e2 = e.head<2>().norm();
+    se += e2 * e2;
+    s.max_2d = std::max(s.max_2d, e2);
+    ++s.n;
+    if (s.n % 20 == 0) s.err_t.push_back({time::to_sec(i.stamp_ns), e2});
+    if (s.n % 40 == 0) {  // every 0.2 s
+      Eigen::Matrix<double, 6, 1> d;
+      d.head<3>() = e;
+      d.tail<3>() = pose_fusion::so3::log_q(out.q_BtoW.conjugate() * truth.q_BtoW);
+      nees += d.dot(out.cov_p_theta.ldlt().solve(d)) / 6.0;
+      ++n_nees;
+    }
+  };
+  sink.odom = [&](const sim::OdomSample& d) { fg.add_odom(d); };
+  sink.ranges = [&](const pose_fusion::RangeEpoch& e, const Eigen::Vector3d& pA) {
+    pose_fusion::RangeEpoch ee = e;
+    if (h.ranges && !h.ranges(fg, ee, pA)) return;
+    fg.add_range_epoch(ee);
+  };
+  test::run_synthetic(o, sink);
+  s.rmse_2d = std::sqrt(se / static_cast<double>(std::max<std::size_t>(s.n, 1)));
+  s.anees = nees / static_cast<double>(std::max<std::size_t>(n_nees, 1));
+  return s;
+}
+
+TEST(FixedLagSmoother, ConvergesOnSyntheticRangesFromFiveGnbs) {
+  FixedLagSmoother fg(SmootherConfig{});
+  test::SynthOptions o;
+  o.duration_s = 60.0;
+  const Score s = run_smoother(fg, o, 15.0);
+  std::printf("FG tight: 2D RMSE %.4f m, max %.4f m, %zu samples, ANEES %.2f; keyframes %zu; last update %.2f ms; %s\n",
+              s.rmse_2d, s.max_2d, s.n, s.anees, fg.history().size(), fg.last_update().total_ms,
+              fg.counters().summary().c_str());
+  RecordProperty("rmse_2d_m", std::to_string(s.rmse_2d));
+  ASSERT_TRUE(fg.initialised());
+  EXPECT_GT(s.n, 8000u);
+  EXPECT_LT(s.rmse_2d, 0.05);
+  EXPECT_GT(fg.history().size(), 1000u);
+}
+
+TEST(FixedLagSmoother, AneesInsideChiSquareBandOverMonteCarloRuns) {
+  const int runs = 4;
+  double sum = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    FixedLagSmoother fg(SmootherConfig{});
+    test::SynthOptions o;
+    o.seed = 200 + static_cast<uint64_t>(k);
+    o.duration_s = 30.0;
+    sum += run_smoother(fg, o, 14.0).anees;
+  }
+  const double anees = sum / runs;
+  const double dof = 6.0 * runs;
+  const double lo = pose_fusion::chi2_quantile(0.025, dof) / dof;
+  const double hi = pose_fusion::chi2_quantile(0.975, dof) / dof;
+  std::printf("FG ANEES [p, theta] %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
+  RecordProperty("anees", std::to_string(anees));
+  EXPECT_GT(anees, lo);
+  EXPECT_LT(anees, hi);
+}
+
+TEST(FixedLagSmoother, CoastsThroughA30sOutageAndRecoversWithin2s) {
+  FixedLagSmoother fg(SmootherConfig{});
+  test::SynthOptions o;
+  o.duration_s = 75.0;
+  o.outage_start_s = 30.0;
+  o.outage_length_s = 30.0;
+  const Score s = run_smoother(fg, o, 15.0);
+  double worst_outage = 0.0, worst_after = 0.0;
+  for (const auto& [t, e] : s.err_t) {
+    if (t >= 30.0 && t < 60.0) worst_outage = std::max(worst_outage, e);
+    if (t >= 62.0) worst_after = std::max(worst_after, e);
+  }
+  std::printf("FG outage: worst 2D error during 30 s outage %.3f m, after recovery (+2 s) %.3f m\n",
+              worst_outage, worst_after);
+  EXPECT_TRUE(s.coasting_seen);
+  EXPECT_LT(worst_outage, 5.0);
+  EXPECT_LT(worst_after, 0.15);
+}
+
+TEST(FixedLagSmoother, CountsNaNOutOfOrderAndGapsWithoutCrashing) {
+  FixedLagSmoother fg(SmootherConfig{});
+  test::SynthOptions o;
+  o.duration_s = 30.0;
+  Hooks h;
+  int k = 0;
+  h.imu = [&](FixedLagSmoother& f, const sim::ImuSample& i) {
+    ++k;
+    if (k % 997 == 0) {
+      sim::ImuSample bad = i;
+      bad.w_B.y() = std::numeric_limits<double>::quiet_NaN();
+      f.add_imu(bad);
+      return;
+    }
+    const double t = time::to_sec(i.stamp_ns);
+    if (t > 20.0 && t < 21.5) return;  // a 1.5 s IMU gap
+    f.add_imu(i);
+    if (k % 501 == 0) f.add_imu(i);  // duplicate stamp
+  };
+  int e = 0;
+  h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d&) {
+    ++e;
+    if (e % 50 == 0) ep.ranges[1].range_m = std::numeric_limits<double>::quiet_NaN();
+    if (e % 77 == 0) {
+      pose_fusion::RangeEpoch old = ep;
+      old.stamp_ns -= 200'000'000;
+      f.add_range_epoch(old);  // out of order once the current one is in
+    }
+    return true;
+  };
+  const Score s = run_smoother(fg, o, 24.0, h);
+  const auto& c = fg.counters();
+  std::printf("FG robustness: %s; 2D RMSE after the gap %.3f m\n", c.summary().c_str(), s.rmse_2d);
+  EXPECT_GT(c.get(Stream::Imu, Reason::NonFinite), 0u);
+  EXPECT_GT(c.get(Stream::Imu, Reason::OutOfOrder), 0u);
+  EXPECT_EQ(c.get(Stream::Imu, Reason::ImuGap), 1u);
+  EXPECT_GT(c.get(Stream::Range, Reason::NonFinite), 0u);
+  EXPECT_GT(c.get(Stream::Range, Reason::OutOfOrder), 0u);
+  EXPECT_TRUE(fg.latest().p_BinW.allFinite());
+  EXPECT_LT(s.rmse_2d, 0.1);
+}
+
+TEST(FixedLagSmoother, LooseModeFusesPositionFixes) {
+  SmootherConfig cfg;
+  cfg.coupling = factor_graph::Coupling::Loose;
+  FixedLagSmoother fg(cfg);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  test::SynthOptions o;
+  o.duration_s = 40.0;
+  Hooks h;
+  h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d& pA) {
+    pose_fusion::PositionFix fix;
+    fix.stamp_ns = ep.stamp_ns;
+    fix.p_inW = pA + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
+    fix.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
+    f.add_position_fix(fix);
+    return false;
+  };
+  const Score s = run_smoother(fg, o, 15.0, h);
+  std::printf("FG loose: 2D RMSE %.4f m (fixes 0.071 m 2D)\n", s.rmse_2d);
+  EXPECT_TRUE(fg.initialised());
+  EXPECT_LT(s.rmse_2d, 0.06);
+}
+
+TEST(FixedLagSmoother, WeightedRssiPoseGatesAnOutlier) {
+  FixedLagSmoother fg(SmootherConfig{});
+  test::SynthOptions o;
+  o.duration_s = 25.0;
+  Hooks h;
+  int e = 0;
+  h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d& pA) {
+    if (++e % 25 == 0 && f.initialised()) {
+      pose_fusion::PositionFix rssi;
+      rssi.stamp_ns = ep.stamp_ns;
+      rssi.point = pose_fusion::FixPoint::Base;
+      rssi.planar = true;
+      rssi.p_inW = pA - Eigen::Vector3d(0, 0, 1) + Eigen::Vector3d(e % 50 == 0 ? 8.0 : 0.0, 0, 0);
+      rssi.cov = Eigen::Matrix3d::Identity() * 0.25;
+      f.add_rssi_pose(rssi);
+    }
+    return true;
+  };
+  const Score s = run_smoother(fg, o, 15.0, h);
+  EXPECT_GT(fg.counters().get(Stream::RssiPose, Reason::Gated), 0u);
+  EXPECT_GT(fg.counters().accepted_of(Stream::RssiPose), 0u);
+  EXPECT_LT(s.rmse_2d, 0.05);
+}
+
+TEST(FixedLagSmoother, WritesTheSmoothedTrajectory) {
+  FixedLagSmoother fg(SmootherConfig{});
+  test::SynthOptions o;
+  o.duration_s = 16.0;
+  run_smoother(fg, o, 100.0);
+  const std::string path = ::testing::TempDir() + "/fg_traj.tum";
+  ASSERT_TRUE(fg.write_tum(path));
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  int lines = 0;
+  for (int ch; (ch = std::fgetc(f)) != EOF;) lines += ch == '\n';
+  std::fclose(f);
+  EXPECT_EQ(static_cast<std::size_t>(lines), fg.history().size());
+  EXPECT_GT(lines, 10);
+}
+
+TEST(SmootherConfig, ParsesProfilesAndRefusesBadNoise) {
+  const auto ok = config::Node::from_string(
+      "factor_graph:\n  coupling: loose\n  rssi_policy: swap\n  window_size: 12\n", "t.yaml");
+  const SmootherConfig c = factor_graph::parse_smoother_config(ok);
+  EXPECT_EQ(c.coupling, factor_graph::Coupling::Loose);
+  EXPECT_EQ(c.rssi_policy, factor_graph::RssiPolicy::Swap);
+  EXPECT_EQ(c.window_size, 12);
+  const auto bad = config::Node::from_string("factor_graph:\n  gyroscope_noise_density: -1\n", "t.yaml");
+  try {
+    factor_graph::parse_smoother_config(bad);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gyroscope_noise_density"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace nr5g
