@@ -544,6 +544,13 @@ void FixedLagSmoother::solve_and_publish(time::Ns t) {
   opt.num_threads = 1;
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;
+  // The IMU factors are stiff (40 ms of preintegration: mm, 1e-4 rad) and the
+  // ranges weak (5 cm at 1 km): LM's default damping (radius 1e4 on the
+  // Jacobi-scaled system) would swamp the directions only the ranges see.
+  // Warm-started from the preintegrated prediction the problem is nearly
+  // linear, so start as Gauss-Newton.
+  opt.initial_trust_region_radius = 1e12;
+  opt.max_trust_region_radius = 1e16;
   opt.function_tolerance = 1e-8;
   opt.gradient_tolerance = 1e-10;
   opt.parameter_tolerance = 1e-9;
@@ -552,6 +559,9 @@ void FixedLagSmoother::solve_and_publish(time::Ns t) {
   stats_.solve_ms = ms_since(t0);
   stats_.iterations = static_cast<int>(summary.iterations.size());
   stats_.window = static_cast<int>(window_.size());
+  stats_.initial_cost = summary.initial_cost;
+  stats_.final_cost = summary.final_cost;
+  stats_.usable = summary.IsSolutionUsable();
   ++stats_.keyframes;
 
   // Marginal covariance of the newest keyframe: the window is a chain

@@ -272,6 +272,10 @@ void Ekf::process_odom(const sim::OdomSample& odom) {
     update(L.r, L.H, L.R, Stream::Odom);
     return;
   }
+  if (last_odom_update_ns_ >= 0 &&
+      time::to_sec(odom.stamp_ns - last_odom_update_ns_) < cfg_.odom_period_s - 1e-6)
+    return;
+  last_odom_update_ns_ = odom.stamp_ns;
   const Linearized L = body_velocity_model(x_, odom.v_B, odom_sigma_, cfg_.nonholonomic,
                                            cfg_.nonholonomic_sigma_mps);
   update(L.r, L.H, L.R, Stream::Odom);

@@ -19,6 +19,7 @@ EkfConfig parse_ekf_config(const config::Node& root) {
   c.nonholonomic_sigma_mps =
       s.number("nonholonomic_sigma_mps", 1e-4, 10.0, c.nonholonomic_sigma_mps, "m/s");
   c.odom_sigma_scale = s.number("odom_sigma_scale", 0.01, 100.0, c.odom_sigma_scale);
+  c.odom_period_s = s.number("odom_period_s", 0.0, 10.0, c.odom_period_s, "s");
   c.use_gravity = s.flag("use_gravity", c.use_gravity);
   c.gravity_sigma_mps2 = s.number("gravity_sigma_mps2", 1e-3, 10.0, c.gravity_sigma_mps2, "m/s^2");
   c.gravity_max_deviation_mps2 = s.number("gravity_max_deviation_mps2", 1e-3, 10.0,

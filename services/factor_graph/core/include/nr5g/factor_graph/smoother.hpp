@@ -83,6 +83,8 @@ struct UpdateStats {
   double total_ms = 0.0;     ///< keyframe creation to output reset
   int iterations = 0;
   int window = 0;
+  double initial_cost = 0.0, final_cost = 0.0;
+  bool usable = false;       ///< Ceres reported a usable solution
   uint64_t keyframes = 0;
 };
 

@@ -32,6 +32,10 @@ struct EkfConfig {
   bool nonholonomic = true;          ///< measure (v_x, 0, 0) instead of v_B
   double nonholonomic_sigma_mps = 0.05;
   double odom_sigma_scale = 1.0;     ///< multiplies the sample's v_sigma_mps
+  /// Odometry updates at most this often: its slip error is correlated over
+  /// seconds (robot_sim: OU, tau 10 s), so fusing every 50 Hz sample as white
+  /// noise makes the filter overconfident.
+  double odom_period_s = 0.2;
   // Gravity (roll/pitch) from the accelerometer
   bool use_gravity = true;
   double gravity_sigma_mps2 = 0.3;   ///< covers the robot's accelerations
@@ -104,6 +108,7 @@ class Ekf {
   bool heading_initialised_ = false;
   time::Ns last_fix_ns_ = -1;
   time::Ns last_odom_ns_ = -1;
+  time::Ns last_odom_update_ns_ = -1;
   time::Ns last_gravity_ns_ = -1;
   int consecutive_fix_rejects_ = 0;
   double odom_vx_ = 0.0;
