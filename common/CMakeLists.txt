@@ -4,3 +4,4 @@
 add_subdirectory(core)
 add_subdirectory(dds)
 add_subdirectory(radio)
+add_subdirectory(radio_msg)

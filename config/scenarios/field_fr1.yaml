@@ -29,3 +29,80 @@ wheel_odom:
 
 ground_truth:
   rate_hz: 200.0
+
+ue:
+  lever_arm_m: [0, 0, 1]       # UE antenna 1 m above the base (paper sec. 4)
+
+# Radio (gnb_emulator, ue_receiver) of field_fr1: the paper's layout in a harsher field - RMa
+# path loss (farmland; valid at hUT = 1 m), correlated shadowing, diffuse
+# multipath, 1-3 ns gNB sync error, NLoS around the barn, one 30 s outage of
+# every gNB at once. Design: docs/radio.md.
+
+cells:                          # paper sec. 4: s1..s5, 25 m high
+  - {id: 1, position_m: [800, -800], height_m: 25, n_id: 101, slot_offset: 0}
+  - {id: 2, position_m: [-800, -800], height_m: 25, n_id: 102, slot_offset: 1}
+  - {id: 3, position_m: [1000, 0], height_m: 25, n_id: 103, slot_offset: 2}
+  - {id: 4, position_m: [-700, 700], height_m: 25, n_id: 104, slot_offset: 3}
+  - {id: 5, position_m: [300, 900], height_m: 25, n_id: 105, slot_offset: 4}
+radio:
+  band: n78
+  carrier_hz: 3.5e9
+  scs_khz: 60
+  fft_size: 2048
+  prs: {n_prb: 132, comb: 6, n_symbols: 6, l_start: 0, k_offset: 0}   # 95.04 MHz
+  epoch_hz: 25
+  link: {tx_power_dbm: 46, gnb_antenna_gain_dbi: 15, ue_antenna_gain_dbi: 0, noise_figure_db: 7, other_losses_db: 3}
+
+channel:
+  mode: waveform
+  seed: 21
+  path_loss: {model: rma_los, building_height_m: 5, street_width_m: 20}
+  shadowing: {enabled: true, sigma_db: 4, correlation_m: 37, sinusoids: 64}   # TR 38.901 RMa LoS
+  multipath:                    # Rayleigh taps after the first path (power re first path)
+    taps:
+      - {delay_ns: 20, power_db: -8}      # ground / near-field scatter
+      - {delay_ns: 60, power_db: -12}
+      - {delay_ns: 150, power_db: -18}    # solar-panel rows, fences
+  sync_error:                   # 1-3 ns: static N(0, 2 ns) per gNB + Gauss-Markov drift
+    static_sigma_ns: 2.0
+    drift_sigma_ns: 1.0
+    drift_time_constant_s: 120
+  nlos_zones:                   # around the barn (robot_sim barn x [-6, 6], y [-8, 8])
+    - {x_m: [-6, 6], y_m: [-10, 10], gnb_ids: [1, 3], excess_delay_ns: 12, extra_loss_db: 12}
+    - {x_m: [-6, 6], y_m: [-10, 10], gnb_ids: [4], excess_delay_ns: 25, extra_loss_db: 18}
+  outages:                      # every gNB silent for 30 s (fusion must bridge it)
+    - {start_s: 120, duration_s: 30}
+  rssi_noise_db: 2.0            # on top of the shadowing
+
+ue_receiver:
+  profile: default              # default | paper (whole-sample peak + GA)
+  initial_position_m: [0, 0, 1] # the robot starts at the origin, antenna 1 m up
+  min_gnbs: 3
+  gate: {max_age_ms: 200, max_future_ms: 5}
+  toa:
+    oversample: 2               # IFFT of nextpow2(N_sc)·this; Newton does the sub-sample part
+    first_path_rel_db: 10
+    first_path_snr_db: 12
+    search_back_ns: 300         # first path at most this before the strongest
+    search_window_ns: 500       # +- around the expected delay (timing assistance)
+    refine_iterations: 4
+    min_snr_db: 10
+    range_sigma_floor_m: 0.3    # the 1-3 ns sync-error budget (1 ns = 0.3 m): honest covariance
+  multilateration:
+    mode: toa                   # toa | tdoa (unknown UE clock)
+    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}   # antenna 1 m above terrain (relief +-0.5 m)
+    huber_k: 0                  # 0: plain weighted LS (Huber hurt on field_*: docs/radio.md)
+    max_iterations: 20
+  ga:                           # `paper` profile (docs/radio.md: why these numbers)
+    population: 200
+    elite_fraction: 0.05
+    crossover_fraction: 0.8
+    generations: 100
+    stall_generations: 25
+    search_radius_m: 30
+    z_range_m: [-10, 30]
+    fitness_cov_scale: 1.0
+
+profiles:
+  paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
+    ue_receiver: {profile: paper}

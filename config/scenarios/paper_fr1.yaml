@@ -29,3 +29,77 @@ wheel_odom:
 
 ground_truth:
   rate_hz: 200.0
+
+ue:
+  lever_arm_m: [0, 0, 1]       # UE antenna 1 m above the base (paper sec. 4)
+
+# Radio (gnb_emulator, ue_receiver) of paper_fr1 (paper sec. 4): n78 at 3.5 GHz, SCS 60 kHz,
+# LoS only, Eq. 13 path loss, synchronised gNBs, each gNB alone in its PRS slot.
+# Design and the choices the paper leaves open: docs/radio.md.
+
+cells:                          # paper sec. 4: s1..s5, 25 m high
+  - {id: 1, position_m: [800, -800], height_m: 25, n_id: 101, slot_offset: 0}
+  - {id: 2, position_m: [-800, -800], height_m: 25, n_id: 102, slot_offset: 1}
+  - {id: 3, position_m: [1000, 0], height_m: 25, n_id: 103, slot_offset: 2}
+  - {id: 4, position_m: [-700, 700], height_m: 25, n_id: 104, slot_offset: 3}
+  - {id: 5, position_m: [300, 900], height_m: 25, n_id: 105, slot_offset: 4}
+
+radio:
+  band: n78
+  carrier_hz: 3.5e9
+  scs_khz: 60
+  fft_size: 2048                # 122.88 Msps: one sample = 2.44 m of range
+  prs:                          # largest legal PRS in 100 MHz at 60 kHz: 132 PRBs = 95.04 MHz
+    n_prb: 132
+    comb: 6                     # K = 6, L = 6: every subcarrier once over the 6 symbols
+    n_symbols: 6
+    l_start: 0
+    k_offset: 0
+  epoch_hz: 25                  # the paper's 5G rate for FR1
+  link:                         # macro cell; our statement, the paper gives none
+    tx_power_dbm: 46            # over the 95 MHz PRS bandwidth
+    gnb_antenna_gain_dbi: 15
+    ue_antenna_gain_dbi: 0
+    noise_figure_db: 7
+    other_losses_db: 0
+
+channel:
+  mode: waveform                # measurement: ToA drawn from the bound (sweeps)
+  seed: 11
+  path_loss: {model: eq13}      # paper Eq. 13 (UMa LoS PL1 alone)
+  shadowing: {enabled: false}   # the paper's signals follow the model exactly
+  sync_error: {static_sigma_ns: 0, drift_sigma_ns: 0}   # "all stations synchronised"
+  rssi_noise_db: 2.0            # stated RSSI measurement noise (no shadowing here)
+
+ue_receiver:
+  profile: default              # default | paper (whole-sample peak + GA)
+  initial_position_m: [0, 0, 1] # the robot starts at the origin, antenna 1 m up
+  min_gnbs: 3
+  gate: {max_age_ms: 200, max_future_ms: 5}
+  toa:
+    oversample: 2               # IFFT of nextpow2(N_sc)·this; Newton does the sub-sample part
+    first_path_rel_db: 10
+    first_path_snr_db: 12
+    search_back_ns: 300         # first path at most this before the strongest
+    search_window_ns: 500       # +- around the expected delay (timing assistance)
+    refine_iterations: 4
+    min_snr_db: 10
+    range_sigma_floor_m: 0.01
+  multilateration:
+    mode: toa                   # toa | tdoa (unknown UE clock)
+    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}   # antenna 1 m above terrain (relief +-0.5 m)
+    huber_k: 0                  # 0: plain weighted LS (Huber hurt on field_*: docs/radio.md)
+    max_iterations: 20
+  ga:                           # `paper` profile (docs/radio.md: why these numbers)
+    population: 200
+    elite_fraction: 0.05
+    crossover_fraction: 0.8
+    generations: 100
+    stall_generations: 25
+    search_radius_m: 30
+    z_range_m: [-10, 30]
+    fitness_cov_scale: 1.0
+
+profiles:
+  paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
+    ue_receiver: {profile: paper}

@@ -29,3 +29,40 @@ wheel_odom:
 
 ground_truth:
   rate_hz: 200.0
+
+ue:
+  lever_arm_m: [0, 0, 1]       # UE antenna 1 m above the base (paper sec. 4)
+
+# Radio (gnb_emulator, ue_receiver) of smoke: a small, fast FR1 setting for pipeline
+# checks (30 kHz, 52 PRBs, comb 4 x 4 symbols, 10 Hz), LoS only, Eq. 13.
+
+cells:                          # paper sec. 4: s1..s5, 25 m high
+  - {id: 1, position_m: [800, -800], height_m: 25, n_id: 101, slot_offset: 0}
+  - {id: 2, position_m: [-800, -800], height_m: 25, n_id: 102, slot_offset: 1}
+  - {id: 3, position_m: [1000, 0], height_m: 25, n_id: 103, slot_offset: 2}
+  - {id: 4, position_m: [-700, 700], height_m: 25, n_id: 104, slot_offset: 3}
+  - {id: 5, position_m: [300, 900], height_m: 25, n_id: 105, slot_offset: 4}
+radio:
+  band: n78
+  carrier_hz: 3.5e9
+  scs_khz: 30
+  fft_size: 1024
+  prs: {n_prb: 52, comb: 4, n_symbols: 4, l_start: 2, k_offset: 1}   # 18.72 MHz
+  epoch_hz: 10
+  link: {tx_power_dbm: 46, gnb_antenna_gain_dbi: 15, ue_antenna_gain_dbi: 0, noise_figure_db: 7}
+
+channel:
+  mode: waveform
+  seed: 3
+  path_loss: {model: eq13}
+  rssi_noise_db: 2.0
+
+ue_receiver:
+  profile: default
+  initial_position_m: [0, 0, 1]
+  multilateration:
+    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}
+
+profiles:
+  paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
+    ue_receiver: {profile: paper}

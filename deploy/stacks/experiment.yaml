@@ -1,6 +1,9 @@
 # The main experiment on one host: ./nr5g run starts it once per scenario and
 # profile. Processes are listed upstream first: that is the order the
-# launcher stops them in, so each one's writers flush to the next.
+# launcher stops them in, so each one's writers flush to the next. Each
+# process creates its writers, waits (--wait) for its downstream readers,
+# and only then subscribes to its inputs, so robot_sim starts the scenario
+# only when the whole chain is connected.
 name: experiment
 description: the paper's experiment, every process on this host over DDS (loopback)
 vars:
@@ -15,7 +18,12 @@ env:
 processes:
   - name: robot_sim
     command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}",
-              --wait, "nr5g/ground_truth:1"]
+              --wait, "nr5g/ground_truth:2"]
     ends_stack: true
+  - name: gnb_emulator
+    command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+              --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
+  - name: ue_receiver
+    command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:1"]
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]

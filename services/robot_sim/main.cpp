@@ -30,33 +30,13 @@ nr5g::msg::Quaternion q4(const Eigen::Quaterniond& q) {
   return m;
 }
 
-struct WaitSpec {
-  std::string topic;
-  int count;
-};
-
-WaitSpec parse_wait(const std::string& s) {
-  const auto colon = s.rfind(':');
-  if (colon == std::string::npos || colon == 0)
-    throw nr5g::config::ConfigError("--wait '" + s + "': expected TOPIC:COUNT, e.g. nr5g/imu:1");
-  try {
-    const int n = std::stoi(s.substr(colon + 1));
-    if (n < 1) throw std::invalid_argument("");
-    return {s.substr(0, colon), n};
-  } catch (const std::exception&) {
-    throw nr5g::config::ConfigError("--wait '" + s + "': COUNT must be an integer >= 1");
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
   double rate = 1.0;
   double duration_s = 0.0;
-  double wait_timeout_s = 60.0;
   std::string replay_dir;
-  std::vector<std::string> waits;
   auto& cli = service.cli();
   cli.add_option("--rate,-r", rate, "rate factor: scenario seconds per wall second (0 = as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0))
@@ -64,13 +44,8 @@ int main(int argc, char** argv) {
   cli.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--replay", replay_dir, "replay ground_truth.csv, imu.csv, wheel_odom.csv from DIR");
-  cli.add_option("--wait", waits, "before starting, wait until TOPIC has COUNT matched readers (TOPIC:COUNT)");
-  cli.add_option("--wait-timeout", wait_timeout_s, "give up waiting after this many wall seconds")
-      ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    std::vector<WaitSpec> wait_specs;
-    for (const auto& w : waits) wait_specs.push_back(parse_wait(w));
     // Parse (and so validate) the configuration before touching DDS.
     const nr5g::sim::RobotSimConfig cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
     std::unique_ptr<nr5g::sim::SensorSource> source;
@@ -92,24 +67,7 @@ int main(int argc, char** argv) {
     auto imu_w = participant.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);
     auto odom_w = participant.writer<nr5g::msg::WheelOdom>(nr5g::dds::topic::kWheelOdom);
 
-    auto matched = [&](const std::string& topic) {
-      if (topic == gt_w->topic()) return gt_w->matched();
-      if (topic == imu_w->topic()) return imu_w->matched();
-      if (topic == odom_w->topic()) return odom_w->matched();
-      throw nr5g::config::ConfigError("--wait: robot_sim does not publish '" + topic + "'");
-    };
-    const nr5g::time::Ns wait_start = nr5g::time::steady_now_ns();
-    for (const auto& w : wait_specs) {
-      while (matched(w.topic) < w.count) {
-        if (nr5g::shutdown_requested()) return 0;
-        if (nr5g::time::to_sec(nr5g::time::steady_now_ns() - wait_start) > wait_timeout_s) {
-          spdlog::error("{} has {} of {} expected readers after {:.0f} s: giving up", w.topic, matched(w.topic),
-                        w.count, wait_timeout_s);
-          return 4;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    }
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
 
     nr5g::time::Pacer pacer(rate);

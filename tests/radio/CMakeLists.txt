@@ -1,19 +1,4 @@
 # Tests of the radio models, the gNB emulator core and the UE receiver core.
-# The service cores are normally added by services/<name>/CMakeLists.txt;
-# until that exists, add them from here so the tests build.
-if(NOT TARGET nr5g_gnb_emulator_core)
-  add_subdirectory(${NR5G_SOURCE_DIR}/services/gnb_emulator/core
-                   ${CMAKE_BINARY_DIR}/services/gnb_emulator/core)
-endif()
-if(NOT TARGET nr5g_ue_receiver_core)
-  add_subdirectory(${NR5G_SOURCE_DIR}/services/ue_receiver/core
-                   ${CMAKE_BINARY_DIR}/services/ue_receiver/core)
-endif()
-if(NOT TARGET ue_receiver_bench)
-  add_subdirectory(${NR5G_SOURCE_DIR}/services/ue_receiver/bench
-                   ${CMAKE_BINARY_DIR}/services/ue_receiver/bench)
-endif()
-
 add_executable(radio_tests
   prs_test.cpp
   path_loss_test.cpp
@@ -22,7 +7,8 @@ add_executable(radio_tests
   multilateration_test.cpp
   ue_receiver_test.cpp
   gnb_emulator_test.cpp
-  config_test.cpp)
+  config_test.cpp
+  glue_test.cpp)
 target_link_libraries(radio_tests PRIVATE
   nr5g::ue_receiver_core nr5g::gnb_emulator_core nr5g::radio
   GTest::gtest_main nr5g_warnings)

@@ -25,15 +25,15 @@ config::Node with(const std::string& file, const std::string& overlay) {
 }  // namespace
 
 TEST(RadioConfig, AllScenarioSnippetsParse) {
-  for (const char* f : {"radio_paper_fr1.yaml", "radio_paper_fr2.yaml", "radio_field_fr1.yaml",
-                        "radio_field_fr2.yaml", "radio_smoke.yaml"})
+  for (const char* f : {"paper_fr1.yaml", "paper_fr2.yaml", "field_fr1.yaml",
+                        "field_fr2.yaml", "smoke.yaml"})
     EXPECT_EQ(error_of(radio::test::scenario(f)), "") << f;
-  const config::Node fr2 = radio::test::scenario("radio_paper_fr2.yaml");
+  const config::Node fr2 = radio::test::scenario("paper_fr2.yaml");
   const radio::RadioConfig r = radio::parse_radio(fr2);
   EXPECT_TRUE(r.nonstandard_scs);
   EXPECT_EQ(r.numerology.scs_khz, 240);
   EXPECT_EQ(radio::parse_cells(fr2, r).size(), 5u);
-  const auto ch = gnb_emulator::parse_channel(radio::test::scenario("radio_field_fr1.yaml"));
+  const auto ch = gnb_emulator::parse_channel(radio::test::scenario("field_fr1.yaml"));
   EXPECT_EQ(ch.taps.size(), 3u);
   EXPECT_EQ(ch.nlos_zones.size(), 2u);
   EXPECT_EQ(ch.outages.size(), 1u);
@@ -41,30 +41,30 @@ TEST(RadioConfig, AllScenarioSnippetsParse) {
 }
 
 TEST(RadioConfig, ProfilePaperSelectsWholeSampleAndGenetic) {
-  const auto c = ue_receiver::parse_ue_receiver(with("radio_paper_fr1.yaml", "ue_receiver: {profile: paper}"));
+  const auto c = ue_receiver::parse_ue_receiver(with("paper_fr1.yaml", "ue_receiver: {profile: paper}"));
   EXPECT_EQ(c.toa.method, ue_receiver::ToaMethod::WholeSamplePeak);
   EXPECT_EQ(c.solver, ue_receiver::Solver::Genetic);
 }
 
 TEST(RadioConfig, RejectsInvalidCombSymbolsWithTheKey) {
-  const std::string e = error_of(with("radio_paper_fr1.yaml", "radio: {prs: {comb: 4, n_symbols: 6}}"));
+  const std::string e = error_of(with("paper_fr1.yaml", "radio: {prs: {comb: 4, n_symbols: 6}}"));
   EXPECT_NE(e.find("radio.prs"), std::string::npos) << e;
   EXPECT_NE(e.find("(K=4, L=6)"), std::string::npos) << e;
 }
 
 TEST(RadioConfig, RejectsNonStandardScsUnlessAllowed) {
-  const std::string e = error_of(with("radio_paper_fr2.yaml", "radio: {allow_nonstandard_scs: false}"));
+  const std::string e = error_of(with("paper_fr2.yaml", "radio: {allow_nonstandard_scs: false}"));
   EXPECT_NE(e.find("240 kHz"), std::string::npos) << e;
 }
 
 TEST(RadioConfig, RejectsCarrierOutsideBand) {
-  const std::string e = error_of(with("radio_paper_fr1.yaml", "radio: {carrier_hz: 2.6e9}"));
+  const std::string e = error_of(with("paper_fr1.yaml", "radio: {carrier_hz: 2.6e9}"));
   EXPECT_NE(e.find("radio.carrier_hz"), std::string::npos) << e;
 }
 
 TEST(RadioConfig, RejectsUnknownKey) {
-  EXPECT_NE(error_of(with("radio_paper_fr1.yaml", "channel: {shadowng: {enabled: true}}")).find("channel.shadowng"),
+  EXPECT_NE(error_of(with("paper_fr1.yaml", "channel: {shadowng: {enabled: true}}")).find("channel.shadowng"),
             std::string::npos);
-  EXPECT_NE(error_of(with("radio_paper_fr1.yaml", "ue_receiver: {toa: {oversampl: 3}}")).find("oversampl"),
+  EXPECT_NE(error_of(with("paper_fr1.yaml", "ue_receiver: {toa: {oversampl: 3}}")).find("oversampl"),
             std::string::npos);
 }

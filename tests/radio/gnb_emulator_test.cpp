@@ -21,7 +21,7 @@ GnbEmulator make(const std::string& file) {
 }  // namespace
 
 TEST(GnbEmulator, EachGnbInItsOwnSlot) {
-  GnbEmulator emu = make("radio_paper_fr1.yaml");
+  GnbEmulator emu = make("paper_fr1.yaml");
   const auto obs = emu.epoch(0, 0, {0, 0, 1});
   ASSERT_EQ(obs.size(), 5u);
   std::set<int64_t> stamps;
@@ -34,7 +34,7 @@ TEST(GnbEmulator, EachGnbInItsOwnSlot) {
 }
 
 TEST(GnbEmulator, TruthFollowsGeometryAndLinkBudget) {
-  GnbEmulator emu = make("radio_paper_fr1.yaml");
+  GnbEmulator emu = make("paper_fr1.yaml");
   const Eigen::Vector3d p(10, -20, 1);
   const auto o = emu.observe(2, 0, 0, p);  // gNB 3 at (1000, 0, 25)
   ASSERT_TRUE(o);
@@ -53,14 +53,14 @@ TEST(GnbEmulator, TruthFollowsGeometryAndLinkBudget) {
 }
 
 TEST(GnbEmulator, OutageSilencesEveryGnb) {
-  GnbEmulator emu = make("radio_field_fr1.yaml");
+  GnbEmulator emu = make("field_fr1.yaml");
   EXPECT_EQ(emu.epoch(0, 119'000'000'000, {20, 0, 1}).size(), 5u);
   EXPECT_EQ(emu.epoch(1, 125'000'000'000, {20, 0, 1}).size(), 0u);
   EXPECT_EQ(emu.epoch(2, 151'000'000'000, {20, 0, 1}).size(), 5u);
 }
 
 TEST(GnbEmulator, NlosZoneAddsExcessDelayAndLoss) {
-  GnbEmulator emu = make("radio_field_fr1.yaml");
+  GnbEmulator emu = make("field_fr1.yaml");
   const auto in = emu.observe(0, 0, 0, {0, 0, 1});  // gNB 1 listed in the barn zone
   const auto other = emu.observe(1, 0, 0, {0, 0, 1});  // gNB 2 not listed
   ASSERT_TRUE(in && other);
@@ -71,7 +71,7 @@ TEST(GnbEmulator, NlosZoneAddsExcessDelayAndLoss) {
 }
 
 TEST(GnbEmulator, MeasurementModeDrawsToaWithTheBound) {
-  const config::Node root = radio::test::scenario("radio_paper_fr1.yaml")
+  const config::Node root = radio::test::scenario("paper_fr1.yaml")
                                 .merged_with(config::Node::from_string("channel: {mode: measurement}"));
   const radio::RadioConfig radio = radio::parse_radio(root);
   GnbEmulator emu(radio, radio::parse_cells(root, radio), parse_channel(root));
@@ -84,7 +84,7 @@ TEST(GnbEmulator, MeasurementModeDrawsToaWithTheBound) {
 }
 
 TEST(GnbEmulator, SameSeedSameSignal) {
-  GnbEmulator a = make("radio_field_fr2.yaml"), b = make("radio_field_fr2.yaml");
+  GnbEmulator a = make("field_fr2.yaml"), b = make("field_fr2.yaml");
   const auto oa = a.observe(3, 7, 7 * a.epoch_period_ns(), {3, 4, 1});
   const auto ob = b.observe(3, 7, 7 * b.epoch_period_ns(), {3, 4, 1});
   ASSERT_TRUE(oa && ob);

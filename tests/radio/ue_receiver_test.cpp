@@ -29,7 +29,7 @@ constexpr int64_t kEpochNs = 1'000'000'000;
 
 class UeReceiverRejects : public ::testing::Test {
  protected:
-  Fixture fx{"radio_paper_fr1.yaml"};
+  Fixture fx{"paper_fr1.yaml"};
   gnb_emulator::GnbEmulator emu{fx.radio, fx.cells, fx.channel};
   UeReceiver rx{fx.radio, fx.cells, fx.rx};
   std::vector<radio::PrsObservation> obs = emu.epoch(25, kEpochNs, {0, 0, 1});
@@ -114,7 +114,7 @@ TEST_F(UeReceiverRejects, BadSamplesDoNotPreventAFixFromTheRest) {
 
 // The pipeline on a short straight line: both profiles against their expectations.
 TEST(UeReceiverPipeline, PaperFr1StraightLineBothProfiles) {
-  Fixture fx("radio_paper_fr1.yaml");
+  Fixture fx("paper_fr1.yaml");
   for (const bool paper : {false, true}) {
     gnb_emulator::GnbEmulator emu(fx.radio, fx.cells, fx.channel);
     UeReceiverConfig cfg = fx.rx;

@@ -9,7 +9,7 @@ namespace {
 // Top-level sections and who owns them (docs/configuration.md).
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> s{
-      "name", "description", "seed", "robot_id", "duration_s", "profiles",
+      "name", "description", "seed", "robot_id", "duration_s", "profiles", "ue",
       // robot_sim
       "world", "trajectory", "imu", "wheel_odom", "ground_truth", "replay",
       // gnb_emulator / ue_receiver (radio)
@@ -51,7 +51,13 @@ Scenario load_scenario(const std::string& file, const std::string& profile) {
   Scenario s{root.text("name"), profile,
              static_cast<uint32_t>(root.integer("robot_id", 0, 1'000'000, 1)),
              static_cast<uint64_t>(root.integer("seed", 0, INT64_MAX, 1)),
-             root.number("duration_s", 0.0, 1e6, 0.0, "s"), root};
+             root.number("duration_s", 0.0, 1e6, 0.0, "s"), Eigen::Vector3d(0.0, 0.0, 1.0), root};
+  const config::Node ue = root.child_or_empty("ue");
+  if (ue.has("lever_arm_m")) {
+    const auto v = ue.numbers("lever_arm_m", 3, -10.0, 10.0, "m");
+    s.p_AinB = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  ue.check_unknown();
   return s;
 }
 

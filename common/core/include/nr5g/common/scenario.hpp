@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "nr5g/common/config.hpp"
 
 namespace nr5g {
@@ -24,6 +26,9 @@ struct Scenario {
   /// `duration_s:` - cut the scenario after this much time (0: the whole
   /// trajectory). Used by short scenarios such as smoke.
   double duration_s = 0.0;
+  /// `ue.lever_arm_m`: the UE antenna in the base frame (default 1 m above B,
+  /// paper sec. 4).
+  Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
   config::Node root;       // profile overlay applied
 };
 

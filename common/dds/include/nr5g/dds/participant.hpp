@@ -93,6 +93,9 @@ class ReaderListenerBase : public fdds::DataReaderListener {
 struct ReceiveInfo {
   time::Ns source_wall_ns;   // writer's DDS source timestamp (system clock)
   time::Ns receive_wall_ns;  // when our callback took it (system clock)
+  EndpointCounters* counters;  // this reader's counters
+  /// Counts a sample the service refused (bad input); shows in nr5g/status.
+  void reject() const { counters->rejected.fetch_add(1, std::memory_order_relaxed); }
 };
 
 template <class T>
@@ -159,7 +162,7 @@ class Reader {
       while (reader->take_next_sample(&sample_, &info) ==
              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
-        ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns()};
+        ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns(), c_.get()};
         c_->samples.fetch_add(1, std::memory_order_relaxed);
         c_->add_latency_us(static_cast<double>(ri.receive_wall_ns - ri.source_wall_ns) * 1e-3);
         std::lock_guard<std::mutex> lock(*mutex_);

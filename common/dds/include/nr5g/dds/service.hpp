@@ -19,6 +19,8 @@ struct ServiceArgs {
   std::string profile = "default";
   std::string log_level = "info";
   Options dds;
+  std::vector<std::string> waits;  // --wait TOPIC:N
+  double wait_timeout_s = 60.0;
 };
 
 class Service {
@@ -32,6 +34,13 @@ class Service {
   /// scenario and calls body(scenario). Returns the process exit code:
   /// body's, 2 for configuration errors, 3 for DDS errors, 1 otherwise.
   int run(int argc, char** argv, const std::function<int(const Scenario&)>& body);
+
+  /// Blocks until, for every `--wait TOPIC:N`, this process's writer of TOPIC
+  /// has N matched readers: a process creates its writers, waits, and only
+  /// then subscribes to its inputs, so nothing upstream starts publishing
+  /// into the void. Returns false (logged) on timeout or shutdown; throws
+  /// config::ConfigError for a malformed spec or a topic it does not write.
+  bool wait_for_readers(const Participant& participant) const;
 
  private:
   std::string name_;

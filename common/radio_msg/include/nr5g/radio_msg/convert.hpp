@@ -1,0 +1,20 @@
+// Radio structs <-> wire types (idl/nr5g_msg.idl).
+#pragma once
+
+#include <cstdint>
+
+#include "nr5g/radio/cells.hpp"
+#include "nr5g/radio/observation.hpp"
+#include "nr5g_msg.h"
+
+namespace nr5g::radio_msg {
+
+msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, int64_t stamp_ns);
+radio::CellConfig from_msg(const msg::CellInfo& m);
+
+/// Fills `out` (reusing its RE buffer). Throws std::length_error when the
+/// observation has more REs than the wire type's bound.
+void to_msg(const radio::PrsObservation& obs, uint32_t robot_id, msg::PrsObservation& out);
+radio::PrsObservation from_msg(const msg::PrsObservation& m);
+
+}  // namespace nr5g::radio_msg

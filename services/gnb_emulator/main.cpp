@@ -1,0 +1,120 @@
+// gnb_emulator: the 5G network. Publishes the scenario's cells on
+// nr5g/cell_info (transient-local: late receivers learn them) and, per PRS
+// epoch and per gNB (the others muted in its slot), the PRS resource received
+// at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
+// the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/service.hpp"
+#include "nr5g/dds/status.hpp"
+#include "nr5g/gnb_emulator/epoch_scheduler.hpp"
+#include "nr5g/gnb_emulator/gnb_emulator.hpp"
+#include "nr5g/radio_msg/convert.hpp"
+
+namespace {
+
+/// bound.csv: one row per epoch, the CRLB of every configured gNB (NaN when
+/// it did not transmit, e.g. in an outage) and the PEB/HEB at the true position.
+class BoundWriter {
+ public:
+  BoundWriter(const std::string& path, const std::vector<nr5g::radio::CellConfig>& cells)
+      : path_(path), cells_(cells) {
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    f_ = std::fopen((path + ".part").c_str(), "w");
+    if (!f_) throw std::runtime_error("cannot write " + path + ".part");
+    std::fprintf(f_, "stamp_s,epoch,n_gnbs,peb_m,heb_m");
+    for (const auto& c : cells_) std::fprintf(f_, ",crlb_m_gnb%u", c.gnb_id);
+    for (const auto& c : cells_) std::fprintf(f_, ",snr_out_db_gnb%u", c.gnb_id);
+    std::fprintf(f_, "\n");
+  }
+  ~BoundWriter() { close(); }
+  void write(const nr5g::gnb_emulator::EpochBound& b) {
+    std::fprintf(f_, "%.9f,%lld,%zu,%.6g,%.6g", nr5g::time::to_sec(b.stamp_ns), static_cast<long long>(b.epoch_index),
+                 b.gnb_ids.size(), b.observable ? b.peb_m : std::nan(""), b.observable ? b.heb_m : std::nan(""));
+    for (int pass = 0; pass < 2; ++pass)
+      for (const auto& c : cells_) {
+        double v = std::nan("");
+        for (std::size_t i = 0; i < b.gnb_ids.size(); ++i)
+          if (b.gnb_ids[i] == c.gnb_id) v = pass == 0 ? b.range_crlb_m[i] : b.snr_out_db[i];
+        std::fprintf(f_, ",%.6g", v);
+      }
+    std::fprintf(f_, "\n");
+  }
+  void close() {
+    if (!f_) return;
+    std::fclose(f_);
+    f_ = nullptr;
+    std::filesystem::rename(path_ + ".part", path_);
+  }
+
+ private:
+  std::string path_;
+  std::vector<nr5g::radio::CellConfig> cells_;
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nr5g::dds::Service service("gnb_emulator", "nr5g-sam gnb_emulator: 5G NR cells, PRS and CSI-RSSI at the UE");
+  std::string out;
+  service.cli().add_option("--out,-o", out, "run directory: write <out>/<scenario>/bound.csv (empty: none)");
+
+  return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
+    const auto radio = nr5g::radio::parse_radio(scenario.root);
+    const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
+    const auto channel = nr5g::gnb_emulator::parse_channel(scenario.root);
+    nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, channel);
+    nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
+    std::unique_ptr<BoundWriter> bound;
+    if (!out.empty()) bound = std::make_unique<BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);
+
+    nr5g::dds::Participant participant("gnb_emulator", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    auto cell_w = participant.writer<nr5g::msg::CellInfo>(nr5g::dds::topic::kCellInfo);
+    auto prs_w = participant.writer<nr5g::msg::PrsObservation>(nr5g::dds::topic::kPrs);
+    for (const auto& c : cells) {
+      auto m = nr5g::radio_msg::to_msg(radio, c, 0);
+      cell_w->write(m);
+    }
+    spdlog::info("{} cells on {} ({} at {:.3f} GHz, {} kHz SCS, {} PRBs{}), PRS epochs at {:.1f} Hz", cells.size(),
+                 nr5g::dds::topic::kCellInfo.name, radio.band, radio.numerology.carrier_hz * 1e-9,
+                 radio.numerology.scs_khz, radio.prs.n_prb,
+                 radio.nonstandard_scs ? ", NON-STANDARD PRS numerology (the paper's)" : "", radio.epoch_hz);
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+    status.set_state("running");
+
+    nr5g::msg::PrsObservation m;
+    uint64_t epochs = 0;
+    auto gt_r = participant.reader<nr5g::msg::GroundTruth>(
+        nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo&) {
+          if (g.robot_id() != scenario.robot_id) return;
+          status.set_scenario_time(g.header().stamp_ns());
+          nr5g::gnb_emulator::BasePose pose;
+          pose.stamp_ns = g.header().stamp_ns();
+          pose.p_BinW = {g.p_BinW().x(), g.p_BinW().y(), g.p_BinW().z()};
+          pose.q_BtoW = Eigen::Quaterniond(g.q_BtoW().w(), g.q_BtoW().x(), g.q_BtoW().y(), g.q_BtoW().z());
+          for (const auto& e : scheduler.feed(pose)) {
+            const auto observations = emulator.epoch(e.epoch_index, e.stamp_ns, e.p_AinW);
+            for (const auto& o : observations) {
+              nr5g::radio_msg::to_msg(o, scenario.robot_id, m);
+              prs_w->write(m);
+            }
+            if (bound) bound->write(nr5g::gnb_emulator::epoch_bound(e, observations, cells));
+            ++epochs;
+          }
+        });
+    while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+    }
+    gt_r.reset();
+    status.set_state("stopping");
+    std::lock_guard<std::mutex> lock(participant.callback_mutex());
+    if (bound) bound->close();
+    const bool acked = prs_w->flush(5.0);
+    spdlog::info("emulated {} PRS epochs{}", epochs, acked ? "" : " (some readers did not acknowledge everything)");
+    return 0;
+  });
+}

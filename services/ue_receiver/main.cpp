@@ -1,0 +1,174 @@
+// ue_receiver: the paper's UEB. Learns the cells from nr5g/cell_info,
+// assembles the per-gNB nr5g/prs observations of each epoch, estimates every
+// ToA (range, σ from the bound, SNR, RSSI) and publishes them on
+// nr5g/ue_measurements, then multilaterates and publishes nr5g/ue_fix.
+// Bad input (NaN/inf, stale, duplicate, future, unknown gNB, < 3 usable
+// gNBs) gives no fix, a counted reject in nr5g/status and a rate-limited log
+// line - never a crash.
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "nr5g/common/log.hpp"
+#include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/service.hpp"
+#include "nr5g/dds/status.hpp"
+#include "nr5g/radio_msg/convert.hpp"
+#include "nr5g/ue_receiver/epoch_assembler.hpp"
+#include "nr5g/ue_receiver/fix_quality.hpp"
+#include "nr5g/ue_receiver/ue_receiver.hpp"
+
+namespace {
+
+using nr5g::ue_receiver::RejectReason;
+
+nr5g::msg::Vector3 v3(const Eigen::Vector3d& v) {
+  nr5g::msg::Vector3 m;
+  m.x(v.x());
+  m.y(v.y());
+  m.z(v.z());
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nr5g::dds::Service service("ue_receiver", "nr5g-sam ue_receiver: PRS ToA, ranges, RSSI and the 5G fix (UEB)");
+
+  return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
+    const auto radio = nr5g::radio::parse_radio(scenario.root);
+    const auto cfg = nr5g::ue_receiver::parse_ue_receiver(scenario.root);
+    // The cells come from nr5g/cell_info, as a real UE learns them; the
+    // scenario's `cells:` belong to gnb_emulator.
+    const bool tdoa = cfg.ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
+    const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 / radio.epoch_hz));
+    nr5g::ue_receiver::UeReceiver receiver(radio, {}, cfg);
+    nr5g::ue_receiver::EpochAssembler assembler(0);
+    std::map<uint32_t, nr5g::radio::CellConfig> cells;
+    std::vector<nr5g::radio::CellConfig> cell_list;
+    int64_t clock_ns = -1;  // latest accepted epoch: the receiver's notion of now
+    nr5g::log::RateLimiter reject_log;
+    uint64_t fixes = 0, epochs = 0;
+
+    nr5g::dds::Participant participant("ue_receiver", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    auto meas_w = participant.writer<nr5g::msg::UeMeasurements>(nr5g::dds::topic::kUeMeasurements);
+    auto fix_w = participant.writer<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix);
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+    status.set_state("running");
+
+    nr5g::dds::EndpointCounters* prs_counters = nullptr;  // set by the first PRS callback
+    auto log_reject = [&](RejectReason why, const std::string& what) {
+      uint64_t suppressed = 0;
+      if (reject_log.allow(suppressed))
+        spdlog::warn("rejected {}: {} ({} similar suppressed)", what, nr5g::ue_receiver::to_string(why), suppressed);
+    };
+
+    auto process = [&](const std::vector<nr5g::radio::PrsObservation>& obs) {
+      const int64_t epoch_stamp = obs.front().epoch_index * period_ns;
+      // The receiver's clock is network time as the PRS stream tells it: an
+      // epoch heard from at least min_gnbs gNBs is consistent evidence of the
+      // time (it also resynchronises after an outage); a partial epoch must
+      // fit the clock, or its samples are stale / future.
+      std::set<uint32_t> heard;
+      for (const auto& o : obs) heard.insert(o.gnb_id);
+      int64_t now = clock_ns < 0 ? epoch_stamp : clock_ns + period_ns;
+      if (static_cast<int>(heard.size()) >= cfg.min_gnbs) now = std::max(now, epoch_stamp);
+      const auto result = receiver.process_epoch(obs, now, epoch_stamp);
+      for (const auto& r : result.ranges)
+        if (r.reason == RejectReason::None) clock_ns = std::max(clock_ns, epoch_stamp);
+      ++epochs;
+      status.set_scenario_time(epoch_stamp);
+      nr5g::msg::UeMeasurements mm;
+      mm.robot_id(scenario.robot_id);
+      mm.header().stamp_ns(epoch_stamp);
+      mm.epoch(static_cast<uint64_t>(obs.front().epoch_index));
+      for (const auto& r : result.ranges) {
+        if (r.reason != RejectReason::None) {
+          if (prs_counters) prs_counters->rejected.fetch_add(1, std::memory_order_relaxed);
+          log_reject(r.reason, "PRS of gNB " + std::to_string(r.gnb_id));
+          if (r.reason == RejectReason::UnknownGnb || r.reason == RejectReason::NonFinite) continue;
+        }
+        nr5g::msg::GnbMeasurement g;
+        g.gnb_id(r.gnb_id);
+        g.range_m(r.range_m);
+        g.range_sigma_m(r.sigma_m);
+        g.rssi_dbm(r.rssi_dbm);
+        g.snr_db(r.snr_out_db);
+        g.range_crlb_m(r.range_crlb_m);
+        uint32_t flags = 0;
+        if (r.reason == RejectReason::None) flags |= nr5g::msg::MEAS_VALID | nr5g::msg::MEAS_RANGE_VALID;
+        if (std::isfinite(r.rssi_dbm)) flags |= nr5g::msg::MEAS_RSSI_VALID;
+        if (r.reason == RejectReason::LowSnr) flags |= nr5g::msg::MEAS_LOW_SNR;
+        g.flags(flags);
+        g.reject_reason(static_cast<uint8_t>(r.reason));
+        if (mm.gnbs().size() < nr5g::msg::MAX_GNB) mm.gnbs().push_back(g);
+      }
+      meas_w->write(mm);
+      if (result.reason != RejectReason::None) {
+        fix_w->counters().rejected.fetch_add(1, std::memory_order_relaxed);
+        log_reject(result.reason, "fix of epoch " + std::to_string(obs.front().epoch_index));
+        return;
+      }
+      const auto q = nr5g::ue_receiver::fix_quality(result, cell_list, tdoa);
+      nr5g::msg::UeFix f;
+      f.robot_id(scenario.robot_id);
+      f.header().stamp_ns(epoch_stamp);
+      f.epoch(static_cast<uint64_t>(obs.front().epoch_index));
+      f.p_AinW(v3(result.fix.p_UinW));
+      for (int i = 0; i < 9; ++i) f.cov()[static_cast<std::size_t>(i)] = result.fix.cov_p_m2(i / 3, i % 3);
+      f.clock_bias_m(result.fix.clock_bias_m);
+      f.clock_bias_sigma_m(std::sqrt(std::max(0.0, result.fix.clock_bias_var_m2)));
+      f.n_gnbs(static_cast<uint32_t>(q.n_used));
+      f.residual_rms_m(q.residual_rms_m);
+      f.hdop(q.hdop);
+      f.heb_m(result.bound.heb_m);
+      f.quality(nr5g::msg::FIX_OK);
+      fix_w->write(f);
+      ++fixes;
+    };
+
+    auto cell_r = participant.reader<nr5g::msg::CellInfo>(
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
+          cells[m.gnb_id()] = nr5g::radio_msg::from_msg(m);
+          cell_list.clear();
+          for (const auto& [id, c] : cells) cell_list.push_back(c);
+          receiver.set_cells(cell_list);
+          assembler.set_expected(cell_list.size());
+          spdlog::info("cell {} learnt ({} known)", m.gnb_id(), cells.size());
+        });
+    auto prs_r = participant.reader<nr5g::msg::PrsObservation>(
+        nr5g::dds::topic::kPrs, [&](const nr5g::msg::PrsObservation& m, const nr5g::dds::ReceiveInfo& info) {
+          prs_counters = info.counters;
+          if (m.robot_id() != scenario.robot_id) return;
+          auto out = assembler.add(nr5g::radio_msg::from_msg(m));
+          for (const auto& o : out.late) {
+            const int64_t now = clock_ns < 0 ? o.stamp_ns : clock_ns + period_ns;
+            const auto r = receiver.measure(o, now);
+            if (r.reason != RejectReason::None) {
+              info.reject();
+              log_reject(r.reason, "late PRS of gNB " + std::to_string(o.gnb_id));
+            }
+          }
+          for (const auto& e : out.epochs) process(e);
+        });
+    while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+    }
+    {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      for (const auto& e : assembler.flush().epochs) process(e);
+    }
+    prs_r.reset();
+    cell_r.reset();
+    status.set_state("stopping");
+    const bool acked = meas_w->flush(5.0) && fix_w->flush(5.0);
+    std::string rejects;
+    for (std::size_t i = 1; i < receiver.rejects().size(); ++i)
+      if (receiver.rejects()[i])
+        rejects += fmt::format(" {}={}", nr5g::ue_receiver::to_string(static_cast<RejectReason>(i)),
+                               receiver.rejects()[i]);
+    spdlog::info("{} epochs, {} fixes; rejects:{}{}", epochs, fixes, rejects.empty() ? " none" : rejects,
+                 acked ? "" : " (some readers did not acknowledge everything)");
+    return 0;
+  });
+}
