@@ -495,7 +495,10 @@ void FixedLagSmoother::add_keyframe(time::Ns t, const Radio* r) {
   add_factor(ki, new ImuFactor(pre), nullptr, {ki.q, ki.p, ki.v, ki.b, kj.q, kj.p, kj.v, kj.b});
 
   if (cfg_.use_odometry && last_odom_ &&
-      std::fabs(time::to_sec(last_odom_->stamp_ns - t)) <= cfg_.odom_max_age_s) {
+      std::fabs(time::to_sec(last_odom_->stamp_ns - t)) <= cfg_.odom_max_age_s &&
+      (last_odom_factor_ns_ < 0 ||
+       time::to_sec(t - last_odom_factor_ns_) >= cfg_.odom_period_s - 1e-6)) {
+    last_odom_factor_ns_ = t;
     add_factor(kj,
                OdomResidual::create(last_odom_->v_B, last_odom_->v_sigma_mps * cfg_.odom_sigma_scale,
                                     cfg_.nonholonomic, cfg_.nonholonomic_sigma_mps),

@@ -28,6 +28,7 @@ SmootherConfig parse_smoother_config(const config::Node& root) {
       s.number("nonholonomic_sigma_mps", 1e-4, 10.0, c.nonholonomic_sigma_mps, "m/s");
   c.odom_sigma_scale = s.number("odom_sigma_scale", 0.01, 100.0, c.odom_sigma_scale);
   c.odom_max_age_s = s.number("odom_max_age_s", 0.0, 1.0, c.odom_max_age_s, "s");
+  c.odom_period_s = s.number("odom_period_s", 0.0, 10.0, c.odom_period_s, "s");
   c.coast_after_s = s.number("coast_after_s", 0.05, 60.0, c.coast_after_s, "s");
   c.coast_keyframe_period_s =
       s.number("coast_keyframe_period_s", 0.01, 10.0, c.coast_keyframe_period_s, "s");

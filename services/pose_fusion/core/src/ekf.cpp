@@ -92,7 +92,8 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
     last_gravity_ns_ = imu.stamp_ns;
     const Eigen::Vector3d f = imu.f_B - x_.b_a;
     if (std::fabs(f.norm() - 9.80665) < cfg_.gravity_max_deviation_mps2 &&
-        (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps) {
+        (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps &&
+        std::fabs(odom_vx_) < cfg_.gravity_max_speed_mps) {
       const Linearized L = gravity_model(x_, imu.f_B, cfg_.gravity_sigma_mps2);
       update(L.r, L.H, L.R, Stream::Gravity);
     } else {
@@ -161,7 +162,7 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   // the regression gives the mean heading of the track; turning adds |w| T / 2
   const double turn = std::fabs((last_imu_.w_B - x_.b_g).z()) *
                       (heading_track_.back().t - heading_track_.front().t) * 0.5;
-  const double s_y = std::max(0.01, std::sqrt(sig_noise * sig_noise + turn * turn));
+  const double s_y = std::max(cfg_.heading_min_sigma_rad, std::sqrt(sig_noise * sig_noise + turn * turn));
   const Eigen::Vector2d rp = so3::roll_pitch_of(x_.R_BtoW);
   x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
   x_.v_BinW = x_.R_BtoW * Eigen::Vector3d(odom_vx_, 0.0, 0.0);

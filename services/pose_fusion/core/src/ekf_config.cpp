@@ -27,6 +27,8 @@ EkfConfig parse_ekf_config(const config::Node& root) {
   c.gravity_max_rate_radps =
       s.number("gravity_max_rate_radps", 1e-3, 10.0, c.gravity_max_rate_radps, "rad/s");
   c.gravity_period_s = s.number("gravity_period_s", 0.0, 10.0, c.gravity_period_s, "s");
+  c.gravity_max_speed_mps =
+      s.number("gravity_max_speed_mps", 0.0, 100.0, c.gravity_max_speed_mps, "m/s");
   c.level_samples = static_cast<int>(s.integer("level_samples", 1, 100000, c.level_samples));
   c.heading_init_distance_m =
       s.number("heading_init_distance_m", 0.1, 100.0, c.heading_init_distance_m, "m");
@@ -34,6 +36,8 @@ EkfConfig parse_ekf_config(const config::Node& root) {
       s.number("heading_min_speed_mps", 0.01, 10.0, c.heading_min_speed_mps, "m/s");
   c.initial_yaw_sigma_rad =
       s.number("initial_yaw_sigma_rad", 1e-3, 10.0, c.initial_yaw_sigma_rad, "rad");
+  c.heading_min_sigma_rad =
+      s.number("heading_min_sigma_rad", 1e-4, 1.0, c.heading_min_sigma_rad, "rad");
   if (s.has("initial_yaw_rad"))
     c.initial_yaw_rad = s.number("initial_yaw_rad", -7.0, 7.0, "rad");
   c.initial_velocity_sigma_mps =

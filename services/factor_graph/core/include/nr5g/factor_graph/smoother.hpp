@@ -52,6 +52,7 @@ struct SmootherConfig {
   double nonholonomic_sigma_mps = 0.05;
   double odom_sigma_scale = 1.0;
   double odom_max_age_s = 0.05;               ///< odometry older than this is not attached
+  double odom_period_s = 0.2;                 ///< at most one odometry factor per period (slip is correlated)
   double coast_after_s = 0.5;                 ///< no radio for this long: coasting
   double coast_keyframe_period_s = 0.2;       ///< keyframes while coasting
   double max_imu_gap_s = 1.0;
@@ -152,6 +153,7 @@ class FixedLagSmoother {
   std::deque<Radio> pending_;
   std::deque<PositionFix> rssi_;
   std::optional<sim::OdomSample> last_odom_;
+  time::Ns last_odom_factor_ns_ = -1;
   time::Ns last_imu_ns_ = -1, last_odom_ns_ = -1, last_range_ns_ = -1, last_fix_ns_ = -1,
            last_rssi_ns_ = -1;
   time::Ns last_radio_ns_ = -1;

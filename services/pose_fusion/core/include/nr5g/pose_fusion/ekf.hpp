@@ -42,11 +42,16 @@ struct EkfConfig {
   double gravity_max_deviation_mps2 = 0.3;  ///< use only when | |f| - g | below this
   double gravity_max_rate_radps = 0.2;      ///< and |w| below this
   double gravity_period_s = 0.1;
+  /// and only while the wheels say (nearly) still: a centripetal or forward
+  /// acceleration hardly changes |f| but tilts it, and it is correlated over
+  /// seconds, so using it while moving makes roll/pitch overconfident.
+  double gravity_max_speed_mps = 0.05;
   // Initialisation
   int level_samples = 20;               ///< IMU samples averaged for the initial roll/pitch
   double heading_init_distance_m = 2.0; ///< travel needed to initialise yaw from fixes
   double heading_min_speed_mps = 0.2;   ///< fixes used only while odometry says moving
   double initial_yaw_sigma_rad = 3.0;   ///< until the heading is initialised
+  double heading_min_sigma_rad = 0.03;  ///< floor of the motion heading's sigma (tilted lever arm, slip)
   std::optional<double> initial_yaw_rad;  ///< known start heading: no motion initialisation
   double initial_velocity_sigma_mps = 0.5;
   // Input validation
