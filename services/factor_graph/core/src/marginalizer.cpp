@@ -35,16 +35,17 @@ void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout,
     }
     Eigen::VectorXd r(m);
     if (!f.cost->Evaluate(f.blocks.data(), r.data(), jac_ptrs.data())) continue;
-    // Tangent Jacobian of every block inside the layout.
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+    // Tangent Jacobian of every block inside the layout; H, g accumulated
+    // block by block (a factor touches a few blocks of a wide layout).
+    std::vector<std::pair<int, Eigen::MatrixXd>> Jt;
     for (std::size_t k = 0; k < sizes.size(); ++k) {
       if (!layout.contains(f.blocks[k])) continue;
       const int off = layout.offset(f.blocks[k]);
       if (layout.is_rotation(f.blocks[k])) {
         const Eigen::Map<const Eigen::Quaterniond> q(f.blocks[k]);
-        J.middleCols(off, 3) = J_amb[k] * quaternion_plus_jacobian(Eigen::Quaterniond(q));
+        Jt.emplace_back(off, J_amb[k] * quaternion_plus_jacobian(Eigen::Quaterniond(q)));
       } else {
-        J.middleCols(off, sizes[k]) = J_amb[k];
+        Jt.emplace_back(off, J_amb[k]);
       }
     }
     if (f.loss != nullptr) {
@@ -52,10 +53,16 @@ void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout,
       f.loss->Evaluate(r.squaredNorm(), rho);
       const double w = std::sqrt(std::max(rho[1], 0.0));
       r *= w;
-      J *= w;
+      for (auto& b : Jt) b.second *= w;
     }
-    H.noalias() += J.transpose() * J;
-    g.noalias() += J.transpose() * r;
+    for (std::size_t a = 0; a < Jt.size(); ++a) {
+      const auto& [oa, Ja] = Jt[a];
+      g.segment(oa, Ja.cols()).noalias() += Ja.transpose() * r;
+      for (std::size_t b = 0; b < Jt.size(); ++b) {
+        const auto& [ob, Jb] = Jt[b];
+        H.block(oa, ob, Ja.cols(), Jb.cols()).noalias() += Ja.transpose() * Jb;
+      }
+    }
   }
 }
 
