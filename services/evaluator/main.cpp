@@ -65,7 +65,11 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           status.set_scenario_time(m.header().stamp_ns());
-          track("ground_truth", layout.ground_truth_tum()).add({m.header().stamp_ns(), vec(m.p_BinW()), quat(m.q_BtoW())});
+          const Eigen::Quaterniond q = quat(m.q_BtoW());
+          track("ground_truth", layout.ground_truth_tum()).add({m.header().stamp_ns(), vec(m.p_BinW()), q});
+          // The UE antenna's true track: what a 5G fix (ue_fix) is scored against.
+          track("ground_truth_antenna", layout.scenario_dir() + "/ground_truth_antenna.tum")
+              .add({m.header().stamp_ns(), vec(m.p_BinW()) + q * scenario.p_AinB, q});
         });
     auto fix = participant.reader<nr5g::msg::UeFix>(
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {

@@ -1,12 +1,41 @@
 // nr5g_report RUN_DIR: the tables of a run, recomputed from its TUM files.
 // (The paper's Table 1/2 layout with prior/post segments arrives with the
 // full evaluator; today: ground truth coverage and each estimate's 2D error.)
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "nr5g/evaluator/metrics.hpp"
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// RMS over epochs of bound.csv's heb_m column (NaN rows: no bound), or NaN.
+double rms_heb(const fs::path& bound_csv) {
+  std::ifstream in(bound_csv);
+  std::string line;
+  if (!in || !std::getline(in, line)) return std::nan("");
+  double sum2 = 0.0;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    std::istringstream is(line);
+    std::string cell;
+    for (int col = 0; col < 5 && std::getline(is, cell, ','); ++col)
+      if (col == 4) {
+        const double v = std::strtod(cell.c_str(), nullptr);
+        if (std::isfinite(v)) {
+          sum2 += v * v;
+          ++n;
+        }
+      }
+  }
+  return n ? std::sqrt(sum2 / static_cast<double>(n)) : std::nan("");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
@@ -39,22 +68,28 @@ int main(int argc, char** argv) {
     bool header = false;
     for (const auto& sdir : scenarios) {
       const auto gt = nr5g::eval::read_tum((sdir / "ground_truth.tum").string());
+      // 5G fixes locate the UE antenna: score them against its true track.
+      const bool have_antenna = fs::exists(sdir / "ground_truth_antenna.tum");
+      const auto gt_antenna = have_antenna ? nr5g::eval::read_tum((sdir / "ground_truth_antenna.tum").string()) : gt;
+      const double heb = rms_heb(sdir / "bound.csv");
       std::vector<fs::path> files;
       for (const auto& p : fs::recursive_directory_iterator(sdir))
         if (p.path().extension() == ".tum" && p.path().parent_path() != sdir) files.push_back(p.path());
+      // (ground_truth*.tum sit in the scenario folder itself and are not estimates)
       std::sort(files.begin(), files.end());
       for (const auto& f : files) {
         if (!header) {
-          std::printf("\n| scenario | profile | estimate | samples | rate Hz | 2D RMSE m | mean m | std m | max m |\n");
-          std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|\n");
+          std::printf("\n| scenario | profile | estimate | samples | rate Hz | 2D RMSE m | mean m | std m | max m | bound (HEB, RMS) m |\n");
+          std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
           header = true;
         }
         const auto est = nr5g::eval::read_tum(f.string());
         const auto s = nr5g::eval::summarize(est);
-        const auto e = nr5g::eval::error_2d(gt, est);
-        std::printf("| %s | %s | %s | %zu | %.1f | %.3f | %.3f | %.3f | %.3f |\n", sdir.filename().c_str(),
+        const bool is_fix = f.stem() == "ue_fix";
+        const auto e = nr5g::eval::error_2d(is_fix ? gt_antenna : gt, est);
+        std::printf("| %s | %s | %s | %zu | %.1f | %.4f | %.4f | %.4f | %.4f | %s |\n", sdir.filename().c_str(),
                     f.parent_path().filename().c_str(), f.stem().c_str(), s.count, s.rate_hz, e.rmse_m, e.mean_m,
-                    e.std_m, e.max_m);
+                    e.std_m, e.max_m, std::isfinite(heb) ? std::to_string(heb).substr(0, 7).c_str() : "-");
       }
     }
     if (!header) std::printf("\n(no estimates recorded in this run yet)\n");

@@ -3,60 +3,13 @@
 // epoch and per gNB (the others muted in its slot), the PRS resource received
 // at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
 // the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv.
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
+#include "nr5g/gnb_emulator/bound_writer.hpp"
 #include "nr5g/gnb_emulator/epoch_scheduler.hpp"
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/radio_msg/convert.hpp"
-
-namespace {
-
-/// bound.csv: one row per epoch, the CRLB of every configured gNB (NaN when
-/// it did not transmit, e.g. in an outage) and the PEB/HEB at the true position.
-class BoundWriter {
- public:
-  BoundWriter(const std::string& path, const std::vector<nr5g::radio::CellConfig>& cells)
-      : path_(path), cells_(cells) {
-    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-    f_ = std::fopen((path + ".part").c_str(), "w");
-    if (!f_) throw std::runtime_error("cannot write " + path + ".part");
-    std::fprintf(f_, "stamp_s,epoch,n_gnbs,peb_m,heb_m");
-    for (const auto& c : cells_) std::fprintf(f_, ",crlb_m_gnb%u", c.gnb_id);
-    for (const auto& c : cells_) std::fprintf(f_, ",snr_out_db_gnb%u", c.gnb_id);
-    std::fprintf(f_, "\n");
-  }
-  ~BoundWriter() { close(); }
-  void write(const nr5g::gnb_emulator::EpochBound& b) {
-    std::fprintf(f_, "%.9f,%lld,%zu,%.6g,%.6g", nr5g::time::to_sec(b.stamp_ns), static_cast<long long>(b.epoch_index),
-                 b.gnb_ids.size(), b.observable ? b.peb_m : std::nan(""), b.observable ? b.heb_m : std::nan(""));
-    for (int pass = 0; pass < 2; ++pass)
-      for (const auto& c : cells_) {
-        double v = std::nan("");
-        for (std::size_t i = 0; i < b.gnb_ids.size(); ++i)
-          if (b.gnb_ids[i] == c.gnb_id) v = pass == 0 ? b.range_crlb_m[i] : b.snr_out_db[i];
-        std::fprintf(f_, ",%.6g", v);
-      }
-    std::fprintf(f_, "\n");
-  }
-  void close() {
-    if (!f_) return;
-    std::fclose(f_);
-    f_ = nullptr;
-    std::filesystem::rename(path_ + ".part", path_);
-  }
-
- private:
-  std::string path_;
-  std::vector<nr5g::radio::CellConfig> cells_;
-  std::FILE* f_ = nullptr;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("gnb_emulator", "nr5g-sam gnb_emulator: 5G NR cells, PRS and CSI-RSSI at the UE");
@@ -69,15 +22,15 @@ int main(int argc, char** argv) {
     const auto channel = nr5g::gnb_emulator::parse_channel(scenario.root);
     nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, channel);
     nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
-    std::unique_ptr<BoundWriter> bound;
-    if (!out.empty()) bound = std::make_unique<BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);
+    std::unique_ptr<nr5g::gnb_emulator::BoundWriter> bound;
+    if (!out.empty()) bound = std::make_unique<nr5g::gnb_emulator::BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);
 
     nr5g::dds::Participant participant("gnb_emulator", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
     auto cell_w = participant.writer<nr5g::msg::CellInfo>(nr5g::dds::topic::kCellInfo);
     auto prs_w = participant.writer<nr5g::msg::PrsObservation>(nr5g::dds::topic::kPrs);
     for (const auto& c : cells) {
-      auto m = nr5g::radio_msg::to_msg(radio, c, 0);
+      auto m = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(cells.size()), 0);
       cell_w->write(m);
     }
     spdlog::info("{} cells on {} ({} at {:.3f} GHz, {} kHz SCS, {} PRBs{}), PRS epochs at {:.1f} Hz", cells.size(),

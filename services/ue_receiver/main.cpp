@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     nr5g::ue_receiver::EpochAssembler assembler(0);
     std::map<uint32_t, nr5g::radio::CellConfig> cells;
     std::vector<nr5g::radio::CellConfig> cell_list;
+    std::atomic<uint32_t> announced{0};
     int64_t clock_ns = -1;  // latest accepted epoch: the receiver's notion of now
     nr5g::log::RateLimiter reject_log;
     uint64_t fixes = 0, epochs = 0;
@@ -131,12 +133,28 @@ int main(int argc, char** argv) {
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
         nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
           cells[m.gnb_id()] = nr5g::radio_msg::from_msg(m);
+          announced = m.n_cells();
           cell_list.clear();
           for (const auto& [id, c] : cells) cell_list.push_back(c);
           receiver.set_cells(cell_list);
           assembler.set_expected(cell_list.size());
           spdlog::info("cell {} learnt ({} known)", m.gnb_id(), cells.size());
         });
+    // Subscribe to the PRS only once every announced cell is known, so that
+    // no epoch is lost to "unknown gNB" at the start.
+    const auto t_cells = nr5g::time::steady_now_ns();
+    auto have_cells = [&] {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      return announced.load() > 0 && cells.size() >= announced.load();
+    };
+    while (!have_cells() && !nr5g::shutdown_requested()) {
+      if (nr5g::time::to_sec(nr5g::time::steady_now_ns() - t_cells) > service.args().wait_timeout_s) {
+        spdlog::warn("{} of {} announced cells known after {:.0f} s: going on with those", cells.size(),
+                     announced.load(), service.args().wait_timeout_s);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
     auto prs_r = participant.reader<nr5g::msg::PrsObservation>(
         nr5g::dds::topic::kPrs, [&](const nr5g::msg::PrsObservation& m, const nr5g::dds::ReceiveInfo& info) {
           prs_counters = info.counters;

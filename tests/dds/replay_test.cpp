@@ -20,10 +20,19 @@ std::vector<std::string> lines_of(const std::string& path) {
 TEST(Replay, RobotSimReplaysExportedLogsIntoTheSameGroundTruth) {
   const std::string dir = testing::TempDir() + "/replay_test";
   std::filesystem::remove_all(dir);
-  // A short scenario keeps the export small.
+  // smoke cut to 8 s keeps the export small.
   const std::string scenario = dir + "/short.yaml";
   std::filesystem::create_directories(dir);
-  std::ofstream(scenario) << "name: short\nseed: 5\nduration_s: 8\n";
+  {
+    std::ifstream in(std::string(NR5G_SOURCE_DIR) + "/config/scenarios/smoke.yaml");
+    std::ofstream outf(scenario);
+    std::string l;
+    while (std::getline(in, l)) {
+      if (l.rfind("name:", 0) == 0) l = "name: short";
+      if (l.rfind("duration_s:", 0) == 0) l = "duration_s: 8";
+      outf << l << "\n";
+    }
+  }
   auto [code, out] = nr5g::test::run({nr5g::test::bin("batch_runner"), "-s", scenario, "-o", dir + "/batch"});
   ASSERT_EQ(code, 0) << out;
   // Replay needs the logs; export them with the same cut.

@@ -3,7 +3,8 @@ add_library(nr5g_gnb_emulator_core
   src/channel_config.cpp
   src/shadow_field.cpp
   src/gnb_emulator.cpp
-  src/epoch_scheduler.cpp)
+  src/epoch_scheduler.cpp
+  src/bound_writer.cpp)
 add_library(nr5g::gnb_emulator_core ALIAS nr5g_gnb_emulator_core)
 target_include_directories(nr5g_gnb_emulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_gnb_emulator_core PUBLIC nr5g::radio nr5g::common PRIVATE nr5g_warnings)

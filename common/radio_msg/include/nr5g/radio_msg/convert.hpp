@@ -9,7 +9,9 @@
 
 namespace nr5g::radio_msg {
 
-msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, int64_t stamp_ns);
+/// `n_cells`: how many cells the network announces in all.
+msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, uint32_t n_cells,
+                     int64_t stamp_ns);
 radio::CellConfig from_msg(const msg::CellInfo& m);
 
 /// Fills `out` (reusing its RE buffer). Throws std::length_error when the

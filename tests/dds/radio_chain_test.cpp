@@ -1,0 +1,117 @@
+// The radio chain over DDS: gnb_emulator -> ue_receiver, through the launcher
+// and against bad input.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "nr5g/common/scenario.hpp"
+#include "nr5g/dds/participant.hpp"
+#include "nr5g/evaluator/metrics.hpp"
+#include "nr5g/gnb_emulator/gnb_emulator.hpp"
+#include "nr5g/radio_msg/convert.hpp"
+#include "process.hpp"
+
+namespace {
+
+template <class Pred>
+bool eventually(Pred pred, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return pred();
+}
+
+std::size_t count_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  std::string l;
+  while (std::getline(in, l)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(RadioChainDds, SmokeGivesAFixEveryEpochThroughTheLauncher) {
+  const std::string out = testing::TempDir() + "/radio_chain";
+  std::filesystem::remove_all(out);
+  const auto [code, log] = nr5g::test::run(
+      {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
+       "scenario=smoke", "--set", "rate=10", "--set", "out=" + out, "--set", "domain=131"},
+      {}, std::chrono::seconds(120));
+  ASSERT_EQ(code, 0) << log;
+  // smoke: 60 s of 10 Hz PRS epochs, stamps 0 .. 60 s
+  const auto fixes = nr5g::eval::read_tum(out + "/smoke/default/ue_fix.tum");
+  EXPECT_GE(fixes.size(), 595u) << log;
+  EXPECT_EQ(count_lines(out + "/smoke/bound.csv"), 602u) << "header + 601 epochs";
+  const auto antenna = nr5g::eval::read_tum(out + "/smoke/ground_truth_antenna.tum");
+  const auto e = nr5g::eval::error_2d(antenna, fixes);
+  EXPECT_EQ(e.count, fixes.size());
+  EXPECT_LT(e.rmse_m, 0.05) << "smoke is LoS with a high SNR: centimetres at worst";
+}
+
+// Bad PRS never crashes the receiver: each is rejected, counted in
+// nr5g/status, and good epochs still give fixes.
+TEST(UeReceiverDds, BadPrsIsRejectedCountedAndSurvived) {
+  const int domain = 132;
+  const auto scenario = nr5g::load_scenario("smoke", "default");
+  const auto radio = nr5g::radio::parse_radio(scenario.root);
+  const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
+  nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, nr5g::gnb_emulator::parse_channel(scenario.root));
+
+  nr5g::dds::Options opts;
+  opts.domain = domain;
+  nr5g::dds::Participant p("bad_input_test", opts);
+  auto cell_w = p.writer<nr5g::msg::CellInfo>(nr5g::dds::topic::kCellInfo);
+  auto prs_w = p.writer<nr5g::msg::PrsObservation>(nr5g::dds::topic::kPrs);
+  std::atomic<int> fixes{0};
+  std::atomic<uint64_t> prs_rejected{0};
+  auto fix_r = p.reader<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix,
+                                          [&](const nr5g::msg::UeFix&, const nr5g::dds::ReceiveInfo&) { ++fixes; });
+  auto status_r = p.reader<nr5g::msg::ProcessStatus>(
+      nr5g::dds::topic::kStatus, [&](const nr5g::msg::ProcessStatus& s, const nr5g::dds::ReceiveInfo&) {
+        if (s.process() != "ue_receiver") return;
+        for (const auto& t : s.topics())
+          if (t.topic() == "nr5g/prs" && !t.is_writer()) prs_rejected = t.rejected();
+      });
+  for (const auto& c : cells) {
+    auto m = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(cells.size()), 0);
+    cell_w->write(m);
+  }
+  nr5g::test::Process rx({nr5g::test::bin("ue_receiver"), "--scenario", "smoke", "--domain", std::to_string(domain),
+                          "--wait", "nr5g/ue_fix:1"});
+  ASSERT_TRUE(eventually([&] { return prs_w->matched() >= 1; }, std::chrono::seconds(20))) << rx.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the latched cells arrive
+
+  const int64_t period = emulator.epoch_period_ns();
+  nr5g::msg::PrsObservation m;
+  auto send_epoch = [&](int64_t k, const std::function<void(nr5g::radio::PrsObservation&)>& corrupt) {
+    for (auto o : emulator.epoch(k, k * period, Eigen::Vector3d(0, 0, 1))) {
+      corrupt(o);
+      nr5g::radio_msg::to_msg(o, scenario.robot_id, m);
+      prs_w->write(m);
+    }
+  };
+  send_epoch(0, [](nr5g::radio::PrsObservation&) {});
+  send_epoch(1, [](nr5g::radio::PrsObservation& o) { o.res[3] = {std::nanf(""), 0.0f}; });    // NaN RE
+  send_epoch(2, [](nr5g::radio::PrsObservation& o) { o.gnb_id += 100; });                      // unknown gNBs
+  send_epoch(3, [](nr5g::radio::PrsObservation& o) { o.res.resize(o.res.size() / 2); });       // wrong layout
+  send_epoch(4, [](nr5g::radio::PrsObservation& o) { o.rssi_dbm = INFINITY; });                // inf RSSI
+  send_epoch(5, [](nr5g::radio::PrsObservation&) {});
+  send_epoch(6, [](nr5g::radio::PrsObservation&) {});  // closes epoch 5 (and is itself flushed at the end)
+
+  EXPECT_TRUE(eventually([&] { return fixes.load() >= 2; }, std::chrono::seconds(10))) << rx.output();
+  // 4 corrupted epochs of 5 observations each
+  EXPECT_TRUE(eventually([&] { return prs_rejected.load() >= 20; }, std::chrono::seconds(10)))
+      << "rejected " << prs_rejected.load() << "\n" << rx.output();
+  EXPECT_TRUE(rx.running()) << rx.output();
+  rx.signal(SIGINT);
+  EXPECT_EQ(rx.wait(std::chrono::seconds(20)), 0) << rx.output();
+  EXPECT_EQ(fixes.load(), 3) << "epochs 0, 5 and 6 only\n" << rx.output();
+  EXPECT_NE(rx.output().find("non_finite"), std::string::npos) << rx.output();
+  EXPECT_NE(rx.output().find("unknown_gnb"), std::string::npos) << rx.output();
+}
