@@ -106,3 +106,4 @@ ue_receiver:
 profiles:
   paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
     ue_receiver: {profile: paper}
+    factor_graph: {coupling: loose, rssi_policy: swap}    # the EKF pose as the NR5G factor; RSSI swapped in

@@ -9,7 +9,7 @@ description: the paper's experiment, every process on this host over DDS (loopba
 vars:
   scenario: paper_fr1
   profile: default
-  rate: "40"
+  rate: "8"
   out: results/manual
   domain: "0"
 env:
@@ -18,12 +18,17 @@ env:
 processes:
   - name: robot_sim
     command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}",
-              --wait, "nr5g/ground_truth:2"]
+              --wait, "nr5g/ground_truth:2", --wait, "nr5g/imu:2", --wait, "nr5g/wheel_odom:2"]
     ends_stack: true
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
   - name: ue_receiver
-    command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:1"]
+    command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:2"]
+  - name: pose_fusion
+    command: [pose_fusion, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_pose:1"]
+  - name: factor_graph
+    command: [factor_graph, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+              --wait, "nr5g/localization:1"]
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]

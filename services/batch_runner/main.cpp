@@ -1,8 +1,8 @@
 // batch_runner: the cores of every service chained in one process, without
 // DDS, as fast as the CPU allows and bit-for-bit deterministic. It writes the
 // same results layout as a DDS run (docs/evaluation.md), so the two can be
-// compared. Today: robot_sim -> gnb_emulator -> ue_receiver; later stages
-// plug in here.
+// compared: robot_sim -> gnb_emulator -> ue_receiver -> pose_fusion (EKF)
+// and factor_graph (smoother); rem_mapper plugs in here next.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +19,8 @@
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
+#include "nr5g/factor_graph/smoother.hpp"
+#include "nr5g/pose_fusion/ekf.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
 namespace {
@@ -40,7 +42,20 @@ class CutSource : public nr5g::sim::SensorSource {
 };
 
 struct Counts {
-  uint64_t truth = 0, imu = 0, odom = 0, epochs = 0, fixes = 0;
+  uint64_t truth = 0, imu = 0, odom = 0, epochs = 0, fixes = 0, poses = 0, localizations = 0;
+};
+
+/// A TUM file opened on its first pose, so a run leaves only what it produced.
+struct LazyTum {
+  std::string path;
+  std::unique_ptr<nr5g::eval::TumWriter> tum;
+  void write(nr5g::time::Ns t, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+    if (!tum) tum = std::make_unique<nr5g::eval::TumWriter>(path);
+    tum->write({t, p, q});
+  }
+  void close() {
+    if (tum) tum->close();
+  }
 };
 
 Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double duration_s,
@@ -50,7 +65,16 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
   nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, nr5g::gnb_emulator::parse_channel(scenario.root));
   nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
-  nr5g::ue_receiver::UeReceiver receiver(radio, cells, nr5g::ue_receiver::parse_ue_receiver(scenario.root));
+  const auto rx_cfg = nr5g::ue_receiver::parse_ue_receiver(scenario.root);
+  nr5g::ue_receiver::UeReceiver receiver(radio, cells, rx_cfg);
+  const bool tdoa = rx_cfg.ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
+  auto ekf_cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
+  ekf_cfg.p_AinB = scenario.p_AinB;
+  nr5g::pose_fusion::Ekf ekf(ekf_cfg);
+  auto fg_cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
+  fg_cfg.p_AinB = scenario.p_AinB;
+  const bool loose = fg_cfg.coupling == nr5g::factor_graph::Coupling::Loose;
+  nr5g::factor_graph::FixedLagSmoother smoother(fg_cfg);
 
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
   const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
@@ -59,8 +83,11 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   nr5g::eval::TumWriter gt(layout.ground_truth_tum());
   nr5g::eval::TumWriter gt_antenna(layout.scenario_dir() + "/ground_truth_antenna.tum");
   nr5g::gnb_emulator::BoundWriter bound(layout.scenario_dir() + "/bound.csv", cells);
-  std::unique_ptr<nr5g::eval::TumWriter> fix_tum;
+  LazyTum fix_tum{layout.estimate_tum("ue_fix"), nullptr};
+  LazyTum pose_tum{layout.estimate_tum("ue_pose"), nullptr};
+  LazyTum loc_tum{layout.estimate_tum("localization"), nullptr};
   Counts n;
+  nr5g::time::Ns next_fix_ns = 0;
   while (auto ev = source.next()) {
     if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev)) {
       ++n.truth;
@@ -72,21 +99,65 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         bound.write(nr5g::gnb_emulator::epoch_bound(e, obs, cells));
         if (obs.empty()) continue;  // every gNB in outage
         const auto r = receiver.process_epoch(obs, e.stamp_ns, e.stamp_ns);
+        if (!loose) {
+          // Tight coupling: the usable ranges straight into the graph (ue_measurements).
+          nr5g::pose_fusion::RangeEpoch re;
+          re.stamp_ns = e.stamp_ns;
+          re.tdoa = tdoa;
+          for (const auto& m : r.ranges)
+            if (m.reason == nr5g::ue_receiver::RejectReason::None)
+              for (const auto& c : cells)
+                if (c.gnb_id == m.gnb_id) re.ranges.push_back({m.gnb_id, c.p_GinW, m.range_m, m.sigma_m});
+          if (!re.ranges.empty()) smoother.add_range_epoch(re);
+        }
         if (r.reason != nr5g::ue_receiver::RejectReason::None) continue;
-        if (!fix_tum) fix_tum = std::make_unique<nr5g::eval::TumWriter>(layout.estimate_tum("ue_fix"));
-        fix_tum->write({e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity()});
+        fix_tum.write(e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity());
         ++n.fixes;
+        nr5g::pose_fusion::PositionFix f;
+        f.stamp_ns = e.stamp_ns;
+        f.p_inW = r.fix.p_UinW;
+        f.cov = r.fix.cov_p_m2;
+        f.point = nr5g::pose_fusion::FixPoint::Antenna;
+        ekf.process_fix(f);
       }
-    } else if (std::holds_alternative<nr5g::sim::ImuSample>(*ev)) {
+    } else if (const auto* imu = std::get_if<nr5g::sim::ImuSample>(&*ev)) {
       ++n.imu;
-    } else {
+      ekf.process_imu(*imu);
+      smoother.add_imu(*imu);
+      const auto p = ekf.state();
+      if (p.valid) {
+        pose_tum.write(p.stamp_ns, p.p_BinW, p.q_BtoW);
+        ++n.poses;
+        // Loose coupling (the paper's NR5G factor): the EKF pose once per 5G epoch.
+        if (loose && p.stamp_ns >= next_fix_ns) {
+          next_fix_ns = (p.stamp_ns / emulator.epoch_period_ns() + 1) * emulator.epoch_period_ns();
+          nr5g::pose_fusion::PositionFix f;
+          f.stamp_ns = p.stamp_ns;
+          f.p_inW = p.p_BinW;
+          f.cov = p.cov_p_theta.topLeftCorner<3, 3>();
+          f.point = nr5g::pose_fusion::FixPoint::Base;
+          smoother.add_position_fix(f);
+        }
+      }
+      const auto l = smoother.latest();
+      if (l.valid) {
+        loc_tum.write(l.stamp_ns, l.p_BinW, l.q_BtoW);
+        ++n.localizations;
+      }
+    } else if (const auto* odom = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
       ++n.odom;
+      ekf.process_odom(*odom);
+      smoother.add_odom(*odom);
     }
   }
   gt.close();
   gt_antenna.close();
   bound.close();
-  if (fix_tum) fix_tum->close();
+  fix_tum.close();
+  pose_tum.close();
+  loc_tum.close();
+  std::filesystem::create_directories(layout.profile_dir());
+  smoother.write_tum(layout.estimate_tum("localization_smoothed"));
   if (!export_csv.empty()) {
     CutSource src(nr5g::sim::make_sim_source(sim_cfg), end_ns);
     nr5g::sim::write_csv(export_csv + "/" + scenario.name, src);
@@ -119,8 +190,9 @@ int main(int argc, char** argv) {
         const nr5g::Scenario scenario = nr5g::load_scenario(scenario_name, profile);
         const auto t0 = nr5g::time::steady_now_ns();
         const Counts n = run_one(scenario, out, duration_s, export_csv);
-        spdlog::info("{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes in {:.1f} s -> {}",
-                     scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes,
+        spdlog::info("{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
+                     "{} localizations in {:.1f} s -> {}",
+                     scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes, n.poses, n.localizations,
                      nr5g::time::to_sec(nr5g::time::steady_now_ns() - t0), out + "/" + scenario.name);
       }
     }

@@ -1,0 +1,127 @@
+// factor_graph: the FEB. A Ceres fixed-lag smoother over keyframes at the 5G
+// epochs: IMU preintegration, ranges per gNB straight from
+// nr5g/ue_measurements (`default`, tight) or the EKF's nr5g/ue_pose (`paper`,
+// loose, the paper's NR5G factor), wheel odometry and the RSSI pose. The
+// latest optimised state propagated with every IMU sample is
+// nr5g/localization at 200 Hz, the product's main output. At the end the
+// smoothed trajectory is written to <out>/<scenario>/<profile>/.
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "nr5g/common/log.hpp"
+#include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/service.hpp"
+#include "nr5g/dds/status.hpp"
+#include "nr5g/factor_graph/smoother.hpp"
+#include "nr5g/pose_fusion_msg/convert.hpp"
+#include "nr5g/radio/cells.hpp"
+#include "nr5g/ue_receiver/ue_receiver.hpp"
+
+int main(int argc, char** argv) {
+  nr5g::dds::Service service("factor_graph", "nr5g-sam factor_graph: the NR5G-SAM fixed-lag smoother (FEB)");
+  std::string out;
+  service.cli().add_option("--out,-o", out, "run directory: write the smoothed trajectory there (empty: none)");
+
+  return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
+    auto cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
+    cfg.p_AinB = scenario.p_AinB;
+    const bool loose = cfg.coupling == nr5g::factor_graph::Coupling::Loose;
+    const bool tdoa =
+        nr5g::ue_receiver::parse_ue_receiver(scenario.root).ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
+    const int64_t epoch_ns =
+        static_cast<int64_t>(std::llround(1e9 / nr5g::radio::parse_radio(scenario.root).epoch_hz));
+    nr5g::factor_graph::FixedLagSmoother smoother(cfg);
+
+    nr5g::dds::Participant participant("factor_graph", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    auto loc_w = participant.writer<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kLocalization);
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+    status.set_state("running");
+    spdlog::info("{} coupling ({}), window of {} keyframes", loose ? "loose" : "tight",
+                 loose ? "the paper's NR5G factor from nr5g/ue_pose" : "ranges from nr5g/ue_measurements",
+                 cfg.window_size);
+
+    std::map<uint32_t, Eigen::Vector3d> gnbs;
+    nr5g::msg::PoseEstimate msg_out;
+    uint64_t published = 0;
+    int64_t next_fix_ns = 0;
+    bool coasting = false;
+    auto cell_r = participant.reader<nr5g::msg::CellInfo>(
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
+          gnbs[m.gnb_id()] = Eigen::Vector3d(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z());
+        });
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::UeMeasurements>> meas_r;
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimate>> ue_pose_r;
+    if (loose) {
+      // The paper's NR5G factor: the EKF pose, one per 5G epoch.
+      ue_pose_r = participant.reader<nr5g::msg::PoseEstimate>(
+          nr5g::dds::topic::kUePose, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
+            if (m.robot_id() != scenario.robot_id || m.header().stamp_ns() < next_fix_ns) return;
+            next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
+            smoother.add_position_fix(nr5g::pose_fusion_msg::position_of(m));
+          });
+    } else {
+      meas_r = participant.reader<nr5g::msg::UeMeasurements>(
+          nr5g::dds::topic::kUeMeasurements,
+          [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
+            if (m.robot_id() != scenario.robot_id) return;
+            const auto e = nr5g::pose_fusion_msg::from_msg(m, gnbs, tdoa);
+            if (e.ranges.empty()) {
+              info.reject();  // nothing usable (unknown gNBs or no valid range)
+              return;
+            }
+            smoother.add_range_epoch(e);
+          });
+    }
+    auto rssi_r = participant.reader<nr5g::msg::RssiPose>(
+        nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::pose_fusion_msg::from_msg(m));
+        });
+    auto odom_r = participant.reader<nr5g::msg::WheelOdom>(
+        nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() == scenario.robot_id) smoother.add_odom(nr5g::pose_fusion_msg::from_msg(m));
+        });
+    auto imu_r = participant.reader<nr5g::msg::Imu>(
+        nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() != scenario.robot_id) return;
+          smoother.add_imu(nr5g::pose_fusion_msg::from_msg(m));
+          status.set_scenario_time(m.header().stamp_ns());
+          const auto s = smoother.latest();
+          if (!s.valid) return;
+          if (s.coasting != coasting) {
+            coasting = s.coasting;
+            if (coasting) {
+              spdlog::warn("no radio at t = {:.2f} s: coasting on IMU and wheel odometry", nr5g::time::to_sec(s.stamp_ns));
+              status.set_state("degraded", "no radio: coasting on IMU and wheel odometry");
+            } else {
+              spdlog::info("radio back at t = {:.2f} s", nr5g::time::to_sec(s.stamp_ns));
+              status.set_state("running");
+            }
+          }
+          nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, msg_out);
+          loc_w->write(msg_out);
+          ++published;
+        });
+    while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+    }
+    imu_r.reset();
+    odom_r.reset();
+    rssi_r.reset();
+    meas_r.reset();
+    ue_pose_r.reset();
+    cell_r.reset();
+    status.set_state("stopping");
+    const bool acked = loc_w->flush(5.0);
+    std::lock_guard<std::mutex> lock(participant.callback_mutex());
+    if (!out.empty()) {
+      const std::string dir = out + "/" + scenario.name + "/" + scenario.profile;
+      std::filesystem::create_directories(dir);
+      const std::string path = dir + "/localization_smoothed.tum";
+      if (!smoother.write_tum(path)) spdlog::error("cannot write {}", path);
+    }
+    spdlog::info("published {} localization samples; {}{}", published, smoother.counters().summary(),
+                 acked ? "" : " (some readers did not acknowledge everything)");
+    return 0;
+  });
+}

@@ -1,0 +1,57 @@
+// pose_fusion: the UEB's EKF (the paper used robot_localization). Predicts
+// with every IMU sample, updates with 5G fixes (their covariance) and wheel
+// odometry, and publishes nr5g/ue_pose at IMU rate.
+#include "nr5g/common/log.hpp"
+#include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/service.hpp"
+#include "nr5g/dds/status.hpp"
+#include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/pose_fusion_msg/convert.hpp"
+
+int main(int argc, char** argv) {
+  nr5g::dds::Service service("pose_fusion", "nr5g-sam pose_fusion: EKF of IMU, wheel odometry and 5G fixes (UEB)");
+
+  return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
+    auto cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
+    cfg.p_AinB = scenario.p_AinB;
+    nr5g::pose_fusion::Ekf ekf(cfg);
+
+    nr5g::dds::Participant participant("pose_fusion", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    auto pose_w = participant.writer<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kUePose);
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+    status.set_state("running");
+
+    nr5g::msg::PoseEstimate out;
+    uint64_t published = 0;
+    auto fix_r = participant.reader<nr5g::msg::UeFix>(
+        nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::pose_fusion_msg::from_msg(m));
+        });
+    auto odom_r = participant.reader<nr5g::msg::WheelOdom>(
+        nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() == scenario.robot_id) ekf.process_odom(nr5g::pose_fusion_msg::from_msg(m));
+        });
+    auto imu_r = participant.reader<nr5g::msg::Imu>(
+        nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() != scenario.robot_id) return;
+          ekf.process_imu(nr5g::pose_fusion_msg::from_msg(m));
+          status.set_scenario_time(m.header().stamp_ns());
+          const auto s = ekf.state();
+          if (!s.valid) return;
+          nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, out);
+          pose_w->write(out);
+          ++published;
+        });
+    while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+    }
+    imu_r.reset();
+    odom_r.reset();
+    fix_r.reset();
+    status.set_state("stopping");
+    const bool acked = pose_w->flush(5.0);
+    spdlog::info("published {} poses; {}{}", published, ekf.counters().summary(),
+                 acked ? "" : " (some readers did not acknowledge everything)");
+    return 0;
+  });
+}
