@@ -9,7 +9,7 @@ description: the paper's experiment, every process on this host over DDS (loopba
 vars:
   scenario: paper_fr1
   profile: default
-  rate: "8"
+  rate: "4"
   out: results/manual
   domain: "0"
 env:
