@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/evaluator/results.hpp"
@@ -15,8 +16,7 @@ namespace {
 using nr5g::eval::TumPose;
 using nr5g::eval::TumWriter;
 
-Eigen::Vector3d vec(const nr5g::msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Quaterniond quat(const nr5g::msg::Quaternion& q) { return {q.w(), q.x(), q.y(), q.z()}; }
+using nr5g::dds::to_eigen;
 
 /// One recorded stream: its TUM file and the span it covers.
 struct Track {
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     auto pose_recorder = [&](const std::string& name) {
       return [&, name](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
         if (m.robot_id() != scenario.robot_id) return;
-        track(name, layout.estimate_tum(name)).add({m.header().stamp_ns(), vec(m.p_BinW()), quat(m.q_BtoW())});
+        track(name, layout.estimate_tum(name)).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW())});
       };
     };
 
@@ -65,23 +65,23 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           status.set_scenario_time(m.header().stamp_ns());
-          const Eigen::Quaterniond q = quat(m.q_BtoW());
-          track("ground_truth", layout.ground_truth_tum()).add({m.header().stamp_ns(), vec(m.p_BinW()), q});
+          const Eigen::Quaterniond q = to_eigen(m.q_BtoW());
+          track("ground_truth", layout.ground_truth_tum()).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), q});
           // The UE antenna's true track: what a 5G fix (ue_fix) is scored against.
           track("ground_truth_antenna", layout.scenario_dir() + "/ground_truth_antenna.tum")
-              .add({m.header().stamp_ns(), vec(m.p_BinW()) + q * scenario.p_AinB, q});
+              .add({m.header().stamp_ns(), to_eigen(m.p_BinW()) + q * scenario.p_AinB, q});
         });
     auto fix = participant.reader<nr5g::msg::UeFix>(
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           track("ue_fix", layout.estimate_tum("ue_fix"))
-              .add({m.header().stamp_ns(), vec(m.p_AinW()), Eigen::Quaterniond::Identity()});
+              .add({m.header().stamp_ns(), to_eigen(m.p_AinW()), Eigen::Quaterniond::Identity()});
         });
     auto rssi = participant.reader<nr5g::msg::RssiPose>(
         nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           track("rssi_pose", layout.estimate_tum("rssi_pose"))
-              .add({m.header().stamp_ns(), vec(m.p_BinW()), Eigen::Quaterniond::Identity()});
+              .add({m.header().stamp_ns(), to_eigen(m.p_BinW()), Eigen::Quaterniond::Identity()});
         });
     auto ue_pose = participant.reader<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kUePose, pose_recorder("ue_pose"));
     auto loc = participant.reader<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kLocalization,

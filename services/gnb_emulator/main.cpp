@@ -4,6 +4,7 @@
 // at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
 // the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv.
 #include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
@@ -48,8 +49,8 @@ int main(int argc, char** argv) {
           status.set_scenario_time(g.header().stamp_ns());
           nr5g::gnb_emulator::BasePose pose;
           pose.stamp_ns = g.header().stamp_ns();
-          pose.p_BinW = {g.p_BinW().x(), g.p_BinW().y(), g.p_BinW().z()};
-          pose.q_BtoW = Eigen::Quaterniond(g.q_BtoW().w(), g.q_BtoW().x(), g.q_BtoW().y(), g.q_BtoW().z());
+          pose.p_BinW = nr5g::dds::to_eigen(g.p_BinW());
+          pose.q_BtoW = nr5g::dds::to_eigen(g.q_BtoW());
           for (const auto& e : scheduler.feed(pose)) {
             const auto observations = emulator.epoch(e.epoch_index, e.stamp_ns, e.p_AinW);
             for (const auto& o : observations) {

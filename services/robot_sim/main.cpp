@@ -5,32 +5,12 @@
 #include <variant>
 
 #include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
-
-namespace {
-
-nr5g::msg::Vector3 v3(const Eigen::Vector3d& v) {
-  nr5g::msg::Vector3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
-
-nr5g::msg::Quaternion q4(const Eigen::Quaterniond& q) {
-  nr5g::msg::Quaternion m;
-  m.x(q.x());
-  m.y(q.y());
-  m.z(q.z());
-  m.w(q.w());
-  return m;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
@@ -94,21 +74,21 @@ int main(int argc, char** argv) {
       last_ns = t;
       if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev)) {
         gt.header().stamp_ns(t);
-        gt.p_BinW(v3(s->p_BinW));
-        gt.q_BtoW(q4(s->q_BtoW));
-        gt.v_BinW(v3(s->v_BinW));
-        gt.w_BinB(v3(s->w_BinB));
-        gt.a_BinW(v3(s->a_BinW));
+        gt.p_BinW(nr5g::dds::to_msg(s->p_BinW));
+        gt.q_BtoW(nr5g::dds::to_msg(s->q_BtoW));
+        gt.v_BinW(nr5g::dds::to_msg(s->v_BinW));
+        gt.w_BinB(nr5g::dds::to_msg(s->w_BinB));
+        gt.a_BinW(nr5g::dds::to_msg(s->a_BinW));
         gt_w->write(gt);
       } else if (const auto* i = std::get_if<nr5g::sim::ImuSample>(&*ev)) {
         imu.header().stamp_ns(t);
-        imu.f_B(v3(i->f_B));
-        imu.w_B(v3(i->w_B));
+        imu.f_B(nr5g::dds::to_msg(i->f_B));
+        imu.w_B(nr5g::dds::to_msg(i->w_B));
         imu_w->write(imu);
       } else if (const auto* o = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
         odom.header().stamp_ns(t);
-        odom.v_B(v3(o->v_B));
-        odom.w_B(v3(o->w_B));
+        odom.v_B(nr5g::dds::to_msg(o->v_B));
+        odom.w_B(nr5g::dds::to_msg(o->w_B));
         odom.v_sigma_mps(o->v_sigma_mps);
         odom.w_sigma_radps(o->w_sigma_radps);
         odom_w->write(odom);

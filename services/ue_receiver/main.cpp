@@ -12,6 +12,7 @@
 
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/radio_msg/convert.hpp"
@@ -23,13 +24,6 @@ namespace {
 
 using nr5g::ue_receiver::RejectReason;
 
-nr5g::msg::Vector3 v3(const Eigen::Vector3d& v) {
-  nr5g::msg::Vector3 m;
-  m.x(v.x());
-  m.y(v.y());
-  m.z(v.z());
-  return m;
-}
 
 }  // namespace
 
@@ -117,7 +111,7 @@ int main(int argc, char** argv) {
       f.robot_id(scenario.robot_id);
       f.header().stamp_ns(epoch_stamp);
       f.epoch(static_cast<uint64_t>(obs.front().epoch_index));
-      f.p_AinW(v3(result.fix.p_UinW));
+      f.p_AinW(nr5g::dds::to_msg(result.fix.p_UinW));
       for (int i = 0; i < 9; ++i) f.cov()[static_cast<std::size_t>(i)] = result.fix.cov_p_m2(i / 3, i % 3);
       f.clock_bias_m(result.fix.clock_bias_m);
       f.clock_bias_sigma_m(std::sqrt(std::max(0.0, result.fix.clock_bias_var_m2)));

@@ -16,15 +16,6 @@
 
 namespace {
 
-template <class Pred>
-bool eventually(Pred pred, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return pred();
-}
 
 std::size_t count_lines(const std::string& path) {
   std::ifstream in(path);
@@ -84,7 +75,7 @@ TEST(UeReceiverDds, BadPrsIsRejectedCountedAndSurvived) {
   }
   nr5g::test::Process rx({nr5g::test::bin("ue_receiver"), "--scenario", "smoke", "--domain", std::to_string(domain),
                           "--wait", "nr5g/ue_fix:1"});
-  ASSERT_TRUE(eventually([&] { return prs_w->matched() >= 1; }, std::chrono::seconds(20))) << rx.output();
+  ASSERT_TRUE(nr5g::test::eventually([&] { return prs_w->matched() >= 1; }, std::chrono::seconds(20))) << rx.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the latched cells arrive
 
   const int64_t period = emulator.epoch_period_ns();
@@ -104,9 +95,9 @@ TEST(UeReceiverDds, BadPrsIsRejectedCountedAndSurvived) {
   send_epoch(5, [](nr5g::radio::PrsObservation&) {});
   send_epoch(6, [](nr5g::radio::PrsObservation&) {});  // closes epoch 5 (and is itself flushed at the end)
 
-  EXPECT_TRUE(eventually([&] { return fixes.load() >= 2; }, std::chrono::seconds(10))) << rx.output();
+  EXPECT_TRUE(nr5g::test::eventually([&] { return fixes.load() >= 2; }, std::chrono::seconds(10))) << rx.output();
   // 4 corrupted epochs of 5 observations each
-  EXPECT_TRUE(eventually([&] { return prs_rejected.load() >= 20; }, std::chrono::seconds(10)))
+  EXPECT_TRUE(nr5g::test::eventually([&] { return prs_rejected.load() >= 20; }, std::chrono::seconds(10)))
       << "rejected " << prs_rejected.load() << "\n" << rx.output();
   EXPECT_TRUE(rx.running()) << rx.output();
   rx.signal(SIGINT);

@@ -9,15 +9,6 @@
 
 namespace {
 
-template <class Pred>
-bool eventually(Pred pred, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return pred();
-}
 
 nr5g::dds::Options domain(int d) {
   nr5g::dds::Options o;
@@ -42,7 +33,7 @@ TEST(Status, RobotSimReportsItsTopicsRatesAndMatches) {
   nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "1", "--wait",
                            "nr5g/imu:1", "--domain", std::to_string(d)});
   // A status sample from the running robot_sim whose IMU writer has published at ~200 Hz.
-  const bool ok = eventually(
+  const bool ok = nr5g::test::eventually(
       [&] {
         std::lock_guard<std::mutex> lock(m);
         for (const auto& s : seen) {
@@ -78,8 +69,8 @@ TEST(QosMismatch, IsCountedOnBothSides) {
   // A reader asking for transient-local durability on the same topic cannot match.
   const nr5g::dds::TopicSpec greedy{nr5g::dds::topic::kImu.name, "latched"};
   auto reader = b.reader<nr5g::msg::Imu>(greedy, [](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {});
-  EXPECT_TRUE(eventually([&] { return writer->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
-  EXPECT_TRUE(eventually([&] { return reader->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(nr5g::test::eventually([&] { return writer->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
   EXPECT_EQ(writer->matched(), 0);
   EXPECT_EQ(reader->matched(), 0);
 }
@@ -97,5 +88,5 @@ TEST(LateJoiner, TransientLocalStatusReachesALateReader) {
       nr5g::dds::topic::kStatus, [&](const nr5g::msg::ProcessStatus& s, const nr5g::dds::ReceiveInfo&) {
         if (s.process() == "early") got = true;
       });
-  EXPECT_TRUE(eventually([&] { return got.load(); }, std::chrono::seconds(10)));
+  EXPECT_TRUE(nr5g::test::eventually([&] { return got.load(); }, std::chrono::seconds(10)));
 }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <map>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,17 @@ std::pair<int, std::string> run(std::vector<std::string> argv, std::map<std::str
 
 /// Local addresses ("a.b.c.d" or IPv6 hex) of every inet socket `pid` owns.
 std::vector<std::string> socket_addresses(pid_t pid);
+
+/// Polls `pred` every 20 ms until it holds or `timeout` passes; its last value.
+template <class Pred>
+bool eventually(Pred pred, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return pred();
+}
 
 /// Path of a built executable (tests get NR5G_BIN_DIR from CMake).
 std::string bin(const std::string& name);
