@@ -103,7 +103,9 @@ int main(int argc, char** argv) {
       meas_w->write(mm);
       if (result.reason != RejectReason::None) {
         fix_w->counters().rejected.fetch_add(1, std::memory_order_relaxed);
-        log_reject(result.reason, "fix of epoch " + std::to_string(obs.front().epoch_index));
+        std::string ids;
+        for (const auto& o : obs) ids += (ids.empty() ? "" : ",") + std::to_string(o.gnb_id);
+        log_reject(result.reason, "fix of epoch " + std::to_string(obs.front().epoch_index) + " (heard gNBs " + ids + ")");
         return;
       }
       const auto q = nr5g::ue_receiver::fix_quality(result, cell_list, tdoa);

@@ -25,7 +25,7 @@ struct Scenario {
 
 Scenario load(const std::string& name, bool paper) {
   const config::Node root = config::Node::load_file(std::string(NR5G_SOURCE_DIR) +
-                                                    "/config/scenarios/radio_" + name + ".yaml");
+                                                    "/config/scenarios/" + name + ".yaml");
   Scenario s;
   s.radio = radio::parse_radio(root);
   s.cells = radio::parse_cells(root, s.radio);
