@@ -78,17 +78,46 @@ TEST(EpochAssembler, CompletesWhenAllGnbsReported) {
   EXPECT_EQ(out.epochs[0].size(), 3u);
 }
 
-TEST(EpochAssembler, ANewerEpochClosesAnIncompleteOne) {
-  EpochAssembler a(5);
+TEST(EpochAssembler, AnEpochFarEnoughBehindIsHandedOutIncomplete) {
+  EpochAssembler a(5, 2);
   a.add(obs(1, 7));
   a.add(obs(2, 7));
-  const auto out = a.add(obs(1, 8));
+  EXPECT_TRUE(a.add(obs(1, 8)).epochs.empty()) << "one epoch newer: 7 may still complete";
+  const auto out = a.add(obs(1, 9));
   ASSERT_EQ(out.epochs.size(), 1u);
   EXPECT_EQ(out.epochs[0].size(), 2u);
   EXPECT_EQ(out.epochs[0][0].epoch_index, 7);
   const auto rest = a.flush();
-  ASSERT_EQ(rest.epochs.size(), 1u);
+  ASSERT_EQ(rest.epochs.size(), 2u);
   EXPECT_EQ(rest.epochs[0][0].epoch_index, 8);
+  EXPECT_EQ(rest.epochs[1][0].epoch_index, 9);
+}
+
+// DDS orders samples per gNB (instance), not across gNBs: a later epoch's
+// sample may overtake; the epoch still completes.
+TEST(EpochAssembler, ToleratesReorderingAcrossGnbs) {
+  EpochAssembler a(3, 2);
+  a.add(obs(1, 4));
+  EXPECT_TRUE(a.add(obs(1, 5)).epochs.empty());
+  a.add(obs(2, 4));
+  const auto out = a.add(obs(3, 4));
+  ASSERT_EQ(out.epochs.size(), 1u);
+  EXPECT_EQ(out.epochs[0].size(), 3u);
+  a.add(obs(2, 5));
+  const auto out5 = a.add(obs(3, 5));
+  ASSERT_EQ(out5.epochs.size(), 1u);
+  EXPECT_EQ(out5.epochs[0].size(), 3u);
+}
+
+TEST(EpochAssembler, CompletingAnEpochHandsOutOlderPartialOnesFirst) {
+  EpochAssembler a(2, 5);
+  a.add(obs(1, 1));
+  a.add(obs(1, 2));
+  const auto out = a.add(obs(2, 2));
+  ASSERT_EQ(out.epochs.size(), 2u);
+  EXPECT_EQ(out.epochs[0][0].epoch_index, 1);
+  EXPECT_EQ(out.epochs[1].size(), 2u);
+  EXPECT_EQ(a.add(obs(2, 1)).late.size(), 1u);
 }
 
 TEST(EpochAssembler, LateObservationsAreSetAside) {

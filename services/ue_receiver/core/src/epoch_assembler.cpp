@@ -2,32 +2,34 @@
 
 namespace nr5g::ue_receiver {
 
+void EpochAssembler::emit_upto(int64_t upto, Output& out) {
+  while (!pending_.empty() && pending_.begin()->first <= upto) {
+    last_emitted_ = pending_.begin()->first;
+    out.epochs.push_back(std::move(pending_.begin()->second));
+    pending_.erase(pending_.begin());
+  }
+}
+
 EpochAssembler::Output EpochAssembler::add(radio::PrsObservation obs) {
   Output out;
-  if (obs.epoch_index < current_ || (obs.epoch_index == current_ && !open_)) {
+  const int64_t k = obs.epoch_index;
+  if (k <= last_emitted_) {
     out.late.push_back(std::move(obs));
     return out;
   }
-  if (obs.epoch_index > current_) {
-    if (open_ && !pending_.empty()) out.epochs.push_back(std::move(pending_));
-    pending_.clear();
-    current_ = obs.epoch_index;
-    open_ = true;
-  }
-  pending_.push_back(std::move(obs));
-  if (expected_ > 0 && pending_.size() >= expected_) {
-    out.epochs.push_back(std::move(pending_));
-    pending_.clear();
-    open_ = false;
+  auto& epoch = pending_[k];
+  epoch.push_back(std::move(obs));
+  if (expected_ > 0 && epoch.size() >= expected_) {
+    emit_upto(k, out);  // older partial epochs first, then this complete one
+  } else {
+    emit_upto(k - reorder_epochs_, out);  // give up waiting on epochs this far behind
   }
   return out;
 }
 
 EpochAssembler::Output EpochAssembler::flush() {
   Output out;
-  if (open_ && !pending_.empty()) out.epochs.push_back(std::move(pending_));
-  pending_.clear();
-  open_ = false;
+  if (!pending_.empty()) emit_upto(pending_.rbegin()->first, out);
   return out;
 }
 

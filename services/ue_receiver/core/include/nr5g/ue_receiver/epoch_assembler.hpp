@@ -1,6 +1,11 @@
 // Groups the per-gNB PRS observations of the nr5g/prs stream into epochs.
-// An epoch is complete when every known gNB has reported, or when the first
-// observation of a later epoch arrives (a gNB in outage never reports).
+// DDS delivers one writer's samples in order per instance (per gNB), but not
+// necessarily across instances: a later epoch's observation of one gNB can
+// overtake this epoch's observation of another (seen in runs: an epoch
+// closed with one gNB heard). So up to `reorder_epochs` epochs are assembled
+// at once. An epoch is handed out when every known gNB has reported, or when
+// an observation `reorder_epochs` epochs newer arrives (a gNB in outage never
+// reports); epochs always come out in epoch order, older partial ones first.
 // Observations of an epoch already handed out are returned as `late`, for
 // measure() to judge (stale / duplicate) without a spurious fix attempt.
 // Shared by the ue_receiver service and the batch runner.
@@ -8,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "nr5g/radio/observation.hpp"
@@ -17,23 +23,27 @@ namespace nr5g::ue_receiver {
 class EpochAssembler {
  public:
   struct Output {
-    std::vector<std::vector<radio::PrsObservation>> epochs;  // complete, in epoch order
+    std::vector<std::vector<radio::PrsObservation>> epochs;  // in epoch order
     std::vector<radio::PrsObservation> late;
   };
 
   /// `expected`: observations per epoch (the number of known gNBs).
-  explicit EpochAssembler(std::size_t expected) : expected_(expected) {}
+  explicit EpochAssembler(std::size_t expected, int64_t reorder_epochs = 4)
+      : expected_(expected), reorder_epochs_(reorder_epochs) {}
   void set_expected(std::size_t expected) { expected_ = expected; }
 
   Output add(radio::PrsObservation obs);
-  /// Hands out the epoch being assembled, if any (end of stream).
+  /// Hands out every epoch being assembled (end of stream).
   Output flush();
 
  private:
+  /// Moves pending epochs with index <= `upto` to `out`, in order.
+  void emit_upto(int64_t upto, Output& out);
+
   std::size_t expected_;
-  bool open_ = false;
-  int64_t current_ = -1;
-  std::vector<radio::PrsObservation> pending_;
+  int64_t reorder_epochs_;
+  int64_t last_emitted_ = -1;
+  std::map<int64_t, std::vector<radio::PrsObservation>> pending_;
 };
 
 }  // namespace nr5g::ue_receiver
