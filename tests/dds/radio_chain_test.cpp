@@ -32,7 +32,7 @@ TEST(RadioChainDds, SmokeGivesAFixEveryEpochThroughTheLauncher) {
   std::filesystem::remove_all(out);
   const auto [code, log] = nr5g::test::run(
       {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-       "scenario=smoke", "--set", "rate=10", "--set", "out=" + out, "--set", "domain=131"},
+       "scenario=smoke", "--set", "rate=5", "--set", "out=" + out, "--set", "domain=131"},
       {}, std::chrono::seconds(120));
   ASSERT_EQ(code, 0) << log;
   // smoke: 60 s of 10 Hz PRS epochs, stamps 0 .. 60 s

@@ -2,4 +2,4 @@ add_executable(launcher_tests launcher_test.cpp ${NR5G_SOURCE_DIR}/deploy/launch
 target_include_directories(launcher_tests PRIVATE ${NR5G_SOURCE_DIR}/deploy/launcher)
 target_link_libraries(launcher_tests PRIVATE nr5g::common nr5g_test_support GTest::gtest_main nr5g_warnings)
 add_dependencies(launcher_tests nr5g_launch robot_sim evaluator)
-gtest_discover_tests(launcher_tests PROPERTIES TIMEOUT 120)
+gtest_discover_tests(launcher_tests PROPERTIES TIMEOUT 120 PROCESSORS 2)
