@@ -48,6 +48,15 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
   }
   s.vars["source"] = source_dir;
   s.vars["bin"] = bin_dir;
+  // A variable's value may use ${source} and ${bin} (one level, no cycles).
+  const std::map<std::string, std::string> builtins{{"source", source_dir}, {"bin", bin_dir}};
+  for (auto& [k, v] : s.vars) {
+    try {
+      v = substitute(v, builtins);
+    } catch (const std::out_of_range& e) {
+      throw config::ConfigError(vars.where(k) + ": " + e.what() + " (a variable may use ${source} and ${bin})");
+    }
+  }
   auto sub = [&](const config::Node& n, const std::string& key, const std::string& v) {
     try {
       return substitute(v, s.vars);

@@ -12,8 +12,9 @@ vars:
   rate: "4"
   out: results/manual
   domain: "0"
+  dds_profiles: ${source}/config/dds/local.xml
 env:
-  NR5G_DDS_PROFILES: ${source}/config/dds/local.xml
+  NR5G_DDS_PROFILES: ${dds_profiles}
   NR5G_DOMAIN: ${domain}
 processes:
   - name: robot_sim

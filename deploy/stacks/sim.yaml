@@ -7,8 +7,9 @@ vars:
   rate: "1"
   out: results/sim
   domain: "0"
+  dds_profiles: ${source}/config/dds/local.xml
 env:
-  NR5G_DDS_PROFILES: ${source}/config/dds/local.xml
+  NR5G_DDS_PROFILES: ${dds_profiles}
   NR5G_DOMAIN: ${domain}
 processes:
   - name: robot_sim

@@ -38,6 +38,14 @@ TEST(StackFile, SubstitutesVariablesAndOverrides) {
   EXPECT_EQ(s.processes[0].command, (std::vector<std::string>{"/bin/a", "--rate", "20", "x//src"}));
 }
 
+TEST(StackFile, VariablesMayUseSourceAndBin) {
+  const auto path = write_stack("vv.yaml", "name: t\nvars: {cfg: '${source}/x.xml'}\nprocesses:\n"
+                                           "  - {name: a, command: [a, '${cfg}']}\n");
+  EXPECT_EQ(nr5g::launch::load_stack(path, {}, "/src", "/bin").processes[0].command[1], "/src/x.xml");
+  EXPECT_EQ(nr5g::launch::load_stack(path, {{"cfg", "/other.xml"}}, "/src", "/bin").processes[0].command[1],
+            "/other.xml");
+}
+
 TEST(StackFile, UnknownVariableIsNamed) {
   const auto path = write_stack("badvar.yaml", "name: t\nprocesses:\n  - {name: a, command: [a, '${rat}']}\n");
   EXPECT_NE(load_error(path).find("${rat}"), std::string::npos) << load_error(path);
