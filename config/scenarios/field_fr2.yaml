@@ -90,7 +90,7 @@ ue_receiver:
     range_sigma_floor_m: 0.3    # the 1-3 ns sync-error budget (1 ns = 0.3 m): honest covariance
   multilateration:
     mode: toa                   # toa | tdoa (unknown UE clock)
-    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}   # antenna 1 m above terrain (relief +-0.5 m)
+    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 1.0}   # antenna 1 m above terrain; relief -0.7..+0.1 m: +-1 m covers it
     huber_k: 0                  # 0: plain weighted LS (Huber hurt on field_*: docs/radio.md)
     max_iterations: 20
   ga:                           # `paper` profile (docs/radio.md: why these numbers)

@@ -61,7 +61,7 @@ ue_receiver:
   profile: default
   initial_position_m: [0, 0, 1]
   multilateration:
-    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 0.5}
+    z_prior: {mode: fixed, z_m: 1.0, sigma_m: 1.0}   # antenna 1 m above terrain; +-1 m covers the relief
 
 profiles:
   paper:                        # what the paper did: whole-sample ToA peak + GA multilateration

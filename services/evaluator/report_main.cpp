@@ -79,17 +79,22 @@ int main(int argc, char** argv) {
       std::sort(files.begin(), files.end());
       for (const auto& f : files) {
         if (!header) {
-          std::printf("\n| scenario | profile | estimate | samples | rate Hz | 2D RMSE m | mean m | std m | max m | bound (HEB, RMS) m |\n");
-          std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+          std::printf("\n| scenario | profile | estimate | samples | rate Hz | 2D RMSE m | mean m | std m | max m | bound (HEB, RMS) m | RMSE / HEB |\n");
+          std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
           header = true;
         }
         const auto est = nr5g::eval::read_tum(f.string());
         const auto s = nr5g::eval::summarize(est);
         const bool is_fix = f.stem() == "ue_fix";
         const auto e = nr5g::eval::error_2d(is_fix ? gt_antenna : gt, est);
-        std::printf("| %s | %s | %s | %zu | %.1f | %.4f | %.4f | %.4f | %.4f | %s |\n", sdir.filename().c_str(),
+        char bound[32] = "-", ratio[32] = "-";
+        if (std::isfinite(heb) && heb > 0) {
+          std::snprintf(bound, sizeof bound, "%.3g", heb);
+          std::snprintf(ratio, sizeof ratio, "%.2f", e.rmse_m / heb);
+        }
+        std::printf("| %s | %s | %s | %zu | %.1f | %.4g | %.4g | %.4g | %.4g | %s | %s |\n", sdir.filename().c_str(),
                     f.parent_path().filename().c_str(), f.stem().c_str(), s.count, s.rate_hz, e.rmse_m, e.mean_m,
-                    e.std_m, e.max_m, std::isfinite(heb) ? std::to_string(heb).substr(0, 7).c_str() : "-");
+                    e.std_m, e.max_m, bound, ratio);
       }
     }
     if (!header) std::printf("\n(no estimates recorded in this run yet)\n");
