@@ -106,3 +106,63 @@ TEST(UeReceiverDds, BadPrsIsRejectedCountedAndSurvived) {
   EXPECT_NE(rx.output().find("non_finite"), std::string::npos) << rx.output();
   EXPECT_NE(rx.output().find("unknown_gnb"), std::string::npos) << rx.output();
 }
+
+// An outage of every gNB: factor_graph keeps localising on IMU and odometry,
+// says so in nr5g/status ("degraded"), and is "running" again once the
+// ranges are back.
+TEST(FactorGraphDds, FlagsCoastingInStatusDuringAnOutageAndRecovers) {
+  const std::string dir = testing::TempDir() + "/outage";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string scenario = dir + "/outage.yaml";
+  {
+    std::ifstream in(std::string(NR5G_SOURCE_DIR) + "/config/scenarios/smoke.yaml");
+    std::ofstream out(scenario);
+    std::string l;
+    while (std::getline(in, l)) {
+      if (l.rfind("name:", 0) == 0) l = "name: outage";
+      if (l.rfind("duration_s:", 0) == 0) l = "duration_s: 40";
+      out << l << "\n";
+      if (l == "channel:") out << "  outages: [{start_s: 20, duration_s: 8}]\n";
+    }
+  }
+  const int domain = 133;
+  nr5g::dds::Options opts;
+  opts.domain = domain;
+  nr5g::dds::Participant p("outage_probe", opts);
+  std::mutex m;
+  std::vector<std::pair<int64_t, std::string>> states;  // (scenario ns, state) of factor_graph
+  auto status_r = p.reader<nr5g::msg::ProcessStatus>(
+      nr5g::dds::topic::kStatus, [&](const nr5g::msg::ProcessStatus& s, const nr5g::dds::ReceiveInfo&) {
+        if (s.process() != "factor_graph") return;
+        std::lock_guard<std::mutex> lock(m);
+        const std::string state = s.state().to_string();
+        if (states.empty() || states.back().second != state) states.emplace_back(s.header().stamp_ns(), state);
+      });
+  const auto [code, log] = nr5g::test::run(
+      {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
+       "scenario=" + scenario, "--set", "rate=2", "--set", "out=" + dir, "--set", "domain=" + std::to_string(domain)},
+      {}, std::chrono::seconds(120));
+  ASSERT_EQ(code, 0) << log;
+  EXPECT_NE(log.find("coasting on IMU and wheel odometry"), std::string::npos) << log;
+  EXPECT_NE(log.find("radio back"), std::string::npos) << log;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    std::string seq;
+    for (const auto& [t, s] : states) seq += s + " ";
+    EXPECT_NE(seq.find("running degraded running"), std::string::npos) << seq;
+  }
+  // Localization never stops: no gap in the 200 Hz output through the outage.
+  const auto loc = nr5g::eval::read_tum(dir + "/outage/default/localization.tum");
+  ASSERT_GT(loc.size(), 1000u);
+  int64_t max_gap = 0;
+  for (std::size_t i = 1; i < loc.size(); ++i) max_gap = std::max(max_gap, loc[i].stamp_ns - loc[i - 1].stamp_ns);
+  EXPECT_LE(max_gap, 5'000'000) << "a gap of " << max_gap << " ns in the 200 Hz output";
+  const auto gt = nr5g::eval::read_tum(dir + "/outage/ground_truth.tum");
+  const auto during = nr5g::eval::error_2d(gt, loc, 20'000'000'000, 28'000'000'000);
+  const auto after = nr5g::eval::error_2d(gt, loc, 31'000'000'000, 40'000'000'000);
+  std::printf("outage: localization 2D RMSE %.4f m during the 8 s outage, %.4f m from 3 s after it\n", during.rmse_m,
+              after.rmse_m);
+  EXPECT_LT(during.rmse_m, 1.0) << "bounded on IMU and odometry";
+  EXPECT_LT(after.rmse_m, 0.05) << "recovered after the ranges return";
+}
