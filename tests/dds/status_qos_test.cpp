@@ -90,3 +90,24 @@ TEST(LateJoiner, TransientLocalStatusReachesALateReader) {
       });
   EXPECT_TRUE(nr5g::test::eventually([&] { return got.load(); }, std::chrono::seconds(10)));
 }
+
+TEST(ReaderCallback, AnExceptionIsCountedAsRejectedNotACrash) {
+  const int d = 128;
+  nr5g::dds::Participant a("thrower_writer", domain(d));
+  nr5g::dds::Participant b("thrower_reader", domain(d));
+  auto writer = a.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);
+  std::atomic<int> calls{0};
+  auto reader = b.reader<nr5g::msg::Imu>(nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {
+    ++calls;
+    throw std::runtime_error("bad sample");
+  });
+  ASSERT_TRUE(nr5g::test::eventually([&] { return writer->matched() >= 1 && reader->matched() >= 1; },
+                                     std::chrono::seconds(10)));
+  nr5g::msg::Imu m;
+  for (int i = 0; i < 3; ++i) {
+    m.header().stamp_ns(i);
+    writer->write(m);
+  }
+  EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().rejected.load() == 3; }, std::chrono::seconds(10)));
+  EXPECT_EQ(calls.load(), 3);
+}

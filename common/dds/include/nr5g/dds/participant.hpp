@@ -166,7 +166,16 @@ class Reader {
         c_->samples.fetch_add(1, std::memory_order_relaxed);
         c_->add_latency_us(static_cast<double>(ri.receive_wall_ns - ri.source_wall_ns) * 1e-3);
         std::lock_guard<std::mutex> lock(*mutex_);
-        cb_(sample_, ri);
+        // An exception must not unwind into Fast DDS's receive thread: the
+        // sample is counted as rejected and the process goes on.
+        try {
+          cb_(sample_, ri);
+        } catch (const std::exception& e) {
+          c_->rejected.fetch_add(1, std::memory_order_relaxed);
+          uint64_t suppressed = 0;
+          if (error_log_.allow(suppressed))
+            spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", c_->topic(), e.what(), suppressed);
+        }
       }
     }
 
@@ -174,6 +183,7 @@ class Reader {
     T sample_;
     Callback cb_;
     std::mutex* mutex_;
+    log::RateLimiter error_log_;
   };
   Reader(std::shared_ptr<EndpointCounters> c, std::weak_ptr<void> alive)
       : counters_(std::move(c)), alive_(std::move(alive)) {}
