@@ -1,3 +1,4 @@
+#include "nr5g/pose_fusion/nav_state.hpp"
 #include "nr5g/factor_graph/imu_factor.hpp"
 
 #include <Eigen/Cholesky>
@@ -11,7 +12,6 @@ namespace so3 = pose_fusion::so3;
 using namespace pose_fusion;  // kTh, kP, kV, kBg, kBa
 
 namespace {
-const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
 using Mat15x3 = Eigen::Matrix<double, 15, 3>;
 }
 
@@ -38,8 +38,8 @@ bool ImuFactor::Evaluate(double const* const* par, double* residuals, double** j
   const Eigen::Matrix3d dRc = pre_->dR_corrected(bgi);
   const Eigen::Vector3d dpc = pre_->dp_corrected(bgi, bai);
   const Eigen::Vector3d dvc = pre_->dv_corrected(bgi, bai);
-  const Eigen::Vector3d dp_W = pj - pi - vi * T - 0.5 * kGravityW * T * T;
-  const Eigen::Vector3d dv_W = vj - vi - kGravityW * T;
+  const Eigen::Vector3d dp_W = pj - pi - vi * T - 0.5 * pose_fusion::gravity_W() * T * T;
+  const Eigen::Vector3d dv_W = vj - vi - pose_fusion::gravity_W() * T;
 
   Eigen::Matrix<double, 15, 1> r;
   const Eigen::Vector3d r_th = so3::log_R(dRc.transpose() * RiT * Rj);

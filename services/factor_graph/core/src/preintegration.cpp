@@ -1,3 +1,4 @@
+#include "nr5g/pose_fusion/nav_state.hpp"
 #include "nr5g/factor_graph/preintegration.hpp"
 
 #include "nr5g/pose_fusion/so3.hpp"
@@ -6,10 +7,6 @@ namespace nr5g::factor_graph {
 
 namespace so3 = pose_fusion::so3;
 using namespace pose_fusion;  // kTh, kP, ... offsets
-
-namespace {
-const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
-}
 
 Preintegration::Preintegration(const ImuNoise& noise, const Eigen::Vector3d& b_g,
                                const Eigen::Vector3d& b_a)
@@ -76,8 +73,8 @@ Eigen::Vector3d Preintegration::dv_corrected(const Eigen::Vector3d& b_g,
 NavState Preintegration::predict(const NavState& x) const {
   NavState y = x;
   y.R_BtoW = x.R_BtoW * dR_corrected(x.b_g);
-  y.v_BinW = x.v_BinW + kGravityW * dt_ + x.R_BtoW * dv_corrected(x.b_g, x.b_a);
-  y.p_BinW = x.p_BinW + x.v_BinW * dt_ + 0.5 * kGravityW * dt_ * dt_ +
+  y.v_BinW = x.v_BinW + pose_fusion::gravity_W() * dt_ + x.R_BtoW * dv_corrected(x.b_g, x.b_a);
+  y.p_BinW = x.p_BinW + x.v_BinW * dt_ + 0.5 * pose_fusion::gravity_W() * dt_ * dt_ +
              x.R_BtoW * dp_corrected(x.b_g, x.b_a);
   return y;
 }

@@ -27,8 +27,6 @@ using pose_fusion::Stream;
 
 namespace {
 
-const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -625,23 +623,8 @@ PoseWithCov FixedLagSmoother::latest() const {
     out.valid = false;
     return out;
   }
-  using pose_fusion::kP;
-  using pose_fusion::kTh;
-  using pose_fusion::kV;
-  out.stamp_ns = out_ns_;
+  out = pose_fusion::make_pose(out_ns_, out_x_, out_P_, out_imu_);
   out.valid = true;
-  out.p_BinW = out_x_.p_BinW;
-  out.q_BtoW = Eigen::Quaterniond(out_x_.R_BtoW).normalized();
-  out.v_BinW = out_x_.v_BinW;
-  out.w_BinB = out_imu_.w_B - out_x_.b_g;
-  out.a_BinW = out_x_.R_BtoW * (out_imu_.f_B - out_x_.b_a) + kGravityW;
-  out.cov_p_theta.block<3, 3>(0, 0) = out_P_.block<3, 3>(kP, kP);
-  out.cov_p_theta.block<3, 3>(0, 3) = out_P_.block<3, 3>(kP, kTh);
-  out.cov_p_theta.block<3, 3>(3, 0) = out_P_.block<3, 3>(kTh, kP);
-  out.cov_p_theta.block<3, 3>(3, 3) = out_P_.block<3, 3>(kTh, kTh);
-  out.cov_v = out_P_.block<3, 3>(kV, kV);
-  out.b_g = out_x_.b_g;
-  out.b_a = out_x_.b_a;
   out.coasting = last_radio_ns_ < 0 || time::to_sec(out_ns_ - last_radio_ns_) > cfg_.coast_after_s;
   return out;
 }

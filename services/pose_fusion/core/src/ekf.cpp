@@ -12,8 +12,6 @@ namespace nr5g::pose_fusion {
 
 namespace {
 
-const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
-
 template <typename M>
 bool finite(const M& m) {
   return m.allFinite();
@@ -91,7 +89,7 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
                            time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
     last_gravity_ns_ = imu.stamp_ns;
     const Eigen::Vector3d f = imu.f_B - x_.b_a;
-    if (std::fabs(f.norm() - 9.80665) < cfg_.gravity_max_deviation_mps2 &&
+    if (std::fabs(f.norm() - gravity_W().norm()) < cfg_.gravity_max_deviation_mps2 &&
         (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps &&
         std::fabs(odom_vx_) < cfg_.gravity_max_speed_mps) {
       const Linearized L = gravity_model(x_, imu.f_B, cfg_.gravity_sigma_mps2);
@@ -304,21 +302,8 @@ bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen
 }
 
 PoseWithCov Ekf::state() const {
-  PoseWithCov out;
-  out.stamp_ns = stamp_ns_;
+  PoseWithCov out = make_pose(stamp_ns_, x_, P_, last_imu_);
   out.valid = initialised_;
-  out.p_BinW = x_.p_BinW;
-  out.q_BtoW = Eigen::Quaterniond(x_.R_BtoW).normalized();
-  out.v_BinW = x_.v_BinW;
-  out.w_BinB = last_imu_.w_B - x_.b_g;
-  out.a_BinW = x_.R_BtoW * (last_imu_.f_B - x_.b_a) + kGravityW;
-  out.cov_p_theta.block<3, 3>(0, 0) = P_.block<3, 3>(kP, kP);
-  out.cov_p_theta.block<3, 3>(0, 3) = P_.block<3, 3>(kP, kTh);
-  out.cov_p_theta.block<3, 3>(3, 0) = P_.block<3, 3>(kTh, kP);
-  out.cov_p_theta.block<3, 3>(3, 3) = P_.block<3, 3>(kTh, kTh);
-  out.cov_v = P_.block<3, 3>(kV, kV);
-  out.b_g = x_.b_g;
-  out.b_a = x_.b_a;
   return out;
 }
 

@@ -39,7 +39,7 @@ Linearized body_velocity_model(const NavState& x, const Eigen::Vector3d& v_B, do
 }
 
 Linearized gravity_model(const NavState& x, const Eigen::Vector3d& f_B, double sigma_mps2) {
-  const Eigen::Vector3d up_W(0.0, 0.0, 9.80665);
+  const Eigen::Vector3d up_W = -gravity_W();
   const Eigen::Vector3d u = x.R_BtoW.transpose() * up_W;
   Linearized out;
   out.r = f_B - (u + x.b_a);

@@ -4,10 +4,6 @@
 
 namespace nr5g::pose_fusion {
 
-namespace {
-const Eigen::Vector3d kGravityW(0.0, 0.0, -9.80665);
-}
-
 NavState boxplus(const NavState& x, const Vec15& dx) {
   NavState y = x;
   y.R_BtoW = x.R_BtoW * so3::exp_R(dx.segment<3>(kTh));
@@ -58,8 +54,8 @@ void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::
   const Eigen::Matrix3d R0 = x.R_BtoW;
   const Eigen::Matrix3d dR = so3::exp_R(w * dt);
   const Eigen::Matrix3d R1 = R0 * dR;
-  const Eigen::Vector3d a0 = R0 * (f0_B - x.b_a) + kGravityW;
-  const Eigen::Vector3d a1 = R1 * (f1_B - x.b_a) + kGravityW;
+  const Eigen::Vector3d a0 = R0 * (f0_B - x.b_a) + gravity_W();
+  const Eigen::Vector3d a1 = R1 * (f1_B - x.b_a) + gravity_W();
   x.p_BinW += x.v_BinW * dt + (a0 / 3.0 + a1 / 6.0) * dt * dt;
   x.v_BinW += 0.5 * (a0 + a1) * dt;
   x.R_BtoW = R1;
@@ -71,6 +67,24 @@ void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::
   const Mat15 Q = process_noise(dt, noise, noise_scale);
   *P = F * (*P) * F.transpose() + Q;
   *P = 0.5 * (*P + P->transpose());
+}
+
+PoseWithCov make_pose(time::Ns stamp_ns, const NavState& x, const Mat15& P, const sim::ImuSample& imu) {
+  PoseWithCov out;
+  out.stamp_ns = stamp_ns;
+  out.p_BinW = x.p_BinW;
+  out.q_BtoW = Eigen::Quaterniond(x.R_BtoW).normalized();
+  out.v_BinW = x.v_BinW;
+  out.w_BinB = imu.w_B - x.b_g;
+  out.a_BinW = x.R_BtoW * (imu.f_B - x.b_a) + gravity_W();
+  out.cov_p_theta.block<3, 3>(0, 0) = P.block<3, 3>(kP, kP);
+  out.cov_p_theta.block<3, 3>(0, 3) = P.block<3, 3>(kP, kTh);
+  out.cov_p_theta.block<3, 3>(3, 0) = P.block<3, 3>(kTh, kP);
+  out.cov_p_theta.block<3, 3>(3, 3) = P.block<3, 3>(kTh, kTh);
+  out.cov_v = P.block<3, 3>(kV, kV);
+  out.b_g = x.b_g;
+  out.b_a = x.b_a;
+  return out;
 }
 
 }  // namespace nr5g::pose_fusion

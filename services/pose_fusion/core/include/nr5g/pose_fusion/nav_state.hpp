@@ -7,7 +7,10 @@
 
 #include <Eigen/Core>
 
+#include "nr5g/common/time.hpp"
 #include "nr5g/pose_fusion/imu_noise.hpp"
+#include "nr5g/pose_fusion/measurements.hpp"
+#include "nr5g/robot_sim/samples.hpp"
 
 namespace nr5g::pose_fusion {
 
@@ -24,6 +27,9 @@ struct NavState {
   Eigen::Vector3d b_g = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_a = Eigen::Vector3d::Zero();
 };
+
+/// Gravity in W: the simulator's (robot_sim) one value, used by every estimator.
+using sim::gravity_W;
 
 /// x (+) dx on the error-state convention above.
 NavState boxplus(const NavState& x, const Vec15& dx);
@@ -44,5 +50,10 @@ Mat15 process_noise(double dt, const ImuNoise& noise, double noise_scale = 1.0);
 void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::Vector3d& w0_B,
                const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt,
                const ImuNoise& noise, double noise_scale = 1.0);
+
+/// The estimator output for state x with error covariance P at `stamp_ns`,
+/// with rates and acceleration from the latest IMU sample (bias-corrected).
+/// Shared by the EKF and the smoother's 200 Hz output.
+PoseWithCov make_pose(time::Ns stamp_ns, const NavState& x, const Mat15& P, const sim::ImuSample& imu);
 
 }  // namespace nr5g::pose_fusion
