@@ -7,6 +7,7 @@
 //   crossover fraction 0.8 (intermediate/heuristic blend), Gaussian mutation
 //   whose scale shrinks linearly to 0 over the generations, at most 100
 //   generations, stop after 25 generations without improvement > 1e-10 m².
+// The GA itself is nr5g::opt::minimize_genetic (nr5g/common/genetic.hpp).
 // Covariance: the paper scales the fitness into a covariance with an
 // experimental factor; we use σ̂² = fitness/(n − 3) (floored) times the 2D
 // geometry (Σ [cos θ_i, sin θ_i]ᵀ[cos θ_i, sin θ_i])⁻¹, θ_i = atan2 of the
