@@ -62,7 +62,10 @@ class Launcher {
  public:
   Launcher(StackSpec stack, std::string bin_dir, std::string log_dir, bool color)
       : stack_(std::move(stack)), bin_dir_(std::move(bin_dir)), log_dir_(std::move(log_dir)), color_(color) {
-    for (const auto& p : stack_.processes) {
+    std::vector<ProcessSpec> all;
+    if (stack_.discovery_server.enabled) all.push_back(nr5g::launch::discovery_server_process(stack_.discovery_server));
+    all.insert(all.end(), stack_.processes.begin(), stack_.processes.end());
+    for (const auto& p : all) {
       width_ = std::max(width_, p.name.size());
       children_.push_back(std::make_unique<Child>());
       children_.back()->spec = p;
@@ -107,11 +110,16 @@ class Launcher {
         }
         say(c->spec.name + " exited cleanly");
       }
-      bool any = false;
-      for (auto& c : children_) any = any || c->running;
+      bool any = false;        // a stack process still runs
+      bool any_server = false;  // the discovery server still runs
+      for (auto& c : children_) {
+        if (!c->running) continue;
+        if (c->spec.stop_last) any_server = true;
+        else any = true;
+      }
       if (!any) {
         say("every process has exited");
-        return 0;
+        return any_server ? stop_all(0) : 0;
       }
     }
   }
@@ -234,7 +242,14 @@ class Launcher {
 
   int stop_all(int code) {
     int result = code;
-    for (auto& c : children_) {
+    // Stack processes in file order, then the discovery server: the others
+    // keep their discovery until they are gone.
+    std::vector<Child*> order;
+    for (auto& c : children_)
+      if (!c->spec.stop_last) order.push_back(c.get());
+    for (auto& c : children_)
+      if (c->spec.stop_last) order.push_back(c.get());
+    for (Child* c : order) {
       if (!c->running) continue;
       c->stop_requested = true;
       kill(-c->pid, SIGINT);
@@ -283,6 +298,7 @@ int main(int argc, char** argv) {
   std::string log_dir;
   std::string bin_dir;
   std::string source_dir = NR5G_SOURCE_DIR;
+  std::string run_dir;
   bool print_only = false;
   app.add_option("stack", stack_file, "stack file, e.g. deploy/stacks/sim.yaml")->required();
   app.add_option("--set", sets, "override a stack variable: NAME=VALUE (repeatable)");
@@ -290,7 +306,10 @@ int main(int argc, char** argv) {
   app.add_option("--log-dir", log_dir, "also write each process's output to DIR/NAME.log");
   app.add_option("--bin", bin_dir, "directory of the nr5g executables (default: next to nr5g_launch)");
   app.add_option("--source", source_dir, "source tree for ${source}")->capture_default_str();
-  app.add_flag("--print", print_only, "print the resolved commands and exit");
+  app.add_option("--run-dir", run_dir,
+                 "directory for ${run_dir}: files the stack renders (default: LOG_DIR/run, else a temporary "
+                 "directory removed when the stack stops)");
+  app.add_flag("--print", print_only, "print the resolved commands (and files to render) and exit");
   CLI11_PARSE(app, argc, argv);
 
   if (bin_dir.empty()) {
@@ -306,16 +325,34 @@ int main(int argc, char** argv) {
     }
     overrides[s.substr(0, eq)] = s.substr(eq + 1);
   }
+  bool temporary_run_dir = false;
+  if (run_dir.empty()) {
+    if (!log_dir.empty()) {
+      run_dir = log_dir + "/run";
+    } else {
+      run_dir = (std::filesystem::temp_directory_path() / ("nr5g-run-" + std::to_string(getpid()))).string();
+      temporary_run_dir = true;
+    }
+  }
   StackSpec stack;
   try {
-    stack = nr5g::launch::load_stack(stack_file, overrides, source_dir, bin_dir);
+    stack = nr5g::launch::load_stack(stack_file, overrides, source_dir, bin_dir, run_dir);
+    if (!print_only) nr5g::launch::render_files(stack);
   } catch (const nr5g::config::ConfigError& e) {
     std::cerr << "nr5g_launch: " << e.what() << "\n";
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "nr5g_launch: files: " << e.what() << "\n";
+    return 2;
   }
   if (print_only) {
-    for (const auto& p : stack.processes) {
+    for (const auto& f : stack.files) std::cout << "render: " << f.template_path << " -> " << f.output << "\n";
+    std::vector<ProcessSpec> all;
+    if (stack.discovery_server.enabled) all.push_back(nr5g::launch::discovery_server_process(stack.discovery_server));
+    all.insert(all.end(), stack.processes.begin(), stack.processes.end());
+    for (const auto& p : all) {
       std::cout << p.name << ":";
+      if (!p.netns.empty()) std::cout << " [netns " << p.netns << "]";
       for (const auto& a : p.command) std::cout << " " << a;
       std::cout << "\n";
     }
@@ -328,5 +365,10 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   signal(SIGPIPE, SIG_IGN);
   Launcher launcher(stack, bin_dir, log_dir, isatty(STDOUT_FILENO) != 0);
-  return launcher.run(timeout_s);
+  const int code = launcher.run(timeout_s);
+  if (temporary_run_dir) {
+    std::error_code ec;
+    std::filesystem::remove_all(run_dir, ec);
+  }
+  return code;
 }

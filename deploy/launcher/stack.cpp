@@ -1,5 +1,8 @@
 #include "stack.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "nr5g/common/config.hpp"
@@ -27,8 +30,34 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
   return out;
 }
 
+namespace {
+
+/// A substituted value that must be a boolean (`enabled: "${with_x}"`).
+bool parse_bool(const config::Node& n, const std::string& key, const std::string& v) {
+  if (v == "true" || v == "yes" || v == "1") return true;
+  if (v == "false" || v == "no" || v == "0") return false;
+  throw config::ConfigError(n.where(key) + ": '" + v + "' is not a boolean (true or false)");
+}
+
+/// A substituted value that must be an integer in [lo, hi] (`port: "${ds_port}"`).
+int parse_int(const config::Node& n, const std::string& key, const std::string& v, int lo, int hi) {
+  std::size_t used = 0;
+  long x = 0;
+  try {
+    x = std::stol(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size() || x < lo || x > hi)
+    throw config::ConfigError(n.where(key) + ": '" + v + "' is not an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "]");
+  return static_cast<int>(x);
+}
+
+}  // namespace
+
 StackSpec load_stack(const std::string& path, const std::map<std::string, std::string>& overrides,
-                     const std::string& source_dir, const std::string& bin_dir) {
+                     const std::string& source_dir, const std::string& bin_dir, const std::string& run_dir) {
   const config::Node root = config::Node::load_file(path);
   StackSpec s;
   s.name = root.text("name");
@@ -48,13 +77,15 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
   }
   s.vars["source"] = source_dir;
   s.vars["bin"] = bin_dir;
-  // A variable's value may use ${source} and ${bin} (one level, no cycles).
-  const std::map<std::string, std::string> builtins{{"source", source_dir}, {"bin", bin_dir}};
+  s.vars["run_dir"] = run_dir;
+  // A variable's value may use ${source}, ${bin} and ${run_dir} (one level, no cycles).
+  const std::map<std::string, std::string> builtins{
+      {"source", source_dir}, {"bin", bin_dir}, {"run_dir", run_dir}};
   for (auto& [k, v] : s.vars) {
     try {
       v = substitute(v, builtins);
     } catch (const std::out_of_range& e) {
-      throw config::ConfigError(vars.where(k) + ": " + e.what() + " (a variable may use ${source} and ${bin})");
+      throw config::ConfigError(vars.where(k) + ": " + e.what() + " (a variable may use ${source}, ${bin} and ${run_dir})");
     }
   }
   auto sub = [&](const config::Node& n, const std::string& key, const std::string& v) {
@@ -66,6 +97,24 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
   };
   const config::Node env = root.child_or_empty("env");
   for (const auto& k : env.keys()) s.env[k] = sub(env, k, env.text(k));
+  if (root.has("files"))
+    for (const config::Node& f : root.list("files")) {
+      FileSpec fs;
+      fs.template_path = sub(f, "template", f.text("template"));
+      fs.output = sub(f, "output", f.text("output"));
+      s.files.push_back(fs);
+    }
+  if (root.has("discovery_server")) {
+    const config::Node ds = root.child("discovery_server");
+    auto& d = s.discovery_server;
+    d.enabled = parse_bool(ds, "enabled", sub(ds, "enabled", ds.text("enabled", "true")));
+    d.id = parse_int(ds, "id", sub(ds, "id", ds.text("id", "0")), 0, 255);
+    d.address = sub(ds, "address", ds.text("address"));
+    d.port = parse_int(ds, "port", sub(ds, "port", ds.text("port", "11811")), 1, 65535);
+    d.netns = sub(ds, "netns", ds.text("netns", ""));
+    if (d.address.empty()) throw config::ConfigError(ds.where("address") + ": must not be empty");
+  }
+  std::vector<std::string> names;
   for (const config::Node& p : root.list("processes")) {
     ProcessSpec ps;
     ps.name = p.text("name");
@@ -78,13 +127,53 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
     ps.max_restarts = static_cast<int>(p.integer("max_restarts", 0, 100, 3));
     ps.start_delay_s = p.number("start_delay_s", 0.0, 600.0, 0.0, "s");
     ps.netns = sub(p, "netns", p.text("netns", ""));
-    for (const auto& other : s.processes)
-      if (other.name == ps.name) throw config::ConfigError(p.where("name") + ": '" + ps.name + "' appears twice");
-    s.processes.push_back(ps);
+    const bool enabled = parse_bool(p, "enabled", sub(p, "enabled", p.text("enabled", "true")));
+    for (const auto& other : names)
+      if (other == ps.name) throw config::ConfigError(p.where("name") + ": '" + ps.name + "' appears twice");
+    if (ps.name == "discovery_server")
+      throw config::ConfigError(p.where("name") + ": 'discovery_server' is reserved (use the discovery_server: key)");
+    names.push_back(ps.name);
+    if (enabled) s.processes.push_back(ps);
   }
   if (s.processes.empty()) throw config::ConfigError(path + ": processes: the stack starts nothing");
   root.check_unknown();
   return s;
+}
+
+void render_files(const StackSpec& stack) {
+  for (const auto& f : stack.files) {
+    std::ifstream in(f.template_path);
+    if (!in) throw config::ConfigError("files: cannot read template " + f.template_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string rendered;
+    try {
+      rendered = substitute(text.str(), stack.vars);
+    } catch (const std::out_of_range& e) {
+      throw config::ConfigError("files: template " + f.template_path + ": " + e.what() +
+                                " (declare it under vars: or pass --set NAME=VALUE)");
+    }
+    const std::filesystem::path out(f.output);
+    if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+    // Write a sibling and rename: a process never reads a half-written file.
+    const std::string tmp = f.output + ".tmp";
+    {
+      std::ofstream o(tmp, std::ios::trunc);
+      o << rendered;
+      if (!o) throw config::ConfigError("files: cannot write " + tmp);
+    }
+    std::filesystem::rename(tmp, out);
+  }
+}
+
+ProcessSpec discovery_server_process(const DiscoveryServerSpec& ds) {
+  ProcessSpec p;
+  p.name = "discovery_server";
+  p.command = {"fastdds", "discovery", "-i", std::to_string(ds.id), "-l", ds.address, "-p", std::to_string(ds.port)};
+  p.netns = ds.netns;
+  p.restart = "on-failure";  // clients reconnect to a restarted server
+  p.stop_last = true;
+  return p;
 }
 
 }  // namespace nr5g::launch

@@ -30,6 +30,12 @@ processes:
     command: [pose_fusion, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_pose:1"]
   - name: factor_graph
     command: [factor_graph, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
-              --wait, "nr5g/localization:1"]
+              --wait, "nr5g/localization:2"]
+  # rem_mapper waits only for the evaluator's rssi_pose reader: factor_graph
+  # subscribes to rssi_pose after its own wait (for rem_mapper's localization
+  # reader), so waiting for both would deadlock.
+  - name: rem_mapper
+    command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+              --wait, "nr5g/rssi_pose:1"]
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]

@@ -1,0 +1,50 @@
+# The MEC/edge server's half of the two-host deployment (docs/deploy.md):
+# the gNB emulator (stands in for the network's PRS), the radio map and the
+# evaluator. The robot runs deploy/stacks/robot_host.yaml with the same
+# scenario, profile and domain; see there for the DDS profiles.
+#
+#   mec$ ./nr5g up deploy/stacks/mec_host.yaml --set local_address=10.0.0.20 --set peer_address=10.0.0.10
+#   mec$ ./nr5g up deploy/stacks/mec_host.yaml --set local_address=10.0.0.20 --set ds_address=10.0.0.20 \
+#          --set dds=discovery_server --set discovery_server=true     # and the robot: --set dds=discovery_server --set ds_address=10.0.0.20
+#
+# Nothing here ends the scenario (robot_sim on the robot does): stop with
+# Ctrl-C once the robot's stack has stopped. The evaluator's files are
+# complete then.
+name: mec_host
+description: MEC side of the robot + MEC deployment (gnb_emulator, rem_mapper, evaluator) over UDP
+vars:
+  scenario: paper_fr1
+  profile: default
+  out: results/mec
+  domain: "0"
+  local_address: 127.0.0.1       # this host's address on the robot-MEC network
+  peer_address: 127.0.0.1        # the robot's address
+  dds: multihost_unicast         # config/dds/<dds>.xml: multihost_unicast | discovery_server
+  discovery_server: "false"      # true: run `fastdds discovery` here (with dds=discovery_server)
+  ds_address: 127.0.0.1          # where the discovery server listens: this host's address when it runs here
+  ds_port: "11811"
+  with_rem_mapper: "true"        # false: no radio map (factor_graph then gets no rssi_pose)
+  with_evaluator: "true"         # false on a real robot run without ground truth
+  wait_timeout: "120"
+files:
+  - template: ${source}/config/dds/${dds}.xml
+    output: ${run_dir}/dds_mec.xml
+discovery_server:                # started before, stopped after the processes
+  enabled: "${discovery_server}"
+  id: 0
+  address: ${ds_address}
+  port: "${ds_port}"
+env:
+  NR5G_DDS_PROFILES: ${run_dir}/dds_mec.xml
+  NR5G_DDS_PARTICIPANT: nr5g_multihost
+  NR5G_DOMAIN: ${domain}
+processes:
+  - name: gnb_emulator
+    command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+              --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1", --wait-timeout, "${wait_timeout}"]
+  - name: rem_mapper
+    command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}"]
+    enabled: "${with_rem_mapper}"
+  - name: evaluator
+    command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]
+    enabled: "${with_evaluator}"

@@ -1,0 +1,19 @@
+# Two "hosts" in two network namespaces joined by a veth pair (created and
+# removed by the tests; root). DDS over UDP only; heavy: the whole stack runs.
+add_executable(nr5g_topic_probe probe.cpp)
+target_link_libraries(nr5g_topic_probe PRIVATE nr5g::dds CLI11::CLI11 nr5g_warnings)
+
+add_executable(multihost_tests multihost_test.cpp netns.cpp)
+target_link_libraries(multihost_tests PRIVATE nr5g_test_support GTest::gtest_main nr5g_warnings)
+target_compile_definitions(multihost_tests PRIVATE NR5G_SOURCE_DIR="${NR5G_SOURCE_DIR}")
+add_dependencies(multihost_tests nr5g_topic_probe nr5g_launch robot_sim gnb_emulator ue_receiver pose_fusion
+  factor_graph evaluator)
+if(TARGET rem_mapper)
+  add_dependencies(multihost_tests rem_mapper)
+endif()
+
+# One ctest per deployment mode; a gtest skip (no root, no rem_mapper yet) shows as skipped.
+add_test(NAME multihost_unicast_peers COMMAND multihost_tests --gtest_filter=Multihost.*)
+add_test(NAME discovery_server_two_hosts COMMAND multihost_tests --gtest_filter=DiscoveryServer.*)
+set_tests_properties(multihost_unicast_peers discovery_server_two_hosts PROPERTIES
+  TIMEOUT 150 PROCESSORS 2 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -1,0 +1,109 @@
+#include "netns.hpp"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "process.hpp"
+
+namespace nr5g::test {
+
+NetnsPair::NetnsPair(const std::string& tag, int subnet) {
+  const std::string suffix = tag + std::to_string(getpid());
+  robot_ = "nr5g_r_" + suffix;
+  mec_ = "nr5g_m_" + suffix;
+  robot_ip_ = "10.77." + std::to_string(subnet) + ".1";
+  mec_ip_ = "10.77." + std::to_string(subnet) + ".2";
+  // A namespace of the same name can only be a leftover of a killed run with
+  // the same pid: remove it first.
+  run({"ip", "netns", "del", robot_}, {}, std::chrono::seconds(10));
+  run({"ip", "netns", "del", mec_}, {}, std::chrono::seconds(10));
+  if (!sh({"ip", "netns", "add", robot_}) || !sh({"ip", "netns", "add", mec_})) return;
+  // Both veth ends are born inside their namespaces (never on the host).
+  if (!sh({"ip", "link", "add", "veth_r", "netns", robot_, "type", "veth", "peer", "name", "veth_m", "netns", mec_}))
+    return;
+  for (const auto& [ns, dev, ip] : {std::tuple{robot_, "veth_r", robot_ip_}, std::tuple{mec_, "veth_m", mec_ip_}}) {
+    if (!sh({"ip", "-n", ns, "link", "set", "lo", "multicast", "off"}) ||
+        !sh({"ip", "-n", ns, "link", "set", "lo", "up"}) ||
+        !sh({"ip", "-n", ns, "link", "set", dev, "multicast", "off"}) ||
+        !sh({"ip", "-n", ns, "addr", "add", ip + "/24", "dev", dev}) ||
+        !sh({"ip", "-n", ns, "link", "set", dev, "up"}))
+      return;
+  }
+}
+
+NetnsPair::~NetnsPair() {
+  // Processes still inside would keep the namespace alive: kill them first.
+  for (const auto& ns : {robot_, mec_}) {
+    for (pid_t p : pids(ns)) kill(p, SIGKILL);
+    run({"ip", "netns", "del", ns}, {}, std::chrono::seconds(10));
+  }
+}
+
+bool NetnsPair::sh(const std::vector<std::string>& argv) {
+  const auto [code, out] = run(argv, {}, std::chrono::seconds(10));
+  if (code == 0) return true;
+  std::string cmd;
+  for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
+  error_ = cmd + " failed (" + std::to_string(code) + "): " + out;
+  return false;
+}
+
+std::vector<std::string> NetnsPair::exec_in(const std::string& ns) { return {"ip", "netns", "exec", ns}; }
+
+std::vector<pid_t> NetnsPair::pids(const std::string& ns) {
+  const auto [code, out] = run({"ip", "netns", "pids", ns}, {}, std::chrono::seconds(10));
+  std::vector<pid_t> v;
+  if (code != 0) return v;
+  std::istringstream is(out);
+  long p = 0;
+  while (is >> p) v.push_back(static_cast<pid_t>(p));
+  return v;
+}
+
+namespace {
+std::string hex_ipv4(const std::string& h) {
+  const unsigned long v = std::stoul(h, nullptr, 16);  // little-endian hex in /proc/net/udp
+  std::ostringstream os;
+  os << (v & 0xff) << "." << ((v >> 8) & 0xff) << "." << ((v >> 16) & 0xff) << "." << ((v >> 24) & 0xff);
+  return os.str();
+}
+}  // namespace
+
+std::vector<std::string> socket_addresses_of(pid_t pid) {
+  std::set<std::string> inodes;
+  const std::string base = "/proc/" + std::to_string(pid);
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(base + "/fd", ec)) {
+    const auto target = std::filesystem::read_symlink(e.path(), ec).string();
+    if (target.rfind("socket:[", 0) == 0) inodes.insert(target.substr(8, target.size() - 9));
+  }
+  std::vector<std::string> out;
+  for (const char* table : {"udp", "tcp", "udp6", "tcp6"}) {
+    std::ifstream in(base + "/net/" + table);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream is(line);
+      std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
+      is >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
+      if (!inodes.count(inode)) continue;
+      const std::string addr = local.substr(0, local.find(':'));
+      out.push_back(addr.size() == 8 ? hex_ipv4(addr) : addr);
+    }
+  }
+  return out;
+}
+
+bool can_create_netns() {
+  if (geteuid() != 0) return false;
+  const auto [code, out] = run({"ip", "netns", "list"}, {}, std::chrono::seconds(10));
+  return code == 0;
+}
+
+}  // namespace nr5g::test
