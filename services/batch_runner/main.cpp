@@ -1,8 +1,9 @@
 // batch_runner: the cores of every service chained in one process, without
 // DDS, as fast as the CPU allows and bit-for-bit deterministic. It writes the
 // same results layout as a DDS run (docs/evaluation.md), so the two can be
-// compared: robot_sim -> gnb_emulator -> ue_receiver -> pose_fusion (EKF)
-// and factor_graph (smoother); rem_mapper plugs in here next.
+// compared: robot_sim -> gnb_emulator -> ue_receiver -> pose_fusion (EKF),
+// factor_graph (smoother) and rem_mapper (REMs, RSSI pose back into the
+// smoother), in the order the DDS services see the data.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
 #include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/rem_mapper/rem_mapper.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
 namespace {
@@ -42,7 +44,7 @@ class CutSource : public nr5g::sim::SensorSource {
 };
 
 struct Counts {
-  uint64_t truth = 0, imu = 0, odom = 0, epochs = 0, fixes = 0, poses = 0, localizations = 0;
+  uint64_t truth = 0, imu = 0, odom = 0, epochs = 0, fixes = 0, poses = 0, localizations = 0, rssi_poses = 0;
 };
 
 /// A TUM file opened on its first pose, so a run leaves only what it produced.
@@ -75,6 +77,8 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   fg_cfg.p_AinB = scenario.p_AinB;
   const bool loose = fg_cfg.coupling == nr5g::factor_graph::Coupling::Loose;
   nr5g::factor_graph::FixedLagSmoother smoother(fg_cfg);
+  nr5g::rem_mapper::RemMapper rem(nr5g::rem_mapper::parse_rem_config(scenario.root), radio, cells, ekf_cfg,
+                                  scenario.p_AinB, scenario.seed);
 
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
   const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
@@ -86,6 +90,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   LazyTum fix_tum{layout.estimate_tum("ue_fix"), nullptr};
   LazyTum pose_tum{layout.estimate_tum("ue_pose"), nullptr};
   LazyTum loc_tum{layout.estimate_tum("localization"), nullptr};
+  LazyTum rssi_tum{layout.estimate_tum("rssi_pose"), nullptr};
   Counts n;
   nr5g::time::Ns next_fix_ns = 0;
   while (auto ev = source.next()) {
@@ -110,6 +115,20 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
                 if (c.gnb_id == m.gnb_id) re.ranges.push_back({m.gnb_id, c.p_GinW, m.range_m, m.sigma_m});
           if (!re.ranges.empty()) smoother.add_range_epoch(re);
         }
+        // The BEB: this epoch's RSSI vector, positioned around the FEB's pose.
+        nr5g::rem_mapper::RssiEpoch rss{e.stamp_ns, {}};
+        for (const auto& m : r.ranges)
+          if (std::isfinite(m.rssi_dbm)) rss.rss.push_back({m.gnb_id, m.rssi_dbm});
+        if (const auto rf = rem.add_epoch(rss); rf && rf->ok) {
+          rssi_tum.write(rf->stamp_ns, rf->p_BinW, Eigen::Quaterniond::Identity());
+          ++n.rssi_poses;
+          nr5g::pose_fusion::PositionFix f;
+          f.stamp_ns = rf->stamp_ns;
+          f.p_inW = rf->p_BinW;
+          f.cov = rf->cov;
+          f.point = nr5g::pose_fusion::FixPoint::Base;
+          smoother.add_rssi_pose(f);
+        }
         if (r.reason != nr5g::ue_receiver::RejectReason::None) continue;
         fix_tum.write(e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity());
         ++n.fixes;
@@ -124,6 +143,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
       ++n.imu;
       ekf.process_imu(*imu);
       smoother.add_imu(*imu);
+      rem.add_imu(*imu);
       const auto p = ekf.state();
       if (p.valid) {
         pose_tum.write(p.stamp_ns, p.p_BinW, p.q_BtoW);
@@ -141,6 +161,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
       }
       const auto l = smoother.latest();
       if (l.valid) {
+        rem.add_localization(l.stamp_ns, l.p_BinW, l.q_BtoW);
         loc_tum.write(l.stamp_ns, l.p_BinW, l.q_BtoW);
         ++n.localizations;
       }
@@ -148,6 +169,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
       ++n.odom;
       ekf.process_odom(*odom);
       smoother.add_odom(*odom);
+      rem.add_odom(*odom);
     }
   }
   gt.close();
@@ -156,7 +178,12 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   fix_tum.close();
   pose_tum.close();
   loc_tum.close();
+  rssi_tum.close();
   std::filesystem::create_directories(layout.profile_dir());
+  std::string rem_error;
+  if (!nr5g::rem_mapper::write_rem_exports(rem.map(), layout.profile_dir() + "/rem", &rem_error))
+    spdlog::error("cannot export the REMs: {}", rem_error);
+  spdlog::info("rem_mapper: {} measured cells; {}", rem.map().measured_cells(), rem.counters().summary());
   smoother.write_tum(layout.estimate_tum("localization_smoothed"));
   if (!export_csv.empty()) {
     CutSource src(nr5g::sim::make_sim_source(sim_cfg), end_ns);
@@ -191,8 +218,9 @@ int main(int argc, char** argv) {
         const auto t0 = nr5g::time::steady_now_ns();
         const Counts n = run_one(scenario, out, duration_s, export_csv);
         spdlog::info("{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
-                     "{} localizations in {:.1f} s -> {}",
+                     "{} localizations, {} RSSI poses in {:.1f} s -> {}",
                      scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes, n.poses, n.localizations,
+                     n.rssi_poses,
                      nr5g::time::to_sec(nr5g::time::steady_now_ns() - t0), out + "/" + scenario.name);
       }
     }

@@ -14,36 +14,8 @@
 #include "nr5g/radio_msg/convert.hpp"
 #include "process.hpp"
 
-namespace {
-
-
-std::size_t count_lines(const std::string& path) {
-  std::ifstream in(path);
-  std::size_t n = 0;
-  std::string l;
-  while (std::getline(in, l)) ++n;
-  return n;
-}
-
-}  // namespace
-
-TEST(RadioChainDds, SmokeGivesAFixEveryEpochThroughTheLauncher) {
-  const std::string out = testing::TempDir() + "/radio_chain";
-  std::filesystem::remove_all(out);
-  const auto [code, log] = nr5g::test::run(
-      {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-       "scenario=smoke", "--set", "rate=5", "--set", "out=" + out, "--set", "domain=131"},
-      {}, std::chrono::seconds(120));
-  ASSERT_EQ(code, 0) << log;
-  // smoke: 60 s of 10 Hz PRS epochs, stamps 0 .. 60 s
-  const auto fixes = nr5g::eval::read_tum(out + "/smoke/default/ue_fix.tum");
-  EXPECT_GE(fixes.size(), 595u) << log;
-  EXPECT_EQ(count_lines(out + "/smoke/bound.csv"), 602u) << "header + 601 epochs";
-  const auto antenna = nr5g::eval::read_tum(out + "/smoke/ground_truth_antenna.tum");
-  const auto e = nr5g::eval::error_2d(antenna, fixes);
-  EXPECT_EQ(e.count, fixes.size());
-  EXPECT_LT(e.rmse_m, 0.05) << "smoke is LoS with a high SNR: centimetres at worst";
-}
+// The chain through the launcher (every fix, every bound row) is checked by
+// tests/e2e with all seven processes.
 
 // Bad PRS never crashes the receiver: each is rejected, counted in
 // nr5g/status, and good epochs still give fixes.

@@ -1,0 +1,219 @@
+// rem_mapper: the paper's BEB. Learns the cells from nr5g/cell_info, places
+// every epoch's RSSI vector (nr5g/ue_measurements) at the FEB's pose
+// (nr5g/localization) in one REM layer per gNB, solves an RSSI position in
+// the R_s disc around that pose (nr5g/rssi_pose: `default` every epoch,
+// `paper` the GA + EKF at 3 Hz), and publishes the changed map tiles on
+// nr5g/radio_map at 3 Hz (reliable, transient-local: a late joiner gets the
+// last version of every tile). The map is persisted atomically after every
+// publication cycle and reloaded at start, so a restarted mapper loses
+// nothing it had mapped. At the end the REMs are exported as CSV.
+// Design: docs/rem_mapper.md; the core is DDS-free (core/).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "nr5g/common/log.hpp"
+#include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/eigen_msg.hpp"
+#include "nr5g/dds/service.hpp"
+#include "nr5g/dds/status.hpp"
+#include "nr5g/pose_fusion_msg/convert.hpp"
+#include "nr5g/radio_msg/convert.hpp"
+#include "nr5g/rem_mapper/rem_mapper.hpp"
+
+namespace {
+
+namespace rm = nr5g::rem_mapper;
+using nr5g::dds::to_eigen;
+
+void fill_tile(const rm::GridSpec& g, const rm::TileView& t, uint64_t version, uint32_t robot_id, int64_t stamp_ns,
+               nr5g::msg::RadioMapTile& m) {
+  m.robot_id(robot_id);
+  m.layer(t.layer_gnb_id);
+  m.tile_index(t.tile_index);
+  m.header().stamp_ns(stamp_ns);
+  m.map_version(static_cast<uint32_t>(version));
+  m.origin_x_m(g.origin_x_m);
+  m.origin_y_m(g.origin_y_m);
+  m.resolution_m(g.resolution_m);
+  m.grid_width(g.width);
+  m.grid_height(g.height);
+  m.tile_x0(t.x0);
+  m.tile_y0(t.y0);
+  m.tile_width(t.width);
+  m.tile_height(t.height);
+  m.mean_dbm(t.mean_dbm);
+  m.var_db2(t.var_db2);
+  m.count(t.count);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nr5g::dds::Service service("rem_mapper", "nr5g-sam rem_mapper: radio environment maps and RSSI positioning (BEB)");
+  std::string out, map_path;
+  service.cli().add_option("--out,-o", out, "run directory: export the REMs to <out>/<scenario>/<profile>/rem/ at the end");
+  service.cli().add_option("--map", map_path,
+                           "persisted map file, reloaded at start and rewritten atomically after every publication "
+                           "(default with --out: <out>/<scenario>/<profile>/rem/radio_map.rem; 'none': no persistence)");
+
+  return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
+    const auto radio = nr5g::radio::parse_radio(scenario.root);
+    const rm::RemConfig cfg = rm::parse_rem_config(scenario.root);
+    auto ekf_cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
+    ekf_cfg.p_AinB = scenario.p_AinB;
+    const std::string rem_dir = out.empty() ? "" : out + "/" + scenario.name + "/" + scenario.profile + "/rem";
+    if (map_path.empty() && !rem_dir.empty()) map_path = rem_dir + "/radio_map.rem";
+    if (map_path == "none") map_path.clear();
+    const bool paper = cfg.profile == rm::Profile::Paper;
+
+    nr5g::dds::Participant participant("rem_mapper", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    auto pose_w = participant.writer<nr5g::msg::RssiPose>(nr5g::dds::topic::kRssiPose);
+    auto map_w = participant.writer<nr5g::msg::RadioMapTile>(nr5g::dds::topic::kRadioMap);
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+
+    // Cells first (as ue_receiver): the grid and the prior depend on them.
+    std::map<uint32_t, nr5g::radio::CellConfig> cells;
+    std::atomic<uint32_t> announced{0};
+    auto cell_r = participant.reader<nr5g::msg::CellInfo>(
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
+          cells[m.gnb_id()] = nr5g::radio_msg::from_msg(m);
+          announced = m.n_cells();
+        });
+    status.set_state("waiting", "waiting for nr5g/cell_info");
+    const auto t_cells = nr5g::time::steady_now_ns();
+    std::vector<nr5g::radio::CellConfig> cell_list;
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(participant.callback_mutex());
+        if (announced.load() > 0 && cells.size() >= announced.load()) {
+          for (const auto& [id, c] : cells) cell_list.push_back(c);
+          break;
+        }
+      }
+      if (nr5g::shutdown_requested()) return 0;
+      if (nr5g::time::to_sec(nr5g::time::steady_now_ns() - t_cells) > service.args().wait_timeout_s) {
+        spdlog::error("no complete nr5g/cell_info after {:.0f} s ({} of {} cells): cannot build the map",
+                      service.args().wait_timeout_s, cells.size(), announced.load());
+        return 4;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    cell_r.reset();  // the grid is fixed from here on
+
+    rm::RemMapper mapper(cfg, radio, cell_list, ekf_cfg, scenario.p_AinB, scenario.seed);
+    const rm::GridSpec grid = mapper.map().grid();
+    spdlog::info("{} REM layers of {}x{} cells at {} m ({} tiles each), {} interpolation, {} RSSI solver", cell_list.size(),
+                 grid.width, grid.height, grid.resolution_m, grid.n_tiles(), rm::to_string(cfg.interpolator),
+                 paper ? "GA + EKF (paper)" : "disc posterior (default)");
+    if (!map_path.empty() && std::filesystem::exists(map_path)) {
+      std::string error;
+      if (!mapper.map().load(map_path, &error)) {
+        // Never overwrite a map we could not read: the user decides.
+        spdlog::critical("cannot reload the persisted map {}: {} (move it away to start a new map)", map_path, error);
+        return 2;
+      }
+      spdlog::info("reloaded {}: {} measured cells, version {}", map_path, mapper.map().measured_cells(),
+                   mapper.map().version());
+    }
+
+    // Publication: every tile once at start (prior or reloaded map), then the
+    // changed ones at publish_hz, from this thread (never from a 200 Hz callback).
+    nr5g::msg::RadioMapTile tile_msg;
+    std::atomic<int64_t> last_epoch_ns{0};
+    uint64_t tiles_sent = 0, saved_version = mapper.map().version(), poses = 0;
+    auto publish = [&](bool all) {
+      std::vector<rm::TileView> views;
+      uint64_t version = 0;
+      std::string save_error;
+      bool save_failed = false;
+      {
+        std::lock_guard<std::mutex> lock(participant.callback_mutex());
+        auto keys = mapper.map().take_dirty_tiles();
+        if (all) keys = mapper.map().all_tiles();
+        views.reserve(keys.size());
+        for (const auto& [gnb, index] : keys) views.push_back(mapper.map().tile(gnb, index));
+        version = mapper.map().version();
+        if (!map_path.empty() && version != saved_version) {
+          if (mapper.map().save(map_path, &save_error))
+            saved_version = version;
+          else
+            save_failed = true;
+        }
+      }
+      if (save_failed) spdlog::error("cannot save the map to {}: {}", map_path, save_error);
+      // Written outside the callback lock: the 200 Hz inputs never wait for the map.
+      for (const auto& v : views) {
+        fill_tile(grid, v, version, scenario.robot_id, last_epoch_ns.load(), tile_msg);
+        if (map_w->write(tile_msg)) ++tiles_sent;
+      }
+    };
+    if (!map_path.empty()) std::filesystem::create_directories(std::filesystem::path(map_path).parent_path());
+    publish(true);
+    status.set_state("running");
+
+    nr5g::msg::RssiPose pose_msg;
+    auto loc_r = participant.reader<nr5g::msg::PoseEstimate>(
+        nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
+          if (m.robot_id() != scenario.robot_id) return;
+          mapper.add_localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
+        });
+    auto meas_r = participant.reader<nr5g::msg::UeMeasurements>(
+        nr5g::dds::topic::kUeMeasurements,
+        [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id) return;
+          rm::RssiEpoch e;
+          e.stamp_ns = m.header().stamp_ns();
+          for (const auto& g : m.gnbs())
+            if (g.flags() & nr5g::msg::MEAS_RSSI_VALID) e.rss.push_back({g.gnb_id(), g.rssi_dbm()});
+          const uint64_t accepted_before = mapper.counters().accepted;
+          const auto fix = mapper.add_epoch(e);
+          if (mapper.counters().accepted - accepted_before < e.rss.size()) info.reject();  // some sample refused
+          if (e.stamp_ns > last_epoch_ns.load()) last_epoch_ns = e.stamp_ns;
+          status.set_scenario_time(e.stamp_ns);
+          if (!fix || !fix->ok) return;
+          pose_msg.robot_id(scenario.robot_id);
+          pose_msg.header().stamp_ns(fix->stamp_ns);
+          pose_msg.p_BinW(nr5g::dds::to_msg(fix->p_BinW));
+          for (int i = 0; i < 9; ++i) pose_msg.cov()[static_cast<std::size_t>(i)] = fix->cov(i / 3, i % 3);
+          pose_msg.fitness_db(fix->fitness_db);
+          pose_msg.n_gnbs(fix->n_gnbs);
+          if (pose_w->write(pose_msg)) ++poses;
+        });
+    // The paper's BEB smooths the GA fixes with the UEB's EKF (IMU + odometry).
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Imu>> imu_r;
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::WheelOdom>> odom_r;
+    if (paper) {
+      imu_r = participant.reader<nr5g::msg::Imu>(
+          nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
+            if (m.robot_id() == scenario.robot_id) mapper.add_imu(nr5g::pose_fusion_msg::from_msg(m));
+          });
+      odom_r = participant.reader<nr5g::msg::WheelOdom>(
+          nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
+            if (m.robot_id() == scenario.robot_id) mapper.add_odom(nr5g::pose_fusion_msg::from_msg(m));
+          });
+    }
+
+    const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
+    while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) publish(false);
+    meas_r.reset();
+    loc_r.reset();
+    imu_r.reset();
+    odom_r.reset();
+    status.set_state("stopping");
+    publish(false);
+    const bool acked = pose_w->flush(5.0) && map_w->flush(5.0);
+    std::lock_guard<std::mutex> lock(participant.callback_mutex());
+    if (!rem_dir.empty()) {
+      std::string error;
+      if (!rm::write_rem_exports(mapper.map(), rem_dir, &error)) spdlog::error("cannot export the REMs: {}", error);
+    }
+    spdlog::info("{} RSSI poses, {} map tiles published, {} measured cells; {}{}", poses, tiles_sent,
+                 mapper.map().measured_cells(), mapper.counters().summary(),
+                 acked ? "" : " (some readers did not acknowledge everything)");
+    return 0;
+  });
+}

@@ -1,0 +1,123 @@
+// End to end: the `smoke` scenario through all seven processes over DDS (the
+// same stack `./nr5g run` uses), then the batch runner on the same scenario.
+// Asserts what a user relies on: every results file is there, the
+// localization is accurate, no IMU sample was lost on the way, and the DDS
+// run and the deterministic batch run agree.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "nr5g/evaluator/metrics.hpp"
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+double rmse(const std::string& run, const std::string& estimate) {
+  const bool fix = estimate == "ue_fix";
+  const auto gt = nr5g::eval::read_tum(run + "/smoke/" + (fix ? "ground_truth_antenna.tum" : "ground_truth.tum"));
+  const auto est = nr5g::eval::read_tum(run + "/smoke/default/" + estimate + ".tum");
+  return nr5g::eval::error_2d(gt, est).rmse_m;
+}
+
+class E2e : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dds_ = testing::TempDir() + "/e2e_dds";
+    batch_ = testing::TempDir() + "/e2e_batch";
+    fs::remove_all(dds_);
+    fs::remove_all(batch_);
+    auto [code, log] = nr5g::test::run(
+        {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
+         "scenario=smoke", "--set", "rate=5", "--set", "out=" + dds_, "--set", "domain=134", "--timeout", "150"},
+        {}, std::chrono::seconds(180));
+    dds_code_ = code;
+    dds_log_ = log;
+    auto [bcode, blog] = nr5g::test::run(
+        {nr5g::test::bin("batch_runner"), "--scenario", "smoke", "--profile", "default", "--out", batch_},
+        {}, std::chrono::seconds(120));
+    batch_code_ = bcode;
+    batch_log_ = blog;
+    auto [rcode, rlog] = nr5g::test::run({nr5g::test::bin("nr5g_report"), dds_}, {}, std::chrono::seconds(60));
+    report_code_ = rcode;
+    report_log_ = rlog;
+  }
+  static std::string dds_, batch_, dds_log_, batch_log_, report_log_;
+  static int dds_code_, batch_code_, report_code_;
+};
+std::string E2e::dds_, E2e::batch_, E2e::dds_log_, E2e::batch_log_, E2e::report_log_;
+int E2e::dds_code_ = -1, E2e::batch_code_ = -1, E2e::report_code_ = -1;
+
+}  // namespace
+
+TEST_F(E2e, SmokeRunsThroughAllSevenProcessesAndWritesEveryResultsFile) {
+  ASSERT_EQ(dds_code_, 0) << dds_log_;
+  for (const char* p : {"robot_sim", "gnb_emulator", "ue_receiver", "pose_fusion", "factor_graph", "rem_mapper",
+                        "evaluator"})
+    EXPECT_NE(dds_log_.find(std::string("[") + p), std::string::npos) << p << " did not run";
+  const std::string s = dds_ + "/smoke";
+  for (const std::string f :
+       {"/ground_truth.tum", "/ground_truth_antenna.tum", "/bound.csv", "/default/ue_fix.tum", "/default/ue_pose.tum",
+        "/default/localization.tum", "/default/localization_smoothed.tum", "/default/rssi_pose.tum",
+        "/default/streams.json", "/default/rem/rem_global.csv", "/default/rem/radio_map.rem"})
+    EXPECT_TRUE(fs::exists(s + f) && fs::file_size(s + f) > 0) << s + f;
+  // Every PRS epoch (60 s at 10 Hz) has its bound row and, LoS, its fix.
+  std::ifstream bound(s + "/bound.csv");
+  std::size_t rows = 0;
+  for (std::string l; std::getline(bound, l);) ++rows;
+  EXPECT_EQ(rows, 602u) << "header + 601 epochs";
+  EXPECT_GE(nr5g::eval::read_tum(s + "/default/ue_fix.tum").size(), 595u);
+  ASSERT_EQ(report_code_, 0) << report_log_;
+  for (const std::string f : {"/summary.json", "/report.md"})
+    EXPECT_TRUE(fs::exists(dds_ + f) && fs::file_size(dds_ + f) > 0) << dds_ + f;
+}
+
+TEST_F(E2e, SmokeLocalizationIsAccurateAtTwoHundredHertz) {
+  ASSERT_EQ(dds_code_, 0) << dds_log_;
+  const auto loc = nr5g::eval::read_tum(dds_ + "/smoke/default/localization.tum");
+  const auto sum = nr5g::eval::summarize(loc);
+  EXPECT_NEAR(sum.rate_hz, 200.0, 1.0);
+  EXPECT_GT(sum.duration_s, 45.0) << "from the smoother's start-up (~10 s) to 60 s";
+  // smoke is LoS FR1 with a high SNR: the fixes are sub-millimetre, the
+  // fused output a few millimetres at most (measured 1.8 mm).
+  EXPECT_LT(rmse(dds_, "localization"), 0.01);
+  EXPECT_LT(rmse(dds_, "rssi_pose"), 25.0) << "inside the R_s disc around the FEB";
+}
+
+TEST_F(E2e, NoImuSampleIsLostBetweenRobotSimAndTheEvaluator) {
+  ASSERT_EQ(dds_code_, 0) << dds_log_;
+  // streams.json (evaluator): per topic samples and header.seq gaps.
+  const std::string js = slurp(dds_ + "/smoke/default/streams.json");
+  const std::regex imu_block("\"nr5g/imu\"\\s*:\\s*\\{([^}]*)\\}");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(js, m, imu_block)) << js;
+  const std::string block = m[1];
+  std::smatch v;
+  ASSERT_TRUE(std::regex_search(block, v, std::regex("\"samples\"\\s*:\\s*(\\d+)"))) << block;
+  EXPECT_EQ(std::stoull(v[1]), 12001u) << "60 s of 200 Hz IMU, stamps 0 .. 60 s";
+  ASSERT_TRUE(std::regex_search(block, v, std::regex("\"seq_gaps\"\\s*:\\s*(\\d+)"))) << block;
+  EXPECT_EQ(std::stoull(v[1]), 0u);
+}
+
+TEST_F(E2e, DdsRunAndBatchRunAgreeWithinFivePercent) {
+  ASSERT_EQ(dds_code_, 0) << dds_log_;
+  ASSERT_EQ(batch_code_, 0) << batch_log_;
+  for (const char* est : {"ue_fix", "ue_pose", "localization", "localization_smoothed"}) {
+    const double d = rmse(dds_, est), b = rmse(batch_, est);
+    std::printf("%-22s DDS %.4f mm, batch %.4f mm (%+.1f %%)\n", est, 1e3 * d, 1e3 * b, 100.0 * (d - b) / b);
+    EXPECT_NEAR(d, b, 0.05 * b) << est << ": DDS " << d << " m, batch " << b << " m";
+  }
+}
