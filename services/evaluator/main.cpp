@@ -1,6 +1,8 @@
 // evaluator: records ground truth and every estimate topic into the run's
-// results folder as TUM files (docs/evaluation.md). Later it also computes
-// the paper's tables; the recording is what everything else is checked from.
+// results folder as TUM files (docs/evaluation.md), the scenario's prior/post
+// split as segments.json, and at shutdown what it saw of each stream
+// (streams.json: rates, lost samples, reordering, pose latency). nr5g_report
+// scores the files; the recording is what everything else is checked from.
 #include <map>
 #include <memory>
 
@@ -9,10 +11,13 @@
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/evaluator/results.hpp"
+#include "nr5g/evaluator/segments.hpp"
+#include "nr5g/evaluator/stream_stats.hpp"
 #include "nr5g/evaluator/tum.hpp"
 
 namespace {
 
+using nr5g::eval::StreamStats;
 using nr5g::eval::TumPose;
 using nr5g::eval::TumWriter;
 
@@ -45,25 +50,50 @@ int main(int argc, char** argv) {
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
+    // The prior/post split travels with the run, so nr5g_report needs no config.
+    try {
+      nr5g::eval::write_segments(out, scenario);
+    } catch (const std::exception& e) {
+      spdlog::warn("segments.json not written ({}): nr5g_report falls back to the scenario config", e.what());
+    }
     std::map<std::string, Track> tracks;
     auto track = [&](const std::string& name, const std::string& path) -> Track& {
       auto it = tracks.find(name);
       if (it == tracks.end()) it = tracks.emplace(name, Track{std::make_unique<TumWriter>(path)}).first;
       return it->second;
     };
+    // Stream statistics, one entry per topic created here before any reader,
+    // so callbacks only update counters (and push one float for latency).
+    namespace topic = nr5g::dds::topic;
+    std::map<std::string, StreamStats> streams;
+    streams.emplace(topic::kGroundTruth.name, StreamStats(false, "ground_truth.tum"));
+    streams.emplace(topic::kImu.name, StreamStats(false, ""));
+    streams.emplace(topic::kUeFix.name, StreamStats(false, "ue_fix.tum"));
+    streams.emplace(topic::kRssiPose.name, StreamStats(false, "rssi_pose.tum"));
+    streams.emplace(topic::kUePose.name, StreamStats(true, "ue_pose.tum"));
+    streams.emplace(topic::kLocalization.name, StreamStats(true, "localization.tum"));
+    nr5g::time::Ns wall_first_ns = 0, wall_last_ns = 0;
+    auto count = [&](StreamStats& s, const auto& header, const nr5g::dds::ReceiveInfo& ri) {
+      if (wall_first_ns == 0) wall_first_ns = ri.receive_wall_ns;
+      wall_last_ns = ri.receive_wall_ns;
+      s.add(header.seq(), header.stamp_ns(), ri.source_wall_ns, ri.receive_wall_ns);
+    };
     // Files are created on the first sample, so a run leaves only what it produced.
-    auto pose_recorder = [&](const std::string& name) {
-      return [&, name](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
+    auto pose_recorder = [&](const std::string& name, StreamStats& stats) {
+      return [&, name](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
         if (m.robot_id() != scenario.robot_id) return;
+        count(stats, m.header(), ri);
         track(name, layout.estimate_tum(name)).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW())});
       };
     };
 
     nr5g::dds::Participant participant("evaluator", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
+    auto& gt_stats = streams.at(topic::kGroundTruth.name);
     auto gt = participant.reader<nr5g::msg::GroundTruth>(
-        nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& m, const nr5g::dds::ReceiveInfo&) {
+        topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
+          count(gt_stats, m.header(), ri);
           status.set_scenario_time(m.header().stamp_ns());
           const Eigen::Quaterniond q = to_eigen(m.q_BtoW());
           track("ground_truth", layout.ground_truth_tum()).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), q});
@@ -71,27 +101,38 @@ int main(int argc, char** argv) {
           track("ground_truth_antenna", layout.scenario_dir() + "/ground_truth_antenna.tum")
               .add({m.header().stamp_ns(), to_eigen(m.p_BinW()) + q * scenario.p_AinB, q});
         });
+    auto& imu_stats = streams.at(topic::kImu.name);
+    auto imu = participant.reader<nr5g::msg::Imu>(
+        topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& ri) {
+          if (m.robot_id() == scenario.robot_id) count(imu_stats, m.header(), ri);  // counted, not recorded
+        });
+    auto& fix_stats = streams.at(topic::kUeFix.name);
     auto fix = participant.reader<nr5g::msg::UeFix>(
-        nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
+        topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
+          count(fix_stats, m.header(), ri);
           track("ue_fix", layout.estimate_tum("ue_fix"))
               .add({m.header().stamp_ns(), to_eigen(m.p_AinW()), Eigen::Quaterniond::Identity()});
         });
+    auto& rssi_stats = streams.at(topic::kRssiPose.name);
     auto rssi = participant.reader<nr5g::msg::RssiPose>(
-        nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
+        topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
+          count(rssi_stats, m.header(), ri);
           track("rssi_pose", layout.estimate_tum("rssi_pose"))
               .add({m.header().stamp_ns(), to_eigen(m.p_BinW()), Eigen::Quaterniond::Identity()});
         });
-    auto ue_pose = participant.reader<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kUePose, pose_recorder("ue_pose"));
-    auto loc = participant.reader<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kLocalization,
-                                                            pose_recorder("localization"));
+    auto ue_pose = participant.reader<nr5g::msg::PoseEstimate>(
+        topic::kUePose, pose_recorder("ue_pose", streams.at(topic::kUePose.name)));
+    auto loc = participant.reader<nr5g::msg::PoseEstimate>(
+        topic::kLocalization, pose_recorder("localization", streams.at(topic::kLocalization.name)));
     status.set_state("running");
     spdlog::info("recording {} / {} into {}", scenario.name, scenario.profile, layout.scenario_dir());
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     // Stop the callbacks before closing files.
     gt.reset();
+    imu.reset();
     fix.reset();
     rssi.reset();
     ue_pose.reset();
@@ -106,6 +147,17 @@ int main(int argc, char** argv) {
                    t.tum->path());
     }
     if (tracks.empty()) spdlog::warn("nothing was recorded (no matching samples received)");
+    for (const auto& [name, s] : streams)
+      if (s.seq_gaps() || s.seq_out_of_order())
+        spdlog::warn("{}: {} samples lost (seq gaps), {} out of order", name, s.seq_gaps(), s.seq_out_of_order());
+    try {
+      const std::string path = layout.profile_dir() + "/streams.json";
+      nr5g::eval::write_streams_json(
+          path, streams, {scenario.name, scenario.profile, nr5g::time::to_sec(wall_last_ns - wall_first_ns)});
+      spdlog::info("stream statistics -> {}", path);
+    } catch (const std::exception& e) {
+      spdlog::error("streams.json: {}", e.what());
+    }
     return 0;
   });
 }

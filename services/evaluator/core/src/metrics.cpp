@@ -45,24 +45,49 @@ bool interpolate(const std::vector<TumPose>& gt, time::Ns t, Eigen::Vector3d& p)
 Error2d error_2d(const std::vector<TumPose>& gt, const std::vector<TumPose>& est, time::Ns t_from,
                  time::Ns t_to) {
   Error2d e;
-  double sum2 = 0.0, sum = 0.0;
-  std::vector<double> errs;
+  std::vector<Eigen::Vector2d> errs;
   for (const auto& pose : est) {
     if (pose.stamp_ns < t_from || pose.stamp_ns > t_to) continue;
     Eigen::Vector3d p;
     if (!interpolate(gt, pose.stamp_ns, p)) continue;
-    const double d = (pose.p - p).head<2>().norm();
-    errs.push_back(d);
-    sum += d;
-    sum2 += d * d;
-    e.max_m = std::max(e.max_m, d);
+    if (errs.empty()) e.t_first_ns = pose.stamp_ns;
+    e.t_last_ns = pose.stamp_ns;
+    errs.push_back((pose.p - p).head<2>());
   }
   e.count = errs.size();
   if (e.count == 0) return e;
   const double n = static_cast<double>(e.count);
+  // Two passes (mean, then deviations) keep the std exact for small errors on
+  // large offsets, where sum2/n - mean^2 would cancel.
+  double sum = 0.0, sum2 = 0.0;
+  Eigen::Vector2d mu = Eigen::Vector2d::Zero();
+  for (const auto& v : errs) {
+    const double d = v.norm();
+    sum += d;
+    sum2 += d * d;
+    e.max_m = std::max(e.max_m, d);
+    mu += v;
+  }
+  mu /= n;
   e.rmse_m = std::sqrt(sum2 / n);
   e.mean_m = sum / n;
-  e.std_m = std::sqrt(std::max(0.0, sum2 / n - e.mean_m * e.mean_m));
+  e.mean_x_m = mu.x();
+  e.mean_y_m = mu.y();
+  double var = 0.0, var_x = 0.0, var_y = 0.0, cross4 = 0.0;
+  for (const auto& v : errs) {
+    const double dd = v.norm() - e.mean_m;
+    const Eigen::Vector2d c = v - mu;
+    var += dd * dd;
+    var_x += c.x() * c.x();
+    var_y += c.y() * c.y();
+    cross4 += c.x() * c.x() * c.y() * c.y();
+  }
+  e.std_m = std::sqrt(var / n);
+  e.std_x_m = std::sqrt(var_x / n);
+  e.std_y_m = std::sqrt(var_y / n);
+  e.eq18_as_printed_m2 = std::sqrt(cross4 / n);
+  const double span_s = time::to_sec(e.t_last_ns - e.t_first_ns);
+  e.rate_hz = span_s > 0 ? (n - 1.0) / span_s : 0.0;
   return e;
 }
 

@@ -1,0 +1,67 @@
+// What the evaluator service saw of each topic (streams.json): sample count,
+// stamp span and observed rate in scenario time, lost samples from
+// header.seq gaps (seq is a per-writer counter), reordering, and for the
+// pose topics the latency from the writer's DDS source timestamp to our
+// callback. add() is O(1) and allocation-free in steady state: it runs in
+// DDS callbacks of 200 Hz streams.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "nr5g/common/time.hpp"
+
+namespace nr5g::eval {
+
+class StreamStats {
+ public:
+  /// `latency`: keep per-sample latencies (for p50/p99); `recorded_as`: the
+  /// file the samples go to ("" for counted-only topics such as nr5g/imu).
+  explicit StreamStats(bool latency = false, std::string recorded_as = "");
+
+  void add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns);
+
+  uint64_t samples() const { return samples_; }
+  /// Samples missing between consecutive seqs (seq jumps forward by > 1).
+  uint64_t seq_gaps() const { return seq_gaps_; }
+  /// seq not above the previous one (reordering, duplicate, writer restart).
+  uint64_t seq_out_of_order() const { return seq_ooo_; }
+  /// stamp not above the previous one (kept out of TUM files).
+  uint64_t stamp_out_of_order() const { return stamp_ooo_; }
+  time::Ns first_stamp_ns() const { return first_ns_; }
+  time::Ns last_stamp_ns() const { return last_ns_; }
+  /// (samples - 1) / (max stamp - min stamp), scenario time; 0 with < 2 samples.
+  double rate_hz() const;
+
+  struct Latency {
+    std::size_t samples = 0;
+    double p50_ms = 0, p99_ms = 0, max_ms = 0, mean_ms = 0;
+  };
+  /// Nearest-rank percentiles; samples == 0 when latency was not kept.
+  Latency latency() const;
+  bool keeps_latency() const { return latency_; }
+  const std::string& recorded_as() const { return recorded_as_; }
+
+ private:
+  bool latency_;
+  std::string recorded_as_;
+  uint64_t samples_ = 0, seq_gaps_ = 0, seq_ooo_ = 0, stamp_ooo_ = 0;
+  uint64_t last_seq_ = 0;
+  time::Ns first_ns_ = 0, last_ns_ = 0, min_ns_ = 0, max_ns_ = 0;
+  std::vector<float> latency_ms_;
+};
+
+struct StreamsContext {
+  std::string scenario, profile;
+  double wall_duration_s = 0.0;  // from the first to the last recorded sample
+};
+
+/// streams.json: {"schema", "scenario", "profile", "wall_duration_s",
+/// "topics": {TOPIC: {...}}}. Written through NAME.part; throws std::runtime_error.
+std::string streams_json(const std::map<std::string, StreamStats>& topics, const StreamsContext& ctx);
+void write_streams_json(const std::string& path, const std::map<std::string, StreamStats>& topics,
+                        const StreamsContext& ctx);
+
+}  // namespace nr5g::eval

@@ -1,0 +1,96 @@
+#include "nr5g/evaluator/stream_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "write_file.hpp"
+
+namespace nr5g::eval {
+
+StreamStats::StreamStats(bool latency, std::string recorded_as)
+    : latency_(latency), recorded_as_(std::move(recorded_as)) {
+  // About 10 min at 200 Hz before the first reallocation.
+  if (latency_) latency_ms_.reserve(1u << 17);
+}
+
+void StreamStats::add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns) {
+  if (samples_ == 0) {
+    first_ns_ = min_ns_ = max_ns_ = stamp_ns;
+  } else {
+    if (seq > last_seq_ + 1) seq_gaps_ += seq - last_seq_ - 1;
+    if (seq <= last_seq_) ++seq_ooo_;
+    if (stamp_ns <= last_ns_) ++stamp_ooo_;
+    min_ns_ = std::min(min_ns_, stamp_ns);
+    max_ns_ = std::max(max_ns_, stamp_ns);
+  }
+  // After a reordered (older) sample, count gaps from the newest seq seen.
+  if (samples_ == 0 || seq > last_seq_) last_seq_ = seq;
+  last_ns_ = stamp_ns;
+  ++samples_;
+  if (latency_) latency_ms_.push_back(static_cast<float>(static_cast<double>(receive_wall_ns - source_wall_ns) * 1e-6));
+}
+
+double StreamStats::rate_hz() const {
+  const double span = time::to_sec(max_ns_ - min_ns_);
+  return samples_ >= 2 && span > 0 ? static_cast<double>(samples_ - 1) / span : 0.0;
+}
+
+StreamStats::Latency StreamStats::latency() const {
+  Latency l;
+  l.samples = latency_ms_.size();
+  if (latency_ms_.empty()) return l;
+  std::vector<float> v = latency_ms_;
+  std::sort(v.begin(), v.end());
+  // Nearest rank: the smallest value with at least p of the samples at or below it.
+  auto rank = [&](double p) {
+    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return static_cast<double>(v[std::min(v.size() - 1, k > 0 ? k - 1 : 0)]);
+  };
+  l.p50_ms = rank(0.50);
+  l.p99_ms = rank(0.99);
+  l.max_ms = static_cast<double>(v.back());
+  double sum = 0.0;
+  for (float x : v) sum += static_cast<double>(x);
+  l.mean_ms = sum / static_cast<double>(v.size());
+  return l;
+}
+
+std::string streams_json(const std::map<std::string, StreamStats>& topics, const StreamsContext& ctx) {
+  nlohmann::ordered_json j;
+  j["schema"] = "nr5g-sam/streams/1";
+  j["scenario"] = ctx.scenario;
+  j["profile"] = ctx.profile;
+  j["wall_duration_s"] = ctx.wall_duration_s;
+  j["notes"] =
+      "rates in scenario time from header.stamp_ns; seq_gaps = samples lost between consecutive "
+      "header.seq of the topic's writer; latency = receive wall time - writer's DDS source timestamp";
+  auto& t = j["topics"];
+  t = nlohmann::ordered_json::object();
+  for (const auto& [name, s] : topics) {
+    nlohmann::ordered_json o;
+    o["samples"] = s.samples();
+    o["recorded_as"] = s.recorded_as().empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.recorded_as());
+    o["first_stamp_s"] = time::to_sec(s.first_stamp_ns());
+    o["last_stamp_s"] = time::to_sec(s.last_stamp_ns());
+    o["rate_hz"] = s.rate_hz();
+    o["seq_gaps"] = s.seq_gaps();
+    o["seq_out_of_order"] = s.seq_out_of_order();
+    o["stamp_out_of_order"] = s.stamp_out_of_order();
+    if (s.keeps_latency()) {
+      const auto l = s.latency();
+      o["latency_ms"] = {{"samples", l.samples}, {"p50", l.p50_ms}, {"p99", l.p99_ms}, {"max", l.max_ms},
+                         {"mean", l.mean_ms}};
+    }
+    t[name] = std::move(o);
+  }
+  return j.dump(2) + "\n";
+}
+
+void write_streams_json(const std::string& path, const std::map<std::string, StreamStats>& topics,
+                        const StreamsContext& ctx) {
+  detail::write_file_atomic(path, streams_json(topics, ctx));
+}
+
+}  // namespace nr5g::eval
