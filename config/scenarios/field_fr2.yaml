@@ -103,7 +103,23 @@ ue_receiver:
     z_range_m: [-10, 30]
     fitness_cov_scale: 1.0
 
+rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI positioning
+  profile: default              # default (disc posterior, every epoch) | paper (GA + EKF at rssi_pose_hz)
+  area: auto                    # auto: bounding box of gNBs and field + margin_m; or [x0, x1, y0, y1] m
+  margin_m: 50
+  resolution_m: 5               # REM cell size
+  tile_cells: 64                # tile edge (64 x 64 = 4096 = IDL MAX_TILE_CELLS)
+  rssi_range_dbm: [-160, 0]     # outside: rejected (counted)
+  # interpolator: kriging       # kriging | idw; default kriging, the paper profile idw
+  idw: {power: 2, radius_m: 50, prior_distance_m: 25}
+  kriging: {sigma_db: 0, correlation_m: 0, radius_m: 100, neighbours: 16}   # 0: TR 38.901 sigma_SF / decorrelation of the path-loss model
+  solver: {search_radius_m: 25, grid_step_m: 1.0, min_gnbs: 2}   # R_s around the FEB estimate
+  ga: {population: 200, elite_fraction: 0.05, generations: 20}   # paper sec. 3.4
+  rssi_pose_hz: 3               # paper profile: GA + EKF rate
+  publish_hz: 3                 # REM tile publication
+
 profiles:
   paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
     ue_receiver: {profile: paper}
     factor_graph: {coupling: loose, rssi_policy: swap}    # the EKF pose as the NR5G factor; RSSI swapped in
+    rem_mapper: {profile: paper}                         # GA on the REM + smoothing EKF, IDW maps

@@ -134,7 +134,10 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
     // IDW of the residual (the paper's reference interpolator); the prior
     // takes part as a residual-0 sample at idw_prior_distance_m, so the map
     // falls back to the model away from data. The variance is a heuristic:
-    // prior share of sigma_SF^2 plus the weighted measurement noise.
+    // sigma_SF^2 times the larger of the prior's weight share and
+    // 1 - exp(-2 d_min / L) (the conditional variance of an exponential
+    // process given one point at the nearest datum's distance d_min), plus
+    // the weighted measurement noise.
     const double w0 = std::pow(cfg.idw_prior_distance_m, -cfg.idw_power);
     double sw = w0, swz = 0.0, sw2n = 0.0;
     for (const auto& [d, kk] : nb) {
@@ -145,7 +148,8 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
       sw2n += wi * wi * n2 / c.count;
     }
     resid = swz / sw;
-    var = s2 * w0 / sw + sw2n / (sw * sw);
+    const double share = std::max(w0 / sw, 1.0 - std::exp(-2.0 * nb.front().first / l.corr_m));
+    var = s2 * share + sw2n / (sw * sw);
   }
   l.resid_db[index] = resid;
   l.var_db2[index] = var;
