@@ -55,6 +55,15 @@ def errors_2d(gt, est):
     return t, np.hypot(est[keep, 1] - gx, est[keep, 2] - gy)
 
 
+def legend(ax, **kw):
+    """A legend whose point markers are readable (the data uses 1.5 pt dots)."""
+    leg = ax.legend(fontsize=8, **kw)
+    for h in getattr(leg, "legend_handles", None) or getattr(leg, "legendHandles", []):
+        if hasattr(h, "get_marker") and h.get_marker() == ".":
+            h.set_markersize(8)
+    return leg
+
+
 def decimate(a):
     step = max(1, len(a) // MAX_PLOT_POINTS)
     return a[::step]
@@ -88,14 +97,14 @@ def plot_trajectories(out, title, gt, tracks, split_s):
             ax.plot(a[:, 1], a[:, 2], color=colour, lw=0.9, alpha=0.9, label=label)
     if split_s is not None and gt[0, 0] <= split_s <= gt[-1, 0]:
         sx, sy = np.interp(split_s, gt[:, 0], gt[:, 1]), np.interp(split_s, gt[:, 0], gt[:, 2])
-        ax.plot(sx, sy, "kx", ms=10, mew=2, label=f"prior/post split ({split_s:.1f} s)")
+        ax.plot(sx, sy, "kx", ms=9, mew=2, label=f"prior/post split ({split_s:.1f} s)")
     ax.plot(gt[0, 1], gt[0, 2], "ko", ms=5, mfc="none", label="start")
     ax.set_xlabel("x (m, east)")
     ax.set_ylabel("y (m, north)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
     ax.set_title(title)
-    ax.legend(loc="best", fontsize=8, markerscale=4)
+    legend(ax, loc="best")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -127,7 +136,7 @@ def plot_errors(out, title, gt, gt_antenna, tracks, split_s):
     ax.set_ylabel("2D error (m)")
     ax.grid(True, which="both", alpha=0.3)
     ax.set_title(title)
-    ax.legend(loc="upper left", fontsize=8, markerscale=4)
+    legend(ax, loc="upper left")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -172,16 +181,35 @@ def edges(c):
     return np.concatenate([[c[0] - (mid[0] - c[0])], mid, [c[-1] + (c[-1] - mid[-1])]])
 
 
-def heat(ax, x, y, v, title, gt=None, label="dBm"):
+def heat(ax, x, y, v, title, gt=None, label="dBm", zoom=None):
     xs, ys, g = grid_of(x, y, v)
-    m = ax.pcolormesh(edges(xs), edges(ys), np.ma.masked_invalid(g), cmap="viridis", shading="flat")
+    g = np.ma.masked_invalid(g)
+    dx, dy = np.diff(xs), np.diff(ys)
+    regular = len(xs) > 1 and len(ys) > 1 and np.allclose(dx, dx[0]) and np.allclose(dy, dy[0])
+    if regular:  # imshow is far faster than pcolormesh on 100k+ cells
+        ext = [xs[0] - dx[0] / 2, xs[-1] + dx[0] / 2, ys[0] - dy[0] / 2, ys[-1] + dy[0] / 2]
+        m = ax.imshow(g, origin="lower", extent=ext, cmap="viridis", interpolation="nearest", aspect="equal")
+    else:
+        m = ax.pcolormesh(edges(xs), edges(ys), g, cmap="viridis", shading="flat")
+        ax.set_aspect("equal", adjustable="box")
     if gt is not None:
         ax.plot(gt[:, 1], gt[:, 2], color="w", lw=0.6, alpha=0.7)
-    ax.set_aspect("equal", adjustable="box")
+    if zoom is not None:
+        inside = (x >= zoom[0]) & (x <= zoom[1]) & (y >= zoom[2]) & (y <= zoom[3]) & np.isfinite(v)
+        if inside.any():  # colour scale of the cells shown, not of the whole grid
+            lo, hi = float(np.min(v[inside])), float(np.max(v[inside]))
+            m.set_clim(lo, hi if hi > lo else lo + 1e-6)
+        ax.set_xlim(zoom[0], zoom[1])
+        ax.set_ylim(zoom[2], zoom[3])
     ax.set_title(title, fontsize=9)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     plt.colorbar(m, ax=ax, label=label, shrink=0.8)
+
+
+def field_box(gt, margin=15.0):
+    """The area the robot drove in, for panels of measured cells."""
+    return (gt[:, 1].min() - margin, gt[:, 1].max() + margin, gt[:, 2].min() - margin, gt[:, 2].max() + margin)
 
 
 def plot_rem(out, title, names, data, gt):
@@ -202,17 +230,24 @@ def plot_rem(out, title, names, data, gt):
             heat(ax, x, y, v, t, gt)
         for ax in list(axes.flat)[len(panels):]:
             ax.axis("off")
-    else:  # a per-gNB layer: mean RSS and, when present, the number of samples per cell
-        cols = [c for c in ("mean_dbm", "var_db2", "count") if c in col]
-        if not cols:
+    else:  # a per-gNB layer: the map (Fig. 11) and, over the field, where it was measured
+        if "mean_dbm" not in col:
             raise ValueError("neither rss_<id> nor mean_dbm columns")
-        fig, axes = plt.subplots(1, len(cols), figsize=(4.6 * len(cols), 4.0), squeeze=False)
-        units = {"mean_dbm": "dBm", "var_db2": "dB²", "count": "samples"}
-        for ax, c in zip(axes.flat, cols):
-            heat(ax, x, y, data[:, col[c]], c, gt, units[c])
+        panels = [("mean_dbm", "mean RSS (whole grid)", "dBm", None)]
+        box = field_box(gt) if gt is not None and len(gt) else None
+        panels += [("mean_dbm", "mean RSS (field)", "dBm", box)]
+        if "count" in col:
+            cnt = data[:, col["count"]]
+            panels += [("count", "measurements per cell (field)", "samples", box)]
+        fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 4.0), squeeze=False)
+        for ax, (c, t, unit, zoom) in zip(axes.flat, panels):
+            v = data[:, col[c]]
+            if c == "count":
+                v = np.where(cnt > 0, cnt, np.nan)  # unmeasured cells stay blank
+            heat(ax, x, y, v, t, gt, unit, zoom)
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=100)
+    fig.savefig(out, dpi=90)
     plt.close(fig)
 
 

@@ -124,18 +124,23 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
 
 // ---- formatting -------------------------------------------------------------
 
-std::string fmt(const char* f, double v) {
+/// v with `decimals` fixed decimals.
+std::string fmt(int decimals, double v) {
   char b[64];
-  std::snprintf(b, sizeof b, f, v);
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
   return b;
 }
 
-/// Metres: two decimals from 1 m up (as the paper prints), below 1 m to
-/// 0.1 mm with trailing zeros dropped (0.5, 0.0017).
+/// Metres: two decimals from 1 m up (as the paper prints), three from 1 cm,
+/// below that three significant digits (0.00121), trailing zeros dropped.
 std::string m(double v) {
   if (!std::isfinite(v)) return "-";
-  if (std::fabs(v) >= 1.0) return fmt("%.2f", v);
-  std::string s = fmt("%.4f", v);
+  const double a = std::fabs(v);
+  if (a >= 1.0) return fmt(2, v);
+  const int decimals = a >= 0.01 ? 3 : std::min(7, 2 - static_cast<int>(std::floor(std::log10(std::max(a, 1e-9)))));
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  std::string s = b;
   while (s.back() == '0') s.pop_back();
   if (s.back() == '.') s.pop_back();
   return s == "-0" ? "0" : s;
@@ -143,7 +148,7 @@ std::string m(double v) {
 
 std::string pm(double rmse, double sd) { return m(rmse) + " ± " + m(sd); }
 /// The paper's cells exactly as printed (two decimals).
-std::string pm_paper(const paper::Cell& c) { return fmt("%.2f", c.rmse_m) + " ± " + fmt("%.2f", c.std_m); }
+std::string pm_paper(const paper::Cell& c) { return fmt(2, c.rmse_m) + " ± " + fmt(2, c.std_m); }
 
 const EstimateResult* find_estimate(const ProfileResult* p, const std::string& name) {
   if (!p) return nullptr;
@@ -165,9 +170,9 @@ std::string our_cell(const ProfileResult* p, const std::string& name, bool post,
 std::string segment_span(const ScenarioResult& s) {
   if (!s.segments.known) return "no split known: prior/post not scored";
   const double split = time::to_sec(s.segments.split_ns);
-  std::string out = "prior t < " + fmt("%.2f", split) + " s, post t >= " + fmt("%.2f", split) + " s";
+  std::string out = "prior t < " + fmt(2, split) + " s, post t >= " + fmt(2, split) + " s";
   if (s.segments.split_ns > s.gt_last_ns)
-    out += " (the run ends at " + fmt("%.2f", time::to_sec(s.gt_last_ns)) + " s: no post segment)";
+    out += " (the run ends at " + fmt(2, time::to_sec(s.gt_last_ns)) + " s: no post segment)";
   return out;
 }
 
@@ -210,7 +215,7 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
 }
 
 std::string ratio(double rmse, const BoundStats& b) {
-  return std::isfinite(b.heb_rms_m) && b.heb_rms_m > 0 ? fmt("%.2f", rmse / b.heb_rms_m) : "-";
+  return std::isfinite(b.heb_rms_m) && b.heb_rms_m > 0 ? fmt(2, rmse / b.heb_rms_m) : "-";
 }
 
 std::string detail_table(const ScenarioResult& s) {
@@ -221,7 +226,7 @@ std::string detail_table(const ScenarioResult& s) {
   for (const auto& p : s.profiles)
     for (const auto& e : p.estimates) {
       auto row = [&](const char* seg, const Error2d& x, const BoundStats& b) {
-        os << "| " << p.name << " | " << e.name << " | " << seg << " | " << x.count << " | " << fmt("%.1f", x.rate_hz)
+        os << "| " << p.name << " | " << e.name << " | " << seg << " | " << x.count << " | " << fmt(1, x.rate_hz)
            << " | " << m(x.rmse_m) << " | " << m(x.mean_m) << " | " << m(x.std_m) << " | " << m(x.std_x_m) << " / "
            << m(x.std_y_m) << " | " << m(x.mean_x_m) << " / " << m(x.mean_y_m) << " | " << m(x.max_m) << " | "
            << m(x.eq18_as_printed_m2) << " | " << (x.count ? ratio(x.rmse_m, b) : "-") << " |\n";
@@ -257,11 +262,11 @@ std::string streams_table(const ScenarioResult& s) {
       std::string lat = "-";
       if (t.contains("latency_ms") && t["latency_ms"].value("samples", 0) > 0) {
         const auto& l = t["latency_ms"];
-        lat = fmt("%.2f", l.value("p50", 0.0)) + " / " + fmt("%.2f", l.value("p99", 0.0)) + " / " +
-              fmt("%.2f", l.value("max", 0.0));
+        lat = fmt(2, l.value("p50", 0.0)) + " / " + fmt(2, l.value("p99", 0.0)) + " / " +
+              fmt(2, l.value("max", 0.0));
       }
       os << "| " << p.name << " | " << topic << " | " << t.value("samples", 0) << " | "
-         << fmt("%.1f", t.value("rate_hz", 0.0)) << " | " << t.value("seq_gaps", 0) << " | "
+         << fmt(1, t.value("rate_hz", 0.0)) << " | " << t.value("seq_gaps", 0) << " | "
          << t.value("seq_out_of_order", 0) << " | " << t.value("stamp_out_of_order", 0) << " | " << lat << " |\n";
     }
   }
@@ -436,8 +441,8 @@ std::string report_markdown(const RunReport& rep) {
   for (const auto& s : rep.scenarios) {
     os << "\n## " << s.name << "\n\n" << paper_table(rep, s) << "\n";
     os << "#### Detail\n\nGround truth: " << s.ground_truth.count << " samples over "
-       << fmt("%.2f", s.ground_truth.duration_s) << " s (" << fmt("%.1f", s.ground_truth.rate_hz) << " Hz), path "
-       << fmt("%.1f", s.ground_truth.path_length_m) << " m. HEB (RMS) whole run: "
+       << fmt(2, s.ground_truth.duration_s) << " s (" << fmt(1, s.ground_truth.rate_hz) << " Hz), path "
+       << fmt(1, s.ground_truth.path_length_m) << " m. HEB (RMS) whole run: "
        << (s.have_bound ? m(s.bound_whole.heb_rms_m) + " m over " + std::to_string(s.bound_whole.epochs) + " epochs"
                         : std::string("no bound.csv"))
        << ".\n\n"
