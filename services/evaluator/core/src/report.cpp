@@ -226,6 +226,10 @@ std::string detail_table(const ScenarioResult& s) {
   for (const auto& p : s.profiles)
     for (const auto& e : p.estimates) {
       auto row = [&](const char* seg, const Error2d& x, const BoundStats& b) {
+        if (x.count == 0) {
+          os << "| " << p.name << " | " << e.name << " | " << seg << " | 0 | - | - | - | - | - | - | - | - | - |\n";
+          return;
+        }
         os << "| " << p.name << " | " << e.name << " | " << seg << " | " << x.count << " | " << fmt(1, x.rate_hz)
            << " | " << m(x.rmse_m) << " | " << m(x.mean_m) << " | " << m(x.std_m) << " | " << m(x.std_x_m) << " / "
            << m(x.std_y_m) << " | " << m(x.mean_x_m) << " / " << m(x.mean_y_m) << " | " << m(x.max_m) << " | "
