@@ -14,6 +14,13 @@
   stacks; use one server (port) per stack.
   Introspection tools that must see every topic need SUPER_CLIENT; the
   nr5g tools only read topics they subscribe to, so CLIENT is enough.
+
+  The server itself (profile nr5g_discovery_server, which nr5g_launch passes
+  as `fastdds discovery -x nr5g_discovery_server@FILE`) must be whitelisted
+  to ds_address as well: with its builtin transports it binds 0.0.0.0 and,
+  seeing a client on its own host, rewrites that client's address to
+  127.0.0.1, where our clients (whitelisted to local_address) do not listen:
+  discovery then silently never completes for the server's own host.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -25,7 +32,38 @@
           <address>${local_address}</address>
         </interfaceWhiteList>
       </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>nr5g_udp_server</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>${ds_address}</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
     </transport_descriptors>
+
+    <participant profile_name="nr5g_discovery_server">
+      <rtps>
+        <prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>nr5g_udp_server</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SERVER</discoveryProtocol>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <avoid_builtin_multicast>true</avoid_builtin_multicast>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>${ds_address}</address><port>${ds_port}</port></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>${ds_address}</address></udpv4></locator>
+        </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
 
     <participant profile_name="nr5g_multihost">
       <rtps>

@@ -109,10 +109,13 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
     auto& d = s.discovery_server;
     d.enabled = parse_bool(ds, "enabled", sub(ds, "enabled", ds.text("enabled", "true")));
     d.id = parse_int(ds, "id", sub(ds, "id", ds.text("id", "0")), 0, 255);
-    d.address = sub(ds, "address", ds.text("address"));
+    d.address = sub(ds, "address", ds.text("address", ""));
     d.port = parse_int(ds, "port", sub(ds, "port", ds.text("port", "11811")), 1, 65535);
+    d.xml = sub(ds, "xml", ds.text("xml", ""));
+    d.profile = sub(ds, "profile", ds.text("profile", d.profile));
     d.netns = sub(ds, "netns", ds.text("netns", ""));
-    if (d.address.empty()) throw config::ConfigError(ds.where("address") + ": must not be empty");
+    if (d.address.empty() && d.xml.empty())
+      throw config::ConfigError(ds.where("address") + ": give the address to listen on, or xml: a profile file");
   }
   std::vector<std::string> names;
   for (const config::Node& p : root.list("processes")) {
@@ -169,7 +172,10 @@ void render_files(const StackSpec& stack) {
 ProcessSpec discovery_server_process(const DiscoveryServerSpec& ds) {
   ProcessSpec p;
   p.name = "discovery_server";
-  p.command = {"fastdds", "discovery", "-i", std::to_string(ds.id), "-l", ds.address, "-p", std::to_string(ds.port)};
+  if (!ds.xml.empty())
+    p.command = {"fastdds", "discovery", "-x", ds.profile + "@" + ds.xml};
+  else
+    p.command = {"fastdds", "discovery", "-i", std::to_string(ds.id), "-l", ds.address, "-p", std::to_string(ds.port)};
   p.netns = ds.netns;
   p.restart = "on-failure";  // clients reconnect to a restarted server
   p.stop_last = true;

@@ -34,8 +34,10 @@ struct FileSpec {
 struct DiscoveryServerSpec {
   bool enabled = false;
   int id = 0;                  // server id: its GUID prefix is 44.53.<id>.5f.45.50.52.4f.53.49.4d.41
-  std::string address;         // IPv4 address it listens on
-  int port = 11811;            // UDP port it listens on
+  std::string address;         // IPv4 address it listens on (without xml)
+  int port = 11811;            // UDP port it listens on (without xml)
+  std::string xml;             // Fast DDS profile file with the server's participant profile
+  std::string profile = "nr5g_discovery_server";  // its name in xml
   std::string netns;
 };
 
@@ -61,8 +63,10 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
 /// config::ConfigError naming the template and the variable on errors.
 void render_files(const StackSpec& stack);
 
-/// The process that runs the stack's discovery server
-/// (`fastdds discovery -i ID -l ADDRESS -p PORT`); stop_last is set.
+/// The process that runs the stack's discovery server: `fastdds discovery
+/// -x PROFILE@XML` when xml is set (the server's transport whitelisted like
+/// the clients'), else `fastdds discovery -i ID -l ADDRESS -p PORT` (builtin
+/// transports: binds every interface). stop_last is set.
 ProcessSpec discovery_server_process(const DiscoveryServerSpec& ds);
 
 /// Replaces every ${name} in `text`; throws std::out_of_range naming it.

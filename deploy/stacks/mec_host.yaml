@@ -25,15 +25,17 @@ vars:
   ds_port: "11811"
   with_rem_mapper: "true"        # false: no radio map (factor_graph then gets no rssi_pose)
   with_evaluator: "true"         # false on a real robot run without ground truth
+  rssi_readers: "1"              # nr5g/rssi_pose readers rem_mapper waits for: the evaluator
   wait_timeout: "120"
 files:
   - template: ${source}/config/dds/${dds}.xml
     output: ${run_dir}/dds_mec.xml
 discovery_server:                # started before, stopped after the processes
   enabled: "${discovery_server}"
-  id: 0
-  address: ${ds_address}
-  port: "${ds_port}"
+  # its participant profile nr5g_discovery_server in the rendered
+  # discovery_server.xml: listens on ds_address:ds_port, UDP on ds_address only
+  xml: ${run_dir}/dds_mec.xml
+  profile: nr5g_discovery_server
 env:
   NR5G_DDS_PROFILES: ${run_dir}/dds_mec.xml
   NR5G_DDS_PARTICIPANT: nr5g_multihost
@@ -42,8 +44,12 @@ processes:
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1", --wait-timeout, "${wait_timeout}"]
+  # rem_mapper reads nr5g/localization from the robot and waits only for the
+  # evaluator's rssi_pose reader (factor_graph subscribes to rssi_pose after
+  # its own wait, which includes rem_mapper: waiting for both would deadlock).
   - name: rem_mapper
-    command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}"]
+    command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+              --wait, "nr5g/rssi_pose:${rssi_readers}", --wait-timeout, "${wait_timeout}"]
     enabled: "${with_rem_mapper}"
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]

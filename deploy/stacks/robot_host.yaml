@@ -29,7 +29,7 @@ vars:
   gt_readers: "2"                # nr5g/ground_truth readers to wait for: gnb_emulator, evaluator (MEC)
   imu_readers: "2"               # nr5g/imu: pose_fusion, factor_graph
   fix_readers: "2"               # nr5g/ue_fix: pose_fusion, evaluator (MEC)
-  localization_readers: "1"      # nr5g/localization: evaluator (MEC)
+  localization_readers: "2"      # nr5g/localization: evaluator, rem_mapper (MEC)
   wait_timeout: "120"            # s robot_sim waits for its readers (the MEC may start later)
 files:
   - template: ${source}/config/dds/${dds}.xml

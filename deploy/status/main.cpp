@@ -47,6 +47,12 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
+/// Bounded IDL strings are fastrtps::fixed_string<N>.
+template <class FixedString>
+std::string str(const FixedString& s) {
+  return std::string(s.c_str());
+}
+
 std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' '); }
 std::string rpad(const std::string& s, std::size_t w) { return s.size() >= w ? " " + s : std::string(w - s.size(), ' ') + s; }
 
@@ -69,11 +75,11 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
   for (const auto& [name, s] : seen) {
     const auto& ps = s.status;
     const double age = nr5g::time::to_sec(now - s.received_ns);
-    std::string state = pad(ps.state(), 10);
-    if (ps.state() == "degraded" || ps.state() == "stopping") state = st.warn(state);
-    if (age > stale_s) state = st.bad(pad(ps.state() + "?", 10));
-    os << pad(name, 16) << pad(ps.host(), 14) << rpad(std::to_string(ps.pid()), 8) << "  " << state
-       << rpad(fixed(age, 1), 6) << "  " << ps.note() << (age > stale_s ? st.bad("  (STALE: no status for " + fixed(age, 0) + " s)") : "")
+    std::string state = pad(str(ps.state()), 10);
+    if (str(ps.state()) == "degraded" || str(ps.state()) == "stopping") state = st.warn(state);
+    if (age > stale_s) state = st.bad(pad(str(ps.state()) + "?", 10));
+    os << pad(name, 16) << pad(str(ps.host()), 14) << rpad(std::to_string(ps.pid()), 8) << "  " << state
+       << rpad(fixed(age, 1), 6) << "  " << str(ps.note()) << (age > stale_s ? st.bad("  (STALE: no status for " + fixed(age, 0) + " s)") : "")
        << "\n";
     os << "    " << st.bold(pad("TOPIC", 24) + pad("DIR", 4) + rpad("RATE_HZ", 8) + rpad("SAMPLES", 9) + rpad("MATCH", 6) +
                              rpad("LOST", 6) + rpad("REJ", 5) + rpad("DL_MISS", 8) + rpad("QOS_X", 6) + rpad("P50_US", 8) +
@@ -81,7 +87,7 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
        << "\n";
     auto topics = ps.topics();
     std::sort(topics.begin(), topics.end(), [](const auto& a, const auto& b) {
-      return a.is_writer() != b.is_writer() ? a.is_writer() : a.topic() < b.topic();
+      return a.is_writer() != b.is_writer() ? a.is_writer() : str(a.topic()) < str(b.topic());
     });
     for (const auto& t : topics) {
       const auto p = problems(t);
@@ -90,7 +96,7 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
       const bool bad = !p.empty() && (p.front() == "QOS MISMATCH" || p.front() == "NO WRITER" || p.front() == "SILENT");
       const std::string lat50 = t.is_writer() || t.samples() == 0 ? "-" : fixed(t.latency_p50_us(), 0);
       const std::string lat99 = t.is_writer() || t.samples() == 0 ? "-" : fixed(t.latency_p99_us(), 0);
-      os << "    " << pad(t.topic(), 24) << pad(t.is_writer() ? "pub" : "sub", 4) << rpad(fixed(t.rate_hz(), 1), 8)
+      os << "    " << pad(str(t.topic()), 24) << pad(t.is_writer() ? "pub" : "sub", 4) << rpad(fixed(t.rate_hz(), 1), 8)
          << rpad(std::to_string(t.samples()), 9) << rpad(std::to_string(t.matched()), 6)
          << rpad(std::to_string(t.lost()), 6) << rpad(std::to_string(t.rejected()), 5)
          << rpad(std::to_string(t.deadline_missed()), 8) << rpad(std::to_string(t.incompatible_qos()), 6)
@@ -107,7 +113,7 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
   std::map<std::string, Ends> topics;
   for (const auto& [name, s] : seen)
     for (const auto& t : s.status.topics()) {
-      auto& e = topics[t.topic()];
+      auto& e = topics[str(t.topic())];
       (t.is_writer() ? e.writers : e.readers).push_back(name);
       if (t.is_writer()) e.rate_hz += t.rate_hz();
       e.qos += t.incompatible_qos();
@@ -167,9 +173,9 @@ int main(int argc, char** argv) {
     nr5g::dds::Participant participant("nr5g_status", dds);
     auto reader = participant.reader<nr5g::msg::ProcessStatus>(
         nr5g::dds::topic::kStatus, [&](const nr5g::msg::ProcessStatus& s, const nr5g::dds::ReceiveInfo&) {
-          if (!only.empty() && std::find(only.begin(), only.end(), s.process()) == only.end()) return;
+          if (!only.empty() && std::find(only.begin(), only.end(), str(s.process())) == only.end()) return;
           std::lock_guard<std::mutex> lock(m);
-          seen[s.process()] = Seen{s, nr5g::time::steady_now_ns()};
+          seen[str(s.process())] = Seen{s, nr5g::time::steady_now_ns()};
         });
     const std::string where = "domain " + std::to_string(participant.domain()) + ", profiles " + participant.profiles_file();
     auto print = [&] {

@@ -64,7 +64,7 @@ TEST(Cyclone, ReceivesLocalizationFromFastDds) {
   sub.signal(SIGINT);
   EXPECT_EQ(sub.wait(std::chrono::seconds(10)), 0) << sub.output();
   const long n = received(sub.output());
-  const std::size_t recorded = lines_of(out_dir + "/smoke/localization.tum");
+  const std::size_t recorded = lines_of(out_dir + "/smoke/default/localization.tum");
   std::printf("[ cyclone ] nr5g/localization: Cyclone received %ld, the evaluator recorded %zu (%.1f s)\n", n, recorded,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   EXPECT_EQ(cyc_sockets, "") << "Cyclone bound a non-loopback address";

@@ -87,7 +87,7 @@ void run_two_hosts(Discovery mode, const std::string& tag, int subnet, int domai
   const std::string robot_dir = dir + "/robot", mec_dir = dir + "/mec";
   const std::string dom = std::to_string(domain);
 
-  std::vector<std::string> common{"--set", "scenario=smoke", "--set", "domain=" + dom};
+  std::vector<std::string> common{"--set", "scenario=smoke", "--set", "domain=" + dom, "--set", "wait_timeout=45"};
   std::vector<std::string> mec_args{nr5g::test::bin("nr5g_launch"), src + "/deploy/stacks/mec_host.yaml",
                                     "--set", "local_address=" + net.mec_ip(), "--set", "peer_address=" + net.robot_ip(),
                                     "--set", "out=" + mec_dir + "/out", "--log-dir", mec_dir + "/logs",
@@ -97,7 +97,8 @@ void run_two_hosts(Discovery mode, const std::string& tag, int subnet, int domai
                                       "--set", "out=" + robot_dir + "/out", "--log-dir", robot_dir + "/logs",
                                       "--set", "rate=5",
                                       // the probes: nr5g/imu on the MEC, nr5g/localization on the robot
-                                      "--set", "imu_readers=3", "--set", "localization_readers=2"};
+                                      "--set", "imu_readers=3",
+                                      "--set", std::string("localization_readers=") + (have_rem_mapper ? "3" : "2")};
   mec_args.insert(mec_args.end(), common.begin(), common.end());
   robot_args.insert(robot_args.end(), common.begin(), common.end());
   if (mode == Discovery::kServer) {
@@ -164,7 +165,7 @@ void run_two_hosts(Discovery mode, const std::string& tag, int subnet, int domai
   const ProbeCount gt = probe_count(mec_probe.output(), "nr5g/ground_truth");
   const ProbeCount loc = probe_count(robot_probe.output(), "nr5g/localization");
   const double imu_fraction = static_cast<double>(imu.samples) / kImuSamples;
-  const std::size_t eval_loc = lines_of(mec_dir + "/out/smoke/localization.tum");
+  const std::size_t eval_loc = lines_of(mec_dir + "/out/smoke/default/localization.tum");
   std::printf("[ multihost ] %s: imu delivered across the link %ld / %d = %.4f; localization on the robot %ld, "
               "recorded on the MEC %zu; ground truth on the MEC %ld; radio map tiles on the MEC %ld (%s); "
               "all readers matched %.2f s after the robot stack started; robot stack %.1f s; test %.1f s\n",
@@ -184,6 +185,7 @@ void run_two_hosts(Discovery mode, const std::string& tag, int subnet, int domai
   // probe and the MEC's evaluator both receive it.
   EXPECT_GT(loc.samples, kImuSamples / 2) << robot_probe.output() << robot.output();
   EXPECT_GT(eval_loc, static_cast<std::size_t>(kImuSamples / 2)) << mec.output();
+  if (!testing::Test::HasFailure()) fs::remove_all(dir);  // kept for a look when something failed
   if (!have_rem_mapper)
     GTEST_SKIP() << "rem_mapper is not built yet: the nr5g/radio_map assertion did not run (the rest passed)";
   EXPECT_GT(map.instances, 0) << mec_probe.output() << mec.output();

@@ -35,6 +35,21 @@ NetnsPair::NetnsPair(const std::string& tag, int subnet) {
         !sh({"ip", "-n", ns, "link", "set", dev, "up"}))
       return;
   }
+  // Fast DDS enumerates interfaces once, when a participant is created, and
+  // silently drops a whitelisted one that is not running yet ("All whitelist
+  // interfaces were filtered out"): wait until both ends report state UP.
+  for (const auto& [ns, dev] : {std::pair{robot_, "veth_r"}, std::pair{mec_, "veth_m"}}) {
+    const bool up = eventually(
+        [&, ns = ns, dev = dev] {
+          const auto [code, out] = run({"ip", "-n", ns, "-o", "link", "show", "dev", dev}, {}, std::chrono::seconds(5));
+          return code == 0 && out.find("state UP") != std::string::npos;
+        },
+        std::chrono::seconds(10));
+    if (!up) {
+      error_ = std::string(dev) + " in " + ns + " did not come up within 10 s";
+      return;
+    }
+  }
 }
 
 NetnsPair::~NetnsPair() {
