@@ -113,7 +113,7 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
   # interpolator: kriging       # kriging | idw; default kriging, the paper profile idw
   idw: {power: 2, radius_m: 50, prior_distance_m: 25}
   kriging: {sigma_db: 0, correlation_m: 0, radius_m: 100, neighbours: 16}   # 0: TR 38.901 sigma_SF / decorrelation of the path-loss model
-  solver: {search_radius_m: 25, grid_step_m: 1.0, min_gnbs: 2}   # R_s around the FEB estimate
+  solver: {search_radius_m: 25, grid_step_m: 2.5, min_gnbs: 2}   # R_s around the FEB estimate
   ga: {population: 200, elite_fraction: 0.05, generations: 20}   # paper sec. 3.4
   rssi_pose_hz: 3               # paper profile: GA + EKF rate
   publish_hz: 3                 # REM tile publication

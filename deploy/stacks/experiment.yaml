@@ -10,6 +10,7 @@ vars:
   scenario: paper_fr1
   profile: default
   rate: "4"
+  burst_ms: "0"               # robot_sim --burst-ms (docs/running.md)
   out: results/manual
   domain: "0"
   dds_profiles: ${source}/config/dds/local.xml
@@ -18,7 +19,7 @@ env:
   NR5G_DOMAIN: ${domain}
 processes:
   - name: robot_sim
-    command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}",
+    command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}", --burst-ms, "${burst_ms}",
               --wait, "nr5g/ground_truth:2", --wait, "nr5g/imu:2", --wait, "nr5g/wheel_odom:2"]
     ends_stack: true
   - name: gnb_emulator

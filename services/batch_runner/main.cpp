@@ -14,6 +14,7 @@
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/evaluator/results.hpp"
+#include "nr5g/evaluator/segments.hpp"
 #include "nr5g/evaluator/tum.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
 #include "nr5g/gnb_emulator/epoch_scheduler.hpp"
@@ -81,6 +82,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
                                   scenario.p_AinB, scenario.seed);
 
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
+  nr5g::eval::write_segments(out, scenario);  // the prior/post split, as the evaluator service writes it
   const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
   const nr5g::time::Ns end_ns = limit_s > 0 ? nr5g::time::from_sec(limit_s) : INT64_MAX;
   CutSource source(nr5g::sim::make_sim_source(sim_cfg), end_ns);

@@ -120,20 +120,23 @@ int main(int argc, char** argv) {
                    mapper.map().version());
     }
 
-    // Publication: every tile once at start (prior or reloaded map), then the
-    // changed ones at publish_hz, from this thread (never from a 200 Hz callback).
+    // Publication: the changed tiles at publish_hz (at start: all of them),
+    // from this thread, never from a 200 Hz callback.
     nr5g::msg::RadioMapTile tile_msg;
     std::atomic<int64_t> last_epoch_ns{0};
     uint64_t tiles_sent = 0, saved_version = mapper.map().version(), poses = 0;
-    auto publish = [&](bool all) {
+    auto publish = [&]() {
       std::vector<rm::TileView> views;
       uint64_t version = 0;
       std::string save_error;
       bool save_failed = false;
       {
         std::lock_guard<std::mutex> lock(participant.callback_mutex());
-        auto keys = mapper.map().take_dirty_tiles();
-        if (all) keys = mapper.map().all_tiles();
+        // Tiles stay dirty while nobody listens (building a kriged tile costs
+        // milliseconds): the first reader gets every tile changed since the
+        // last publication, and the writer's transient-local history the rest.
+        std::vector<std::pair<uint32_t, uint32_t>> keys;
+        if (map_w->matched() > 0) keys = mapper.map().take_dirty_tiles();
         views.reserve(keys.size());
         for (const auto& [gnb, index] : keys) views.push_back(mapper.map().tile(gnb, index));
         version = mapper.map().version();
@@ -152,7 +155,7 @@ int main(int argc, char** argv) {
       }
     };
     if (!map_path.empty()) std::filesystem::create_directories(std::filesystem::path(map_path).parent_path());
-    publish(true);
+    publish();  // construction and reload leave every tile dirty
     status.set_state("running");
 
     nr5g::msg::RssiPose pose_msg;
@@ -198,13 +201,13 @@ int main(int argc, char** argv) {
     }
 
     const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
-    while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) publish(false);
+    while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) publish();
     meas_r.reset();
     loc_r.reset();
     imu_r.reset();
     odom_r.reset();
     status.set_state("stopping");
-    publish(false);
+    publish();
     const bool acked = pose_w->flush(5.0) && map_w->flush(5.0);
     std::lock_guard<std::mutex> lock(participant.callback_mutex());
     if (!rem_dir.empty()) {

@@ -15,10 +15,16 @@
 int main(int argc, char** argv) {
   nr5g::dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
   double rate = 1.0;
+  double burst_ms = 0.0;
   double duration_s = 0.0;
   std::string replay_dir;
   auto& cli = service.cli();
   cli.add_option("--rate,-r", rate, "rate factor: scenario seconds per wall second (0 = as fast as possible)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  cli.add_option("--burst-ms", burst_ms,
+                 "publish in bursts: samples due within this much wall time go out together (at most this late; "
+                 "fewer wake-ups downstream at high rate factors; 0 = each at its own time)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
   cli.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
@@ -50,7 +56,7 @@ int main(int argc, char** argv) {
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
 
-    nr5g::time::Pacer pacer(rate);
+    nr5g::time::Pacer pacer(rate, static_cast<nr5g::time::Ns>(burst_ms * 1e6));
     bool started = false;
     nr5g::msg::GroundTruth gt;
     nr5g::msg::Imu imu;

@@ -21,9 +21,10 @@ Ns system_now_ns() {
       .count();
 }
 
-Pacer::Pacer(double rate_factor) : rate_(rate_factor) {
+Pacer::Pacer(double rate_factor, Ns quantum) : rate_(rate_factor), quantum_(quantum) {
   if (!(rate_factor >= 0.0) || !std::isfinite(rate_factor))
     throw std::invalid_argument("rate factor must be >= 0 (0 = as fast as possible)");
+  if (quantum < 0) throw std::invalid_argument("pacer quantum must be >= 0");
 }
 
 void Pacer::start(Ns t0) {
@@ -33,7 +34,9 @@ void Pacer::start(Ns t0) {
 
 void Pacer::wait_until(Ns t) {
   if (rate_ <= 0.0) return;
-  const Ns due = wall0_ + static_cast<Ns>(static_cast<double>(t - t0_) / rate_);
+  Ns due = static_cast<Ns>(static_cast<double>(t - t0_) / rate_);
+  if (quantum_ > 0) due = (due + quantum_ - 1) / quantum_ * quantum_;  // end of its quantum
+  due += wall0_;
   const Ns now = steady_now_ns();
   if (due > now) std::this_thread::sleep_for(std::chrono::nanoseconds(due - now));
 }

@@ -26,7 +26,11 @@ class Pacer {
  public:
   /// rate_factor: scenario seconds per wall second (1 = real time);
   /// 0 means "as fast as possible" (no waiting).
-  explicit Pacer(double rate_factor);
+  /// `quantum`: wall-time granularity of the waits. Samples due within one
+  /// quantum are released together at its end (at most `quantum` late), so
+  /// downstream readers wake once per burst instead of once per sample;
+  /// 0 releases every sample at its own due time.
+  explicit Pacer(double rate_factor, Ns quantum = 0);
   /// Anchors scenario time `t0` at the current wall time.
   void start(Ns t0);
   /// Sleeps until the wall time that corresponds to scenario time `t`.
@@ -37,6 +41,7 @@ class Pacer {
 
  private:
   double rate_;
+  Ns quantum_ = 0;
   Ns wall0_ = 0;
   Ns t0_ = 0;
 };

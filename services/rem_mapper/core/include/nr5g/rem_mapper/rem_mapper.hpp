@@ -71,7 +71,7 @@ struct RemConfig {
   uint32_t kriging_neighbours = 16;    ///< nearest measured cells used per prediction
   // RSSI positioning
   double search_radius_m = 25.0;       ///< R_s around the FEB estimate
-  double grid_step_m = 1.0;            ///< default solver: disc evaluation step
+  double grid_step_m = 2.5;            ///< default solver: disc evaluation step (1.0 m: same RMSE on paper_fr1, 1.87 vs 1.89 m, 25 % slower batch)
   uint32_t min_gnbs = 2;               ///< valid RSSI samples needed for a solve
   uint32_t ga_population = 200;        ///< paper sec. 3.4
   double ga_elite_fraction = 0.05;
