@@ -60,6 +60,25 @@ NetnsPair::~NetnsPair() {
   }
 }
 
+LoopbackNetns::LoopbackNetns(const std::string& tag) : name_("nr5g_l_" + tag + std::to_string(getpid())) {
+  run({"ip", "netns", "del", name_}, {}, std::chrono::seconds(10));
+  for (const std::vector<std::string>& argv :
+       {std::vector<std::string>{"ip", "netns", "add", name_},
+        std::vector<std::string>{"ip", "-n", name_, "link", "set", "lo", "multicast", "off"},
+        std::vector<std::string>{"ip", "-n", name_, "link", "set", "lo", "up"}}) {
+    const auto [code, out] = run(argv, {}, std::chrono::seconds(10));
+    if (code != 0) {
+      error_ = argv[3] + " failed: " + out;
+      return;
+    }
+  }
+}
+
+LoopbackNetns::~LoopbackNetns() {
+  for (pid_t p : NetnsPair::pids(name_)) kill(p, SIGKILL);
+  run({"ip", "netns", "del", name_}, {}, std::chrono::seconds(10));
+}
+
 bool NetnsPair::sh(const std::vector<std::string>& argv) {
   const auto [code, out] = run(argv, {}, std::chrono::seconds(10));
   if (code == 0) return true;

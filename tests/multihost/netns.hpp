@@ -38,6 +38,22 @@ class NetnsPair {
   std::string error_;
 };
 
+/// One network namespace with only the loopback interface (multicast off):
+/// whatever binds 0.0.0.0 inside can reach nothing but loopback.
+class LoopbackNetns {
+ public:
+  explicit LoopbackNetns(const std::string& tag);
+  ~LoopbackNetns();
+  LoopbackNetns(const LoopbackNetns&) = delete;
+  LoopbackNetns& operator=(const LoopbackNetns&) = delete;
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_, error_;
+};
+
 /// Local addresses of the inet sockets `pid` owns, read from the pid's own
 /// network namespace view (/proc/PID/net/udp, tcp).
 std::vector<std::string> socket_addresses_of(pid_t pid);
