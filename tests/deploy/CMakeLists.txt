@@ -20,3 +20,10 @@ add_test(NAME status_tool_flags_unpublished_topics COMMAND deploy_status_tests -
 add_test(NAME status_tool_reports_no_answer COMMAND deploy_status_tests --gtest_filter=StatusTool.Says*)
 set_tests_properties(status_tool_shows_processes status_tool_flags_unpublished_topics status_tool_reports_no_answer
   PROPERTIES TIMEOUT 60)
+
+# Launcher features of the deployment (files:, enabled:, discovery_server:).
+add_executable(deploy_launcher_tests launcher_features_test.cpp ${NR5G_SOURCE_DIR}/deploy/launcher/stack.cpp)
+target_include_directories(deploy_launcher_tests PRIVATE ${NR5G_SOURCE_DIR}/deploy/launcher)
+target_link_libraries(deploy_launcher_tests PRIVATE nr5g::common nr5g_test_support GTest::gtest_main nr5g_warnings)
+add_dependencies(deploy_launcher_tests nr5g_launch)
+gtest_discover_tests(deploy_launcher_tests TEST_PREFIX launcher_ PROPERTIES TIMEOUT 60)
