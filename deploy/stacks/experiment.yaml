@@ -10,7 +10,7 @@ vars:
   scenario: paper_fr1
   profile: default
   rate: "4"
-  burst_ms: "0"               # robot_sim --burst-ms (docs/running.md)
+  burst_ms: "5"               # robot_sim --burst-ms: at most 5 ms late, none at 1x (docs/running.md)
   out: results/manual
   domain: "0"
   dds_profiles: ${source}/config/dds/local.xml
@@ -32,11 +32,13 @@ processes:
   - name: factor_graph
     command: [factor_graph, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/localization:2"]
+    restart: on-failure         # a crash costs the localization seconds, not the run (tests/faults)
   # rem_mapper waits only for the evaluator's rssi_pose reader: factor_graph
   # subscribes to rssi_pose after its own wait (for rem_mapper's localization
   # reader), so waiting for both would deadlock.
   - name: rem_mapper
     command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/rssi_pose:1"]
+    restart: on-failure         # restarted, it reloads its persisted map (tests/faults)
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]

@@ -1,0 +1,9 @@
+# Faults (issue 7): kill -9 and restart of factor_graph and rem_mapper, a
+# late radio-map joiner, a stopped ue_receiver. The whole smoke stack runs
+# through the launcher (deploy/stacks/experiment.yaml, restart: on-failure).
+add_executable(faults_tests faults_test.cpp)
+target_link_libraries(faults_tests PRIVATE nr5g::dds nr5g::evaluator_core nr5g_test_support GTest::gtest_main
+  nr5g_warnings)
+add_dependencies(faults_tests robot_sim gnb_emulator ue_receiver pose_fusion factor_graph rem_mapper evaluator
+  nr5g_launch)
+gtest_discover_tests(faults_tests PROPERTIES TIMEOUT 180 PROCESSORS 2 RUN_SERIAL TRUE)
