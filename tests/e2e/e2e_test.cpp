@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "nr5g/dds/participant.hpp"
 #include "nr5g/evaluator/metrics.hpp"
 #include "process.hpp"
 
@@ -40,10 +42,22 @@ class E2e : public testing::Test {
     batch_ = testing::TempDir() + "/e2e_batch";
     fs::remove_all(dds_);
     fs::remove_all(batch_);
+    // A radio-map subscriber for the whole run, so rem_mapper really
+    // publishes its tiles while the 200 Hz streams flow.
+    nr5g::dds::Options opts;
+    opts.domain = 134;
+    nr5g::dds::Participant p("e2e_map_reader", opts);
+    auto map_r = p.reader<nr5g::msg::RadioMapTile>(
+        nr5g::dds::topic::kRadioMap, [](const nr5g::msg::RadioMapTile& m, const nr5g::dds::ReceiveInfo&) {
+          ++tiles_;
+          for (uint16_t c : m.count()) measured_counts_ += c;
+          layers_.insert(m.layer());
+        });
     auto [code, log] = nr5g::test::run(
         {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
          "scenario=smoke", "--set", "rate=5", "--set", "out=" + dds_, "--set", "domain=134", "--timeout", "150"},
         {}, std::chrono::seconds(180));
+    map_r.reset();
     dds_code_ = code;
     dds_log_ = log;
     auto [bcode, blog] = nr5g::test::run(
@@ -57,9 +71,13 @@ class E2e : public testing::Test {
   }
   static std::string dds_, batch_, dds_log_, batch_log_, report_log_;
   static int dds_code_, batch_code_, report_code_;
+  static std::atomic<uint64_t> tiles_, measured_counts_;
+  static std::set<uint32_t> layers_;
 };
 std::string E2e::dds_, E2e::batch_, E2e::dds_log_, E2e::batch_log_, E2e::report_log_;
 int E2e::dds_code_ = -1, E2e::batch_code_ = -1, E2e::report_code_ = -1;
+std::atomic<uint64_t> E2e::tiles_{0}, E2e::measured_counts_{0};
+std::set<uint32_t> E2e::layers_;
 
 }  // namespace
 
@@ -97,8 +115,15 @@ TEST_F(E2e, SmokeLocalizationIsAccurateAtTwoHundredHertz) {
   EXPECT_LT(rmse(dds_, "rssi_pose"), 25.0) << "inside the R_s disc around the FEB";
 }
 
-TEST_F(E2e, NoImuSampleIsLostBetweenRobotSimAndTheEvaluator) {
+// Issue 5's target: publishing the radio map (a reader is matched all run
+// long) costs the 200 Hz topics no samples.
+TEST_F(E2e, NoImuSampleIsLostWhileTheRadioMapIsPublished) {
   ASSERT_EQ(dds_code_, 0) << dds_log_;
+  EXPECT_EQ(layers_.size(), 5u) << "one REM layer per gNB";
+  EXPECT_GE(tiles_.load(), 5u * 36u) << "every tile once at start (smoke: 36 tiles per layer)";
+  EXPECT_GT(measured_counts_.load(), 0u) << "tiles carrying measurements arrived";
+  std::printf("radio map: %llu tiles received, %llu measurement counts in them\n",
+              static_cast<unsigned long long>(tiles_.load()), static_cast<unsigned long long>(measured_counts_.load()));
   // streams.json (evaluator): per topic samples and header.seq gaps.
   const std::string js = slurp(dds_ + "/smoke/default/streams.json");
   const std::regex imu_block("\"nr5g/imu\"\\s*:\\s*\\{([^}]*)\\}");
@@ -109,6 +134,11 @@ TEST_F(E2e, NoImuSampleIsLostBetweenRobotSimAndTheEvaluator) {
   ASSERT_TRUE(std::regex_search(block, v, std::regex("\"samples\"\\s*:\\s*(\\d+)"))) << block;
   EXPECT_EQ(std::stoull(v[1]), 12001u) << "60 s of 200 Hz IMU, stamps 0 .. 60 s";
   ASSERT_TRUE(std::regex_search(block, v, std::regex("\"seq_gaps\"\\s*:\\s*(\\d+)"))) << block;
+  EXPECT_EQ(std::stoull(v[1]), 0u);
+  // ... and none of the 200 Hz localization either.
+  ASSERT_TRUE(std::regex_search(js, m, std::regex("\"nr5g/localization\"\\s*:\\s*\\{([^}]*)"))) << js;
+  const std::string loc = m[1];
+  ASSERT_TRUE(std::regex_search(loc, v, std::regex("\"seq_gaps\"\\s*:\\s*(\\d+)"))) << loc;
   EXPECT_EQ(std::stoull(v[1]), 0u);
 }
 

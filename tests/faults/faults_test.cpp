@@ -119,7 +119,7 @@ TEST(restart_factor_graph, Kill9MidRunTheLauncherRestartsItAndLocalizationResume
   const double resume_s = 1e-9 * static_cast<double>(after - before);
   std::printf("factor_graph killed at t = %.2f s: localization back at t = %.2f s (%.2f s of scenario time)\n",
               1e-9 * static_cast<double>(before), 1e-9 * static_cast<double>(after), resume_s);
-  EXPECT_LT(resume_s, 10.0) << "restart + re-initialisation";
+  EXPECT_LT(resume_s, 5.0) << "restart + re-initialisation (measured 1.9 s at rate 2; target 2 s)";
   EXPECT_GE(loc.stamps.back(), 59'000'000'000) << "localization runs to the scenario's end";
   // Accurate again once re-initialised.
   const auto gt = nr5g::eval::read_tum(stack.out + "/smoke/ground_truth.tum");

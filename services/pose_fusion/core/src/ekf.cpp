@@ -136,10 +136,8 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   }
   const Eigen::Vector3d p_B = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB);
   heading_track_.push_back({time::to_sec(fix.stamp_ns), p_B.head<2>()});
-  if ((heading_track_.back().xy - heading_track_.front().xy).norm() <
-          cfg_.heading_init_distance_m ||
-      heading_track_.size() < 3)
-    return;
+  const double travelled = (heading_track_.back().xy - heading_track_.front().xy).norm();
+  if (heading_track_.size() < 3) return;
   const double n = static_cast<double>(heading_track_.size());
   double tm = 0.0;
   Eigen::Vector2d pm = Eigen::Vector2d::Zero();
@@ -160,7 +158,12 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   // the regression gives the mean heading of the track; turning adds |w| T / 2
   const double turn = std::fabs((last_imu_.w_B - x_.b_g).z()) *
                       (heading_track_.back().t - heading_track_.front().t) * 0.5;
-  const double s_y = std::max(cfg_.heading_min_sigma_rad, std::sqrt(sig_noise * sig_noise + turn * turn));
+  const double s_fit = std::sqrt(sig_noise * sig_noise + turn * turn);
+  // Done after heading_init_distance_m of travel, or earlier once the fit is
+  // as good as the floor allows (precise fixes: a few decimetres suffice,
+  // which is what makes a restarted estimator resume quickly).
+  if (travelled < cfg_.heading_init_distance_m && s_fit > cfg_.heading_min_sigma_rad) return;
+  const double s_y = std::max(cfg_.heading_min_sigma_rad, s_fit);
   const Eigen::Vector2d rp = so3::roll_pitch_of(x_.R_BtoW);
   x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
   x_.v_BinW = x_.R_BtoW * Eigen::Vector3d(odom_vx_, 0.0, 0.0);
