@@ -3,6 +3,8 @@
 // split as segments.json, and at shutdown what it saw of each stream
 // (streams.json: rates, lost samples, reordering, pose latency). nr5g_report
 // scores the files; the recording is what everything else is checked from.
+#include <algorithm>
+#include <deque>
 #include <map>
 #include <memory>
 
@@ -67,7 +69,14 @@ int main(int argc, char** argv) {
     namespace topic = nr5g::dds::topic;
     std::map<std::string, StreamStats> streams;
     streams.emplace(topic::kGroundTruth.name, StreamStats(false, "ground_truth.tum"));
-    streams.emplace(topic::kImu.name, StreamStats(false, ""));
+    // IMU latency: the raw DDS hop robot_sim -> evaluator in this very run.
+    streams.emplace(topic::kImu.name, StreamStats(true, ""));
+    // End to end: an IMU sample's publication (robot_sim's source timestamp)
+    // to the nr5g/localization sample it produced (same stamp) arriving here:
+    // robot_sim -> factor_graph -> evaluator, two DDS hops and the smoother.
+    const std::string kImuToLoc = "imu->localization";
+    streams.emplace(kImuToLoc, StreamStats(true, ""));
+    std::deque<std::pair<nr5g::time::Ns, nr5g::time::Ns>> imu_sent;  // (stamp, source wall), last 4 s at 200 Hz
     streams.emplace(topic::kUeFix.name, StreamStats(false, "ue_fix.tum"));
     streams.emplace(topic::kRssiPose.name, StreamStats(false, "rssi_pose.tum"));
     streams.emplace(topic::kUePose.name, StreamStats(true, "ue_pose.tum"));
@@ -104,7 +113,10 @@ int main(int argc, char** argv) {
     auto& imu_stats = streams.at(topic::kImu.name);
     auto imu = participant.reader<nr5g::msg::Imu>(
         topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& ri) {
-          if (m.robot_id() == scenario.robot_id) count(imu_stats, m.header(), ri);  // counted, not recorded
+          if (m.robot_id() != scenario.robot_id) return;
+          count(imu_stats, m.header(), ri);  // counted, not recorded
+          imu_sent.emplace_back(m.header().stamp_ns(), ri.source_wall_ns);
+          if (imu_sent.size() > 800) imu_sent.pop_front();
         });
     auto& fix_stats = streams.at(topic::kUeFix.name);
     auto fix = participant.reader<nr5g::msg::UeFix>(
@@ -124,8 +136,16 @@ int main(int argc, char** argv) {
         });
     auto ue_pose = participant.reader<nr5g::msg::PoseEstimate>(
         topic::kUePose, pose_recorder("ue_pose", streams.at(topic::kUePose.name)));
+    auto& e2e_stats = streams.at(kImuToLoc);
+    auto loc_recorder = pose_recorder("localization", streams.at(topic::kLocalization.name));
     auto loc = participant.reader<nr5g::msg::PoseEstimate>(
-        topic::kLocalization, pose_recorder("localization", streams.at(topic::kLocalization.name)));
+        topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
+          loc_recorder(m, ri);
+          if (m.robot_id() != scenario.robot_id) return;
+          const auto it = std::lower_bound(imu_sent.begin(), imu_sent.end(), std::make_pair(m.header().stamp_ns(), INT64_MIN));
+          if (it != imu_sent.end() && it->first == m.header().stamp_ns())
+            e2e_stats.add(m.header().seq(), m.header().stamp_ns(), it->second, ri.receive_wall_ns);
+        });
     status.set_state("running");
     spdlog::info("recording {} / {} into {}", scenario.name, scenario.profile, layout.scenario_dir());
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
