@@ -61,8 +61,39 @@ struct LazyTum {
   }
 };
 
+/// Both RSSI solvers on the same inputs (map, RSSI vector, FEB centre) at
+/// every epoch, scored against the true antenna position.
+struct SolverComparison {
+  uint64_t n = 0;
+  double disc_sum2 = 0, ga_sum2 = 0, centre_sum2 = 0, disc_s = 0, ga_s = 0;
+  std::mt19937_64 rng{12345};
+  void add(const nr5g::rem_mapper::RadioMap& map, const std::vector<nr5g::rem_mapper::RssiSample>& rss,
+           const Eigen::Vector2d& centre, const Eigen::Vector2d& truth, const nr5g::rem_mapper::RemConfig& cfg) {
+    const auto t0 = nr5g::time::steady_now_ns();
+    const auto d = nr5g::rem_mapper::solve_disc(map, rss, centre, cfg);
+    const auto t1 = nr5g::time::steady_now_ns();
+    const auto g = nr5g::rem_mapper::solve_ga(map, rss, centre, cfg, rng);
+    const auto t2 = nr5g::time::steady_now_ns();
+    if (!d.ok || !g.ok) return;
+    ++n;
+    disc_sum2 += (d.p_AinW - truth).squaredNorm();
+    ga_sum2 += (g.p_AinW - truth).squaredNorm();
+    centre_sum2 += (centre - truth).squaredNorm();
+    disc_s += nr5g::time::to_sec(t1 - t0);
+    ga_s += nr5g::time::to_sec(t2 - t1);
+  }
+  void report(const std::string& what) const {
+    if (n == 0) return;
+    const double k = static_cast<double>(n);
+    spdlog::info("{}: RSSI solvers on the same {} inputs (antenna 2D RMSE): default (disc posterior) {:.3f} m in "
+                 "{:.0f} us, GA {:.3f} m in {:.0f} us; the FEB centre alone {:.4f} m",
+                 what, n, std::sqrt(disc_sum2 / k), 1e6 * disc_s / k, std::sqrt(ga_sum2 / k), 1e6 * ga_s / k,
+                 std::sqrt(centre_sum2 / k));
+  }
+};
+
 Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double duration_s,
-               const std::string& export_csv) {
+               const std::string& export_csv, bool compare_rssi) {
   const auto sim_cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
   const auto radio = nr5g::radio::parse_radio(scenario.root);
   const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
@@ -78,8 +109,9 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   fg_cfg.p_AinB = scenario.p_AinB;
   const bool loose = fg_cfg.coupling == nr5g::factor_graph::Coupling::Loose;
   nr5g::factor_graph::FixedLagSmoother smoother(fg_cfg);
-  nr5g::rem_mapper::RemMapper rem(nr5g::rem_mapper::parse_rem_config(scenario.root), radio, cells, ekf_cfg,
-                                  scenario.p_AinB, scenario.seed);
+  const auto rem_cfg = nr5g::rem_mapper::parse_rem_config(scenario.root);
+  nr5g::rem_mapper::RemMapper rem(rem_cfg, radio, cells, ekf_cfg, scenario.p_AinB, scenario.seed);
+  SolverComparison cmp;
 
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
   nr5g::eval::write_segments(out, scenario);  // the prior/post split, as the evaluator service writes it
@@ -121,6 +153,12 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         nr5g::rem_mapper::RssiEpoch rss{e.stamp_ns, {}};
         for (const auto& m : r.ranges)
           if (std::isfinite(m.rssi_dbm)) rss.rss.push_back({m.gnb_id, m.rssi_dbm});
+        if (compare_rssi) {
+          const auto l = smoother.latest();
+          if (l.valid)
+            cmp.add(rem.map(), rss.rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), e.p_AinW.head<2>(),
+                    rem_cfg);
+        }
         if (const auto rf = rem.add_epoch(rss); rf && rf->ok) {
           rssi_tum.write(rf->stamp_ns, rf->p_BinW, Eigen::Quaterniond::Identity());
           ++n.rssi_poses;
@@ -186,6 +224,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   if (!nr5g::rem_mapper::write_rem_exports(rem.map(), layout.profile_dir() + "/rem", &rem_error))
     spdlog::error("cannot export the REMs: {}", rem_error);
   spdlog::info("rem_mapper: {} measured cells; {}", rem.map().measured_cells(), rem.counters().summary());
+  cmp.report(scenario.name + " / " + scenario.profile);
   smoother.write_tum(layout.estimate_tum("localization_smoothed"));
   if (!export_csv.empty()) {
     CutSource src(nr5g::sim::make_sim_source(sim_cfg), end_ns);
@@ -203,10 +242,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> profiles{"default"};
   std::string out = "results/batch";
   std::string export_csv;
+  bool compare_rssi = false;
   double duration_s = 0.0;
   app.add_option("--scenario,-s", scenarios, "scenario names or paths (several allowed)")->capture_default_str();
   app.add_option("--profile,-p", profiles, "profiles: default, paper (several allowed)")->capture_default_str();
   app.add_option("--out,-o", out, "run directory")->capture_default_str();
+  app.add_flag("--compare-rssi-solvers", compare_rssi,
+               "also run both RSSI solvers (default disc posterior, paper GA) on the same inputs at every epoch and "
+               "log their RMSE and time");
   app.add_option("--export-csv", export_csv, "also write the sensor streams as replayable CSV into DIR/<scenario>");
   app.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
       ->check(CLI::NonNegativeNumber);
@@ -218,7 +261,7 @@ int main(int argc, char** argv) {
       for (const auto& profile : profiles) {
         const nr5g::Scenario scenario = nr5g::load_scenario(scenario_name, profile);
         const auto t0 = nr5g::time::steady_now_ns();
-        const Counts n = run_one(scenario, out, duration_s, export_csv);
+        const Counts n = run_one(scenario, out, duration_s, export_csv, compare_rssi);
         spdlog::info("{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
                      "{} localizations, {} RSSI poses in {:.1f} s -> {}",
                      scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes, n.poses, n.localizations,
