@@ -66,7 +66,7 @@ void BM_Solve(benchmark::State& st) {
                               : solve_disc(map, rss, {0, 0}, s.cfg);
     benchmark::DoNotOptimize(sol.p_AinW);
   }
-  st.SetLabel(ga ? "ga (200 x 20, paper)" : "default (disc 25 m, 1 m step)");
+  st.SetLabel(ga ? "ga (200 x 20, paper)" : "default (disc 25 m, config step)");
 }
 BENCHMARK(BM_Solve)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
