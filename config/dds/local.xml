@@ -3,12 +3,6 @@
   Local profile (the default): all DDS traffic stays on this host.
   Builtin transports are off; only shared memory and UDPv4 restricted to the
   loopback interface are used, discovery goes to 127.0.0.1 unicast peers.
-  No defaultUnicastLocatorList: the participant then announces both its SHM
-  and its 127.0.0.1 UDP locators, and Fast DDS peers on this host exchange
-  data over SHM (with an explicit UDP-only list all data went over UDP
-  loopback, where the 212 kB socket buffers overflowed under load: the
-  repaired 53 kB PRS samples then arrived too late for their epoch).
-  Cyclone peers (UDP only) still get data on 127.0.0.1 UDP.
   tests/dds/loopback_only_test checks with /proc/net/udp that our processes
   bind nothing but 127.0.0.1.
 -->
@@ -50,6 +44,9 @@
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </initialPeersList>
         </builtin>
+        <defaultUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </defaultUnicastLocatorList>
       </rtps>
     </participant>
   </profiles>
