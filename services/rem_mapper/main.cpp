@@ -172,9 +172,16 @@ int main(int argc, char** argv) {
           e.stamp_ns = m.header().stamp_ns();
           for (const auto& g : m.gnbs())
             if (g.flags() & nr5g::msg::MEAS_RSSI_VALID) e.rss.push_back({g.gnb_id(), g.rssi_dbm()});
-          const uint64_t accepted_before = mapper.counters().accepted;
+          auto refused = [&] {
+            const auto& c = mapper.counters();
+            return c.not_finite + c.out_of_range + c.unknown_gnb + c.outside_area;
+          };
+          const uint64_t refused_before = refused();
           const auto fix = mapper.add_epoch(e);
-          if (mapper.counters().accepted - accepted_before < e.rss.size()) info.reject();  // some sample refused
+          // A sample the map refused (NaN, out of range, unknown gNB, outside
+          // the area) marks the epoch rejected; one without a FEB pose yet
+          // (counted as no_pose) is not bad input.
+          if (refused() > refused_before) info.reject();
           if (e.stamp_ns > last_epoch_ns.load()) last_epoch_ns = e.stamp_ns;
           status.set_scenario_time(e.stamp_ns);
           if (!fix || !fix->ok) return;
