@@ -66,7 +66,7 @@ std::string foreign_sockets(const std::string& ns, const std::string& ip) {
     std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
     std::string name;
     std::getline(comm, name);
-    for (const auto& a : nr5g::test::socket_addresses_of(p))
+    for (const auto& a : nr5g::test::socket_addresses(p))
       if (a != ip) bad += name + "(" + std::to_string(p) + ")=" + a + " ";
   }
   return bad;

@@ -3,9 +3,6 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <filesystem>
-#include <fstream>
-#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -98,40 +95,6 @@ std::vector<pid_t> NetnsPair::pids(const std::string& ns) {
   long p = 0;
   while (is >> p) v.push_back(static_cast<pid_t>(p));
   return v;
-}
-
-namespace {
-std::string hex_ipv4(const std::string& h) {
-  const unsigned long v = std::stoul(h, nullptr, 16);  // little-endian hex in /proc/net/udp
-  std::ostringstream os;
-  os << (v & 0xff) << "." << ((v >> 8) & 0xff) << "." << ((v >> 16) & 0xff) << "." << ((v >> 24) & 0xff);
-  return os.str();
-}
-}  // namespace
-
-std::vector<std::string> socket_addresses_of(pid_t pid) {
-  std::set<std::string> inodes;
-  const std::string base = "/proc/" + std::to_string(pid);
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(base + "/fd", ec)) {
-    const auto target = std::filesystem::read_symlink(e.path(), ec).string();
-    if (target.rfind("socket:[", 0) == 0) inodes.insert(target.substr(8, target.size() - 9));
-  }
-  std::vector<std::string> out;
-  for (const char* table : {"udp", "tcp", "udp6", "tcp6"}) {
-    std::ifstream in(base + "/net/" + table);
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      std::istringstream is(line);
-      std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
-      is >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
-      if (!inodes.count(inode)) continue;
-      const std::string addr = local.substr(0, local.find(':'));
-      out.push_back(addr.size() == 8 ? hex_ipv4(addr) : addr);
-    }
-  }
-  return out;
 }
 
 bool can_create_netns() {

@@ -54,9 +54,6 @@ class LoopbackNetns {
   std::string name_, error_;
 };
 
-/// Local addresses of the inet sockets `pid` owns, read from the pid's own
-/// network namespace view (/proc/PID/net/udp, tcp).
-std::vector<std::string> socket_addresses_of(pid_t pid);
 
 /// True when the process can create network namespaces (root, iproute2).
 bool can_create_netns();

@@ -113,7 +113,8 @@ std::string hex_ipv4(const std::string& h) {
 
 std::vector<std::string> socket_addresses(pid_t pid) {
   std::set<std::string> inodes;
-  const std::string fd_dir = "/proc/" + std::to_string(pid) + "/fd";
+  const std::string base = "/proc/" + std::to_string(pid);
+  const std::string fd_dir = base + "/fd";
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(fd_dir, ec)) {
     const auto target = std::filesystem::read_symlink(e.path(), ec).string();
@@ -121,7 +122,7 @@ std::vector<std::string> socket_addresses(pid_t pid) {
   }
   std::vector<std::string> out;
   for (const char* table : {"udp", "tcp", "udp6", "tcp6"}) {
-    std::ifstream in(std::string("/proc/net/") + table);
+    std::ifstream in(base + "/net/" + table);  // the pid's own network namespace
     std::string line;
     std::getline(in, line);  // header
     while (std::getline(in, line)) {

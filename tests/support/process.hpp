@@ -40,7 +40,8 @@ class Process {
 std::pair<int, std::string> run(std::vector<std::string> argv, std::map<std::string, std::string> env = {},
                                 std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
-/// Local addresses ("a.b.c.d" or IPv6 hex) of every inet socket `pid` owns.
+/// Local addresses ("a.b.c.d" or IPv6 hex) of every inet socket `pid` owns,
+/// read from /proc/PID/net (its own network namespace, e.g. `ip netns exec`).
 std::vector<std::string> socket_addresses(pid_t pid);
 
 /// Polls `pred` every 20 ms until it holds or `timeout` passes; its last value.
