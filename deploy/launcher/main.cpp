@@ -9,11 +9,13 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -43,8 +45,23 @@ struct Child {
   bool stop_requested = false;
   int restarts = 0;
   int exit_code = 0;  // last exit: code, or 128 + signal
+  struct rusage usage {};  // of the last exit (wait4)
   std::ofstream log;
 };
+
+// waitpid() that also records the child's resource usage.
+bool reaped(Child& c, int* status, int options) {
+  return wait4(c.pid, status, options, &c.usage) == c.pid;
+}
+
+std::string describe_usage(const struct rusage& u) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "CPU %.2f s user + %.2f s sys, max RSS %ld MiB",
+                static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec),
+                static_cast<double>(u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_stime.tv_usec),
+                u.ru_maxrss / 1024);
+  return buf;
+}
 
 std::string describe_exit(int status) {
   if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
@@ -91,7 +108,7 @@ class Launcher {
       }
       for (auto& c : children_) {
         int status = 0;
-        if (!c->running || waitpid(c->pid, &status, WNOHANG) != c->pid) continue;
+        if (!c->running || !reaped(*c, &status, WNOHANG)) continue;
         finish(*c, status);
         if (c->spec.ends_stack && c->exit_code == 0) {
           say(c->spec.name + " finished the scenario: stopping the stack");
@@ -238,6 +255,7 @@ class Launcher {
     c.exit_code = exit_code_of(status);
     // Drain what it wrote before exiting.
     while (c.out_fd >= 0) pump(100);
+    say(c.spec.name + ": " + describe_exit(status) + ", " + describe_usage(c.usage));
   }
 
   int stop_all(int code) {
@@ -258,7 +276,7 @@ class Launcher {
       bool exited = false;
       while (nr5g::time::steady_now_ns() < until) {
         pump(50);
-        if (waitpid(c->pid, &status, WNOHANG) == c->pid) {
+        if (reaped(*c, &status, WNOHANG)) {
           exited = true;
           break;
         }
@@ -267,7 +285,7 @@ class Launcher {
         say("WARNING: " + c->spec.name + " did not stop within " + std::to_string(stack_.stop_timeout_s) +
             " s: killing it");
         kill(-c->pid, SIGKILL);
-        waitpid(c->pid, &status, 0);
+        reaped(*c, &status, 0);
         if (result == 0) result = 1;
       }
       finish(*c, status);
