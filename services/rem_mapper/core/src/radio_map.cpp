@@ -73,15 +73,23 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
   const int64_t r = static_cast<int64_t>(std::ceil(radius / res));
 
   // Neighbours: (distance, measured index), sorted by distance then cell
-  // index, so the result does not depend on the gather order.
-  thread_local std::vector<std::pair<double, uint32_t>> nb;
+  // index, so the result does not depend on the gather order. The squared
+  // distance in cells orders them exactly as the distance does.
+  struct Nb {
+    double d;
+    int64_t d2;  ///< squared distance in cells
+    uint32_t k;  ///< index into measured
+  };
+  thread_local std::vector<Nb> nb;
   nb.clear();
+  nb.reserve(l.measured.size());
   auto consider = [&](uint32_t k) {
     const MeasuredCell& m = l.measured[k];
     const int64_t dx = static_cast<int64_t>(m.index % grid.width) - ix;
     const int64_t dy = static_cast<int64_t>(m.index / grid.width) - iy;
-    const double d = res * std::sqrt(static_cast<double>(dx * dx + dy * dy));
-    if (d <= radius) nb.emplace_back(d, k);
+    const int64_t d2 = dx * dx + dy * dy;
+    const double d = res * std::sqrt(static_cast<double>(d2));
+    if (d <= radius) nb.push_back({d, d2, k});
   };
   const int64_t area = (2 * r + 1) * (2 * r + 1);
   if (static_cast<int64_t>(l.measured.size()) < area) {
@@ -93,10 +101,9 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
         if (s >= 0) consider(static_cast<uint32_t>(s));
       }
   }
-  std::sort(nb.begin(), nb.end(), [&](const auto& a, const auto& b) {
-    return a.first < b.first ||
-           (a.first == b.first && l.measured[a.second].index < l.measured[b.second].index);
-  });
+  const auto closer = [&](const Nb& a, const Nb& b) {
+    return a.d2 < b.d2 || (a.d2 == b.d2 && l.measured[a.k].index < l.measured[b.k].index);
+  };
 
   const double s2 = l.sigma2_db2;
   const double n2 = cfg.rssi_sigma_db * cfg.rssi_sigma_db;
@@ -104,33 +111,49 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
   if (!nb.empty() && cfg.interpolator == Interpolator::Kriging) {
     // Simple kriging of the residual (zero mean: the prior is the model),
     // exponential covariance s2 exp(-d/L), nugget sigma_n^2 / n per cell mean.
+    // Only the nearest m take part, so only they need ordering.
     const std::size_t m = std::min<std::size_t>(nb.size(), cfg.kriging_neighbours);
-    Eigen::MatrixXd C(m, m);
-    Eigen::VectorXd k(m), z(m);
+    const auto mid = nb.begin() + static_cast<std::ptrdiff_t>(m);
+    if (mid != nb.end()) std::nth_element(nb.begin(), mid, nb.end(), closer);
+    std::sort(nb.begin(), mid, closer);
+    // Covariance by squared cell distance: the same expression as evaluated
+    // per pair, computed once per distance.
+    if (l.cov_by_d2.empty()) {
+      const int64_t span = 2 * r + 1;  // two neighbours are at most 2r apart per axis
+      l.cov_by_d2.resize(static_cast<std::size_t>(2 * span * span + 1));
+      for (std::size_t d2 = 0; d2 < l.cov_by_d2.size(); ++d2)
+        l.cov_by_d2[d2] = s2 * std::exp(-(res * std::sqrt(static_cast<double>(d2))) / l.corr_m);
+    }
+    thread_local Eigen::MatrixXd C;
+    thread_local Eigen::VectorXd k, z;
+    thread_local Eigen::LLT<Eigen::MatrixXd> llt;
+    C.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+    k.resize(static_cast<Eigen::Index>(m));
+    z.resize(static_cast<Eigen::Index>(m));
     for (std::size_t a = 0; a < m; ++a) {
-      const MeasuredCell& ca = l.measured[nb[a].second];
-      k(static_cast<Eigen::Index>(a)) = s2 * std::exp(-nb[a].first / l.corr_m);
+      const MeasuredCell& ca = l.measured[nb[a].k];
+      k(static_cast<Eigen::Index>(a)) = l.cov_by_d2[static_cast<std::size_t>(nb[a].d2)];
       z(static_cast<Eigen::Index>(a)) = ca.sum_residual_db / ca.count;
       for (std::size_t b = 0; b <= a; ++b) {
-        const MeasuredCell& cb = l.measured[nb[b].second];
+        const MeasuredCell& cb = l.measured[nb[b].k];
         const int64_t dx = static_cast<int64_t>(ca.index % grid.width) -
                            static_cast<int64_t>(cb.index % grid.width);
         const int64_t dy = static_cast<int64_t>(ca.index / grid.width) -
                            static_cast<int64_t>(cb.index / grid.width);
-        const double d = res * std::sqrt(static_cast<double>(dx * dx + dy * dy));
-        double c = s2 * std::exp(-d / l.corr_m);
+        double c = l.cov_by_d2[static_cast<std::size_t>(dx * dx + dy * dy)];
         if (a == b) c += n2 / ca.count;
         C(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = c;
         C(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(a)) = c;
       }
     }
-    const Eigen::LLT<Eigen::MatrixXd> llt(C);
+    llt.compute(C);
     if (llt.info() == Eigen::Success) {
       const Eigen::VectorXd wk = llt.solve(k);
       resid = wk.dot(z);
       var = std::max(s2 - k.dot(wk), 1e-6 * s2);
     }
   } else if (!nb.empty()) {
+    std::sort(nb.begin(), nb.end(), closer);
     // IDW of the residual (the paper's reference interpolator); the prior
     // takes part as a residual-0 sample at idw_prior_distance_m, so the map
     // falls back to the model away from data. The variance is a heuristic:
@@ -140,15 +163,16 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
     // the weighted measurement noise.
     const double w0 = std::pow(cfg.idw_prior_distance_m, -cfg.idw_power);
     double sw = w0, swz = 0.0, sw2n = 0.0;
-    for (const auto& [d, kk] : nb) {
-      const MeasuredCell& c = l.measured[kk];
+    for (const Nb& n : nb) {
+      const double d = n.d;
+      const MeasuredCell& c = l.measured[n.k];
       const double wi = std::pow(std::max(d, 0.5 * res), -cfg.idw_power);
       sw += wi;
       swz += wi * (c.sum_residual_db / c.count);
       sw2n += wi * wi * n2 / c.count;
     }
     resid = swz / sw;
-    const double share = std::max(w0 / sw, 1.0 - std::exp(-2.0 * nb.front().first / l.corr_m));
+    const double share = std::max(w0 / sw, 1.0 - std::exp(-2.0 * nb.front().d / l.corr_m));
     var = s2 * share + sw2n / (sw * sw);
   }
   l.resid_db[index] = resid;
