@@ -28,7 +28,9 @@
 #include "dds/dds.h"
 #include "nr5g_msg.h"
 
-typedef void (*print_fn)(const void *sample);
+/* Prints (when `print`) a received DDS sample and returns how many samples it
+ * carries: 1, or the length of a *Batch type's `samples`. */
+typedef uint32_t (*print_fn)(const void *sample, int print);
 
 struct topic_entry {
   const char *name;
@@ -39,78 +41,115 @@ struct topic_entry {
   print_fn print;
 };
 
-static void print_gt(const void *p) {
-  const nr5g_msg_GroundTruth *m = p;
-  printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " p %.3f %.3f %.3f\n", m->robot_id, (double)m->header.stamp_ns * 1e-9,
-         m->header.seq, m->p_BinW.x, m->p_BinW.y, m->p_BinW.z);
+static uint32_t print_gt(const void *p, int print) {
+  const nr5g_msg_GroundTruthBatch *b = p;
+  for (uint32_t i = 0; print && i < b->samples._length; ++i) {
+    const nr5g_msg_GroundTruth *m = &b->samples._buffer[i];
+    printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " p %.3f %.3f %.3f\n", m->robot_id, (double)m->header.stamp_ns * 1e-9,
+           m->header.seq, m->p_BinW.x, m->p_BinW.y, m->p_BinW.z);
+  }
+  return b->samples._length;
 }
-static void print_imu(const void *p) {
-  const nr5g_msg_Imu *m = p;
-  printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " f %.4f %.4f %.4f w %.5f %.5f %.5f\n", m->robot_id,
-         (double)m->header.stamp_ns * 1e-9, m->header.seq, m->f_B.x, m->f_B.y, m->f_B.z, m->w_B.x, m->w_B.y, m->w_B.z);
+static uint32_t print_imu(const void *p, int print) {
+  const nr5g_msg_ImuBatch *b = p;
+  for (uint32_t i = 0; print && i < b->samples._length; ++i) {
+    const nr5g_msg_Imu *m = &b->samples._buffer[i];
+    printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " f %.4f %.4f %.4f w %.5f %.5f %.5f\n", m->robot_id,
+           (double)m->header.stamp_ns * 1e-9, m->header.seq, m->f_B.x, m->f_B.y, m->f_B.z, m->w_B.x, m->w_B.y, m->w_B.z);
+  }
+  return b->samples._length;
 }
-static void print_odom(const void *p) {
-  const nr5g_msg_WheelOdom *m = p;
-  printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " v %.4f %.4f %.4f\n", m->robot_id, (double)m->header.stamp_ns * 1e-9,
-         m->header.seq, m->v_B.x, m->v_B.y, m->v_B.z);
+static uint32_t print_odom(const void *p, int print) {
+  const nr5g_msg_WheelOdomBatch *b = p;
+  for (uint32_t i = 0; print && i < b->samples._length; ++i) {
+    const nr5g_msg_WheelOdom *m = &b->samples._buffer[i];
+    printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " v %.4f %.4f %.4f\n", m->robot_id, (double)m->header.stamp_ns * 1e-9,
+           m->header.seq, m->v_B.x, m->v_B.y, m->v_B.z);
+  }
+  return b->samples._length;
 }
-static void print_cell(const void *p) {
+static uint32_t print_cell(const void *p, int print) {
   const nr5g_msg_CellInfo *m = p;
-  printf("gnb %" PRIu32 " of %" PRIu32 " pci %" PRIu32 " at %.1f %.1f %.1f carrier %.3f GHz\n", m->gnb_id, m->n_cells,
-         m->pci, m->p_GinW.x, m->p_GinW.y, m->p_GinW.z, m->carrier_hz * 1e-9);
+  if (print) {
+    printf("gnb %" PRIu32 " of %" PRIu32 " pci %" PRIu32 " at %.1f %.1f %.1f carrier %.3f GHz\n", m->gnb_id, m->n_cells,
+           m->pci, m->p_GinW.x, m->p_GinW.y, m->p_GinW.z, m->carrier_hz * 1e-9);
+  }
+  return 1;
 }
-static void print_prs(const void *p) {
+static uint32_t print_prs(const void *p, int print) {
   const nr5g_msg_PrsObservation *m = p;
-  printf("robot %" PRIu32 " gnb %" PRIu32 " t %.3f epoch %" PRIu64 " toa %.9f s rssi %.1f dBm %" PRIu32 " REs\n",
-         m->robot_id, m->gnb_id, (double)m->header.stamp_ns * 1e-9, m->epoch, m->toa_s, (double)m->csi_rssi_dbm,
-         m->re._length);
+  if (print) {
+    printf("robot %" PRIu32 " gnb %" PRIu32 " t %.3f epoch %" PRIu64 " toa %.9f s rssi %.1f dBm %" PRIu32 " REs\n",
+           m->robot_id, m->gnb_id, (double)m->header.stamp_ns * 1e-9, m->epoch, m->toa_s, (double)m->csi_rssi_dbm,
+           m->re._length);
+  }
+  return 1;
 }
-static void print_meas(const void *p) {
+static uint32_t print_meas(const void *p, int print) {
   const nr5g_msg_UeMeasurements *m = p;
-  printf("robot %" PRIu32 " t %.3f epoch %" PRIu64 " gnbs %" PRIu32 "\n", m->robot_id,
-         (double)m->header.stamp_ns * 1e-9, m->epoch, m->gnbs._length);
+  if (print) {
+    printf("robot %" PRIu32 " t %.3f epoch %" PRIu64 " gnbs %" PRIu32 "\n", m->robot_id,
+           (double)m->header.stamp_ns * 1e-9, m->epoch, m->gnbs._length);
+  }
+  return 1;
 }
-static void print_fix(const void *p) {
+static uint32_t print_fix(const void *p, int print) {
   const nr5g_msg_UeFix *m = p;
-  printf("robot %" PRIu32 " t %.3f epoch %" PRIu64 " p %.3f %.3f %.3f gnbs %" PRIu32 " quality %" PRIu32 "\n",
-         m->robot_id, (double)m->header.stamp_ns * 1e-9, m->epoch, m->p_AinW.x, m->p_AinW.y, m->p_AinW.z, m->n_gnbs,
-         m->quality);
+  if (print) {
+    printf("robot %" PRIu32 " t %.3f epoch %" PRIu64 " p %.3f %.3f %.3f gnbs %" PRIu32 " quality %" PRIu32 "\n",
+           m->robot_id, (double)m->header.stamp_ns * 1e-9, m->epoch, m->p_AinW.x, m->p_AinW.y, m->p_AinW.z, m->n_gnbs,
+           m->quality);
+  }
+  return 1;
 }
-static void print_pose(const void *p) {
-  const nr5g_msg_PoseEstimate *m = p;
-  printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " p %.3f %.3f %.3f q %.4f %.4f %.4f %.4f flags %" PRIu32 "\n",
-         m->robot_id, (double)m->header.stamp_ns * 1e-9, m->header.seq, m->p_BinW.x, m->p_BinW.y, m->p_BinW.z,
-         m->q_BtoW.w, m->q_BtoW.x, m->q_BtoW.y, m->q_BtoW.z, m->flags);
+static uint32_t print_pose(const void *p, int print) {
+  const nr5g_msg_PoseEstimateBatch *b = p;
+  for (uint32_t i = 0; print && i < b->samples._length; ++i) {
+    const nr5g_msg_PoseEstimate *m = &b->samples._buffer[i];
+    printf("robot %" PRIu32 " t %.3f seq %" PRIu32 " p %.3f %.3f %.3f q %.4f %.4f %.4f %.4f flags %" PRIu32 "\n",
+           m->robot_id, (double)m->header.stamp_ns * 1e-9, m->header.seq, m->p_BinW.x, m->p_BinW.y, m->p_BinW.z,
+           m->q_BtoW.w, m->q_BtoW.x, m->q_BtoW.y, m->q_BtoW.z, m->flags);
+  }
+  return b->samples._length;
 }
-static void print_rssi(const void *p) {
+static uint32_t print_rssi(const void *p, int print) {
   const nr5g_msg_RssiPose *m = p;
-  printf("robot %" PRIu32 " t %.3f p %.3f %.3f %.3f fitness %.2f dB gnbs %" PRIu32 "\n", m->robot_id,
-         (double)m->header.stamp_ns * 1e-9, m->p_BinW.x, m->p_BinW.y, m->p_BinW.z, m->fitness_db, m->n_gnbs);
+  if (print) {
+    printf("robot %" PRIu32 " t %.3f p %.3f %.3f %.3f fitness %.2f dB gnbs %" PRIu32 "\n", m->robot_id,
+           (double)m->header.stamp_ns * 1e-9, m->p_BinW.x, m->p_BinW.y, m->p_BinW.z, m->fitness_db, m->n_gnbs);
+  }
+  return 1;
 }
-static void print_tile(const void *p) {
+static uint32_t print_tile(const void *p, int print) {
   const nr5g_msg_RadioMapTile *m = p;
-  printf("robot %" PRIu32 " layer %" PRIu32 " tile %" PRIu32 " version %" PRIu32 " cells %" PRIu32 "x%" PRIu32
-         " at (%" PRIu32 ",%" PRIu32 ") of %" PRIu32 "x%" PRIu32 " res %.2f m, %" PRIu32 " means\n",
-         m->robot_id, m->layer, m->tile_index, m->map_version, m->tile_width, m->tile_height, m->tile_x0, m->tile_y0,
-         m->grid_width, m->grid_height, m->resolution_m, m->mean_dbm._length);
+  if (print) {
+    printf("robot %" PRIu32 " layer %" PRIu32 " tile %" PRIu32 " version %" PRIu32 " cells %" PRIu32 "x%" PRIu32
+           " at (%" PRIu32 ",%" PRIu32 ") of %" PRIu32 "x%" PRIu32 " res %.2f m, %" PRIu32 " means\n",
+           m->robot_id, m->layer, m->tile_index, m->map_version, m->tile_width, m->tile_height, m->tile_x0, m->tile_y0,
+           m->grid_width, m->grid_height, m->resolution_m, m->mean_dbm._length);
+  }
+  return 1;
 }
-static void print_status(const void *p) {
+static uint32_t print_status(const void *p, int print) {
   const nr5g_msg_ProcessStatus *m = p;
-  printf("%s pid %" PRIu32 " on %s: %s, %" PRIu32 " topics%s%s\n", m->process, m->pid, m->host, m->state,
-         m->topics._length, m->note[0] ? ": " : "", m->note);
+  if (print) {
+    printf("%s pid %" PRIu32 " on %s: %s, %" PRIu32 " topics%s%s\n", m->process, m->pid, m->host, m->state,
+           m->topics._length, m->note[0] ? ": " : "", m->note);
+  }
+  return 1;
 }
 
 /* Topic names and intents: common/dds/include/nr5g/dds/topics.hpp; depths: config/dds/qos.xml. */
 static const struct topic_entry topics[] = {
-    {"nr5g/ground_truth", &nr5g_msg_GroundTruth_desc, "evaluation", 2000, 0, print_gt},
-    {"nr5g/imu", &nr5g_msg_Imu_desc, "sensor_200hz", 400, 0, print_imu},
-    {"nr5g/wheel_odom", &nr5g_msg_WheelOdom_desc, "sensor_50hz", 100, 0, print_odom},
+    {"nr5g/ground_truth", &nr5g_msg_GroundTruthBatch_desc, "evaluation", 2000, 0, print_gt},
+    {"nr5g/imu", &nr5g_msg_ImuBatch_desc, "sensor_200hz", 400, 0, print_imu},
+    {"nr5g/wheel_odom", &nr5g_msg_WheelOdomBatch_desc, "sensor_50hz", 100, 0, print_odom},
     {"nr5g/cell_info", &nr5g_msg_CellInfo_desc, "latched", 1, 1, print_cell},
     {"nr5g/prs", &nr5g_msg_PrsObservation_desc, "radio_epoch", 256, 0, print_prs},
     {"nr5g/ue_measurements", &nr5g_msg_UeMeasurements_desc, "radio_epoch", 256, 0, print_meas},
     {"nr5g/ue_fix", &nr5g_msg_UeFix_desc, "radio_epoch", 256, 0, print_fix},
-    {"nr5g/ue_pose", &nr5g_msg_PoseEstimate_desc, "estimate_200hz", 400, 0, print_pose},
-    {"nr5g/localization", &nr5g_msg_PoseEstimate_desc, "estimate_200hz", 400, 0, print_pose},
+    {"nr5g/ue_pose", &nr5g_msg_PoseEstimateBatch_desc, "estimate_200hz", 400, 0, print_pose},
+    {"nr5g/localization", &nr5g_msg_PoseEstimateBatch_desc, "estimate_200hz", 400, 0, print_pose},
     {"nr5g/rssi_pose", &nr5g_msg_RssiPose_desc, "radio_epoch", 256, 0, print_rssi},
     {"nr5g/radio_map", &nr5g_msg_RadioMapTile_desc, "latched", 1, 1, print_tile},
     {"nr5g/status", &nr5g_msg_ProcessStatus_desc, "status", 1, 1, print_status},
@@ -284,8 +323,7 @@ int main(int argc, char **argv) {
       for (int k = 0; k < n && (count <= 0 || (double)received < count); ++k) {
         if (!infos[k].valid_data) continue;
         if (first_at < 0) first_at = now_s() - t0;
-        ++received;
-        if (print) t->print(samples[k]);
+        received += t->print(samples[k], print);
       }
       dds_return_loan(reader, samples, n);
       if (count > 0 && (double)received >= count) break;

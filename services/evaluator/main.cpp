@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     nr5g::dds::Participant participant("evaluator", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
     auto& gt_stats = streams.at(topic::kGroundTruth.name);
-    auto gt = participant.reader<nr5g::msg::GroundTruth>(
+    auto gt = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
         topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
           count(gt_stats, m.header(), ri);
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
               .add({m.header().stamp_ns(), to_eigen(m.p_BinW()) + q * scenario.p_AinB, q});
         });
     auto& imu_stats = streams.at(topic::kImu.name);
-    auto imu = participant.reader<nr5g::msg::Imu>(
+    auto imu = participant.batch_reader<nr5g::msg::ImuBatch>(
         topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
           count(imu_stats, m.header(), ri);  // counted, not recorded
@@ -134,11 +134,11 @@ int main(int argc, char** argv) {
           track("rssi_pose", layout.estimate_tum("rssi_pose"))
               .add({m.header().stamp_ns(), to_eigen(m.p_BinW()), Eigen::Quaterniond::Identity()});
         });
-    auto ue_pose = participant.reader<nr5g::msg::PoseEstimate>(
+    auto ue_pose = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         topic::kUePose, pose_recorder("ue_pose", streams.at(topic::kUePose.name)));
     auto& e2e_stats = streams.at(kImuToLoc);
     auto loc_recorder = pose_recorder("localization", streams.at(topic::kLocalization.name));
-    auto loc = participant.reader<nr5g::msg::PoseEstimate>(
+    auto loc = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
           loc_recorder(m, ri);
           if (m.robot_id() != scenario.robot_id) return;

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
 
     nr5g::dds::Participant participant("factor_graph", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
-    auto loc_w = participant.writer<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kLocalization);
+    auto loc_w = participant.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization);
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
     spdlog::info("{} coupling ({}), window of {} keyframes", loose ? "loose" : "tight",
@@ -52,10 +52,10 @@ int main(int argc, char** argv) {
           gnbs[m.gnb_id()] = Eigen::Vector3d(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z());
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::UeMeasurements>> meas_r;
-    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimate>> ue_pose_r;
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimateBatch>> ue_pose_r;
     if (loose) {
       // The paper's NR5G factor: the EKF pose, one per 5G epoch.
-      ue_pose_r = participant.reader<nr5g::msg::PoseEstimate>(
+      ue_pose_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
           nr5g::dds::topic::kUePose, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
             if (m.robot_id() != scenario.robot_id || m.header().stamp_ns() < next_fix_ns) return;
             next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
@@ -78,12 +78,14 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::pose_fusion_msg::from_msg(m));
         });
-    auto odom_r = participant.reader<nr5g::msg::WheelOdom>(
+    auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) smoother.add_odom(nr5g::pose_fusion_msg::from_msg(m));
         });
-    auto imu_r = participant.reader<nr5g::msg::Imu>(
-        nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
+    // One localization sample per IMU sample, one message per IMU message.
+    auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
+        nr5g::dds::topic::kImu,
+        [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           smoother.add_imu(nr5g::pose_fusion_msg::from_msg(m));
           status.set_scenario_time(m.header().stamp_ns());
@@ -100,9 +102,10 @@ int main(int argc, char** argv) {
             }
           }
           nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, msg_out);
-          loc_w->write(msg_out);
+          loc_w->add(msg_out);
           ++published;
-        });
+        },
+        [&] { loc_w->publish(); });
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     imu_r.reset();

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
 
     nr5g::msg::PrsObservation m;
     uint64_t epochs = 0;
-    auto gt_r = participant.reader<nr5g::msg::GroundTruth>(
+    auto gt_r = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
         nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo&) {
           if (g.robot_id() != scenario.robot_id) return;
           status.set_scenario_time(g.header().stamp_ns());

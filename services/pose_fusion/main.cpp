@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
 
     nr5g::dds::Participant participant("pose_fusion", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
-    auto pose_w = participant.writer<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kUePose);
+    auto pose_w = participant.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kUePose);
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
 
@@ -28,21 +28,24 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::pose_fusion_msg::from_msg(m));
         });
-    auto odom_r = participant.reader<nr5g::msg::WheelOdom>(
+    auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) ekf.process_odom(nr5g::pose_fusion_msg::from_msg(m));
         });
-    auto imu_r = participant.reader<nr5g::msg::Imu>(
-        nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
+    // One pose per IMU sample, published as one message per IMU message.
+    auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
+        nr5g::dds::topic::kImu,
+        [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           ekf.process_imu(nr5g::pose_fusion_msg::from_msg(m));
           status.set_scenario_time(m.header().stamp_ns());
           const auto s = ekf.state();
           if (!s.valid) return;
           nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, out);
-          pose_w->write(out);
+          pose_w->add(out);
           ++published;
-        });
+        },
+        [&] { pose_w->publish(); });
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     imu_r.reset();

@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
     status.set_state("running");
 
     nr5g::msg::RssiPose pose_msg;
-    auto loc_r = participant.reader<nr5g::msg::PoseEstimate>(
+    auto loc_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           mapper.add_localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
@@ -194,14 +194,14 @@ int main(int argc, char** argv) {
           if (pose_w->write(pose_msg)) ++poses;
         });
     // The paper's BEB smooths the GA fixes with the UEB's EKF (IMU + odometry).
-    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Imu>> imu_r;
-    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::WheelOdom>> odom_r;
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::ImuBatch>> imu_r;
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::WheelOdomBatch>> odom_r;
     if (paper) {
-      imu_r = participant.reader<nr5g::msg::Imu>(
+      imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
           nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
             if (m.robot_id() == scenario.robot_id) mapper.add_imu(nr5g::pose_fusion_msg::from_msg(m));
           });
-      odom_r = participant.reader<nr5g::msg::WheelOdom>(
+      odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
           nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
             if (m.robot_id() == scenario.robot_id) mapper.add_odom(nr5g::pose_fusion_msg::from_msg(m));
           });

@@ -49,9 +49,15 @@ int main(int argc, char** argv) {
 
     nr5g::dds::Participant participant("robot_sim", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
-    auto gt_w = participant.writer<nr5g::msg::GroundTruth>(nr5g::dds::topic::kGroundTruth);
-    auto imu_w = participant.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);
-    auto odom_w = participant.writer<nr5g::msg::WheelOdom>(nr5g::dds::topic::kWheelOdom);
+    auto gt_w = participant.batch_writer<nr5g::msg::GroundTruthBatch>(nr5g::dds::topic::kGroundTruth);
+    auto imu_w = participant.batch_writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
+    auto odom_w = participant.batch_writer<nr5g::msg::WheelOdomBatch>(nr5g::dds::topic::kWheelOdom);
+    // One message per topic and burst: what is due together goes out together.
+    auto publish_burst = [&] {
+      gt_w->publish();
+      imu_w->publish();
+      odom_w->publish();
+    };
 
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
@@ -74,7 +80,10 @@ int main(int argc, char** argv) {
         pacer.start(t);
         started = true;
       }
-      pacer.wait_until(t);
+      if (!pacer.ready(t)) {
+        publish_burst();
+        pacer.wait_until(t);
+      }
       if (nr5g::shutdown_requested()) break;
       status.set_scenario_time(t);
       last_ns = t;
@@ -85,19 +94,19 @@ int main(int argc, char** argv) {
         gt.v_BinW(nr5g::dds::to_msg(s->v_BinW));
         gt.w_BinB(nr5g::dds::to_msg(s->w_BinB));
         gt.a_BinW(nr5g::dds::to_msg(s->a_BinW));
-        gt_w->write(gt);
+        gt_w->add(gt);
       } else if (const auto* i = std::get_if<nr5g::sim::ImuSample>(&*ev)) {
         imu.header().stamp_ns(t);
         imu.f_B(nr5g::dds::to_msg(i->f_B));
         imu.w_B(nr5g::dds::to_msg(i->w_B));
-        imu_w->write(imu);
+        imu_w->add(imu);
       } else if (const auto* o = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
         odom.header().stamp_ns(t);
         odom.v_B(nr5g::dds::to_msg(o->v_B));
         odom.w_B(nr5g::dds::to_msg(o->w_B));
         odom.v_sigma_mps(o->v_sigma_mps);
         odom.w_sigma_radps(o->w_sigma_radps);
-        odom_w->write(odom);
+        odom_w->add(odom);
       }
       ++published;
       if (end_ns > 0 && t >= end_ns * next_progress / 10) {
@@ -107,6 +116,7 @@ int main(int argc, char** argv) {
       }
     }
     status.set_state("stopping");
+    publish_burst();
     // Reliable readers get everything before we leave.
     const bool acked = gt_w->flush(5.0) && imu_w->flush(5.0) && odom_w->flush(5.0);
     spdlog::info("published {} samples up to t = {:.2f} s{}", published, nr5g::time::to_sec(last_ns),

@@ -43,7 +43,7 @@ TEST(RobotSimDds, ImuArrivesCompleteInOrderWithMatchingStampsAtRate10) {
   nr5g::dds::Options opts;
   opts.domain = domain;
   nr5g::dds::Participant participant("dds_test_subscriber", opts);
-  auto reader = participant.reader<nr5g::msg::Imu>(
+  auto reader = participant.batch_reader<nr5g::msg::ImuBatch>(
       nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
         got.push_back({m.header().seq(), m.header().stamp_ns(), {m.f_B().x(), m.f_B().y(), m.f_B().z()},
                        {m.w_B().x(), m.w_B().y(), m.w_B().z()}});

@@ -1,5 +1,7 @@
 // nr5g/status reports a process's endpoints; QoS mismatches are counted.
+#include <mutex>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -28,8 +30,8 @@ TEST(Status, RobotSimReportsItsTopicsRatesAndMatches) {
         std::lock_guard<std::mutex> lock(m);
         seen.push_back(s);
       });
-  auto imu = participant.reader<nr5g::msg::Imu>(nr5g::dds::topic::kImu,
-                                                [](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {});
+  auto imu = participant.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu,
+                                                     [](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {});
   nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "1", "--wait",
                            "nr5g/imu:1", "--domain", std::to_string(d)});
   // A status sample from the running robot_sim whose IMU writer has published at ~200 Hz.
@@ -65,10 +67,10 @@ TEST(QosMismatch, IsCountedOnBothSides) {
   const int d = 125;
   nr5g::dds::Participant a("mismatch_writer", domain(d));
   nr5g::dds::Participant b("mismatch_reader", domain(d));
-  auto writer = a.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);  // volatile
+  auto writer = a.writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);  // volatile
   // A reader asking for transient-local durability on the same topic cannot match.
   const nr5g::dds::TopicSpec greedy{nr5g::dds::topic::kImu.name, "latched"};
-  auto reader = b.reader<nr5g::msg::Imu>(greedy, [](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {});
+  auto reader = b.reader<nr5g::msg::ImuBatch>(greedy, [](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {});
   EXPECT_TRUE(nr5g::test::eventually([&] { return writer->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
   EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
   EXPECT_EQ(writer->matched(), 0);
@@ -95,19 +97,68 @@ TEST(ReaderCallback, AnExceptionIsCountedAsRejectedNotACrash) {
   const int d = 128;
   nr5g::dds::Participant a("thrower_writer", domain(d));
   nr5g::dds::Participant b("thrower_reader", domain(d));
-  auto writer = a.writer<nr5g::msg::Imu>(nr5g::dds::topic::kImu);
+  auto writer = a.writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
   std::atomic<int> calls{0};
-  auto reader = b.reader<nr5g::msg::Imu>(nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu&, const nr5g::dds::ReceiveInfo&) {
+  auto reader = b.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {
     ++calls;
     throw std::runtime_error("bad sample");
   });
   ASSERT_TRUE(nr5g::test::eventually([&] { return writer->matched() >= 1 && reader->matched() >= 1; },
                                      std::chrono::seconds(10)));
-  nr5g::msg::Imu m;
+  nr5g::msg::ImuBatch m;
   for (int i = 0; i < 3; ++i) {
     m.header().stamp_ns(i);
     writer->write(m);
   }
   EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().rejected.load() == 3; }, std::chrono::seconds(10)));
   EXPECT_EQ(calls.load(), 3);
+}
+
+// Batched topics: the writer numbers samples and messages, sends a full batch
+// by itself, and a throwing per-sample handler costs only that sample.
+TEST(BatchTopics, SamplesArriveInOrderAndAThrowingSampleCostsOnlyItself) {
+  const int d = 129;
+  nr5g::dds::Participant a("batch_writer", domain(d));
+  nr5g::dds::Participant b("batch_reader", domain(d));
+  auto writer = a.batch_writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
+  std::vector<std::pair<uint32_t, int64_t>> got;  // (sample seq, stamp)
+  std::vector<uint32_t> message_seqs;
+  std::vector<std::size_t> batch_ends;
+  auto raw = b.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch& m, const nr5g::dds::ReceiveInfo&) {
+    message_seqs.push_back(m.header().seq());  // callbacks of one participant are serialised
+  });
+  auto reader = b.batch_reader<nr5g::msg::ImuBatch>(
+      nr5g::dds::topic::kImu,
+      [&](const nr5g::msg::Imu& s, const nr5g::dds::ReceiveInfo&) {
+        if (s.header().stamp_ns() == 7) throw std::runtime_error("bad sample");
+        got.emplace_back(s.header().seq(), s.header().stamp_ns());
+      },
+      [&] { batch_ends.push_back(got.size()); });
+  ASSERT_TRUE(nr5g::test::eventually([&] { return writer->matched() >= 2; }, std::chrono::seconds(10)));
+  nr5g::msg::Imu s;
+  s.robot_id(3);
+  const int n = static_cast<int>(nr5g::msg::MAX_BATCH) + 10;  // one full batch goes out by itself
+  for (int i = 0; i < n; ++i) {
+    s.header().stamp_ns(i);
+    ASSERT_TRUE(writer->add(s));
+    if (i == 4) {
+      ASSERT_TRUE(writer->publish());  // a burst of 5
+    }
+  }
+  EXPECT_EQ(writer->pending(), static_cast<std::size_t>(n - 5 - static_cast<int>(nr5g::msg::MAX_BATCH)));
+  ASSERT_TRUE(writer->publish());
+  EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().rejected.load() == 1; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(nr5g::test::eventually([&] {
+    std::lock_guard<std::mutex> lock(b.callback_mutex());
+    return got.size() == static_cast<std::size_t>(n - 1);
+  }, std::chrono::seconds(10)));
+  std::lock_guard<std::mutex> lock(b.callback_mutex());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    const int64_t stamp = static_cast<int64_t>(i < 7 ? i : i + 1);  // 7 was rejected
+    EXPECT_EQ(got[i].second, stamp);
+    EXPECT_EQ(got[i].first, static_cast<uint32_t>(stamp));
+  }
+  // Three messages: the burst of 5, the full batch, the rest; numbered 0, 1, 2.
+  EXPECT_EQ(batch_ends, (std::vector<std::size_t>{5, 5 + nr5g::msg::MAX_BATCH - 1, static_cast<std::size_t>(n - 1)}));
+  EXPECT_EQ(message_seqs, (std::vector<uint32_t>{0, 1, 2}));
 }

@@ -71,9 +71,9 @@ struct Stack {
 struct LocalizationProbe {
   std::mutex m;
   std::vector<int64_t> stamps;
-  std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimate>> r;
+  std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimateBatch>> r;
   explicit LocalizationProbe(nr5g::dds::Participant& p) {
-    r = p.reader<nr5g::msg::PoseEstimate>(nr5g::dds::topic::kLocalization,
+    r = p.batch_reader<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization,
                                           [this](const nr5g::msg::PoseEstimate& s, const nr5g::dds::ReceiveInfo&) {
                                             std::lock_guard<std::mutex> lock(m);
                                             stamps.push_back(s.header().stamp_ns());

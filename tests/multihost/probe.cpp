@@ -56,11 +56,11 @@ int main(int argc, char** argv) {
     for (const auto& name : topics) {
       Count& c = counts[name];
       if (name == topic::kImu.name) {
-        readers.push_back(participant.reader<nr5g::msg::Imu>(topic::kImu, [&c](const nr5g::msg::Imu& m, const ReceiveInfo&) {
+        readers.push_back(participant.batch_reader<nr5g::msg::ImuBatch>(topic::kImu, [&c](const nr5g::msg::Imu& m, const ReceiveInfo&) {
           c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
         }));
       } else if (name == topic::kLocalization.name) {
-        readers.push_back(participant.reader<nr5g::msg::PoseEstimate>(
+        readers.push_back(participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
             topic::kLocalization,
             [&c](const nr5g::msg::PoseEstimate& m, const ReceiveInfo&) { c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0}); }));
       } else if (name == topic::kRadioMap.name) {
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
               c.add(m.header().stamp_ns(), {m.robot_id(), m.layer(), m.tile_index()});
             }));
       } else if (name == topic::kGroundTruth.name) {
-        readers.push_back(participant.reader<nr5g::msg::GroundTruth>(
+        readers.push_back(participant.batch_reader<nr5g::msg::GroundTruthBatch>(
             topic::kGroundTruth,
             [&c](const nr5g::msg::GroundTruth& m, const ReceiveInfo&) { c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0}); }));
       } else {

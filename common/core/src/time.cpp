@@ -32,14 +32,20 @@ void Pacer::start(Ns t0) {
   wall0_ = steady_now_ns();
 }
 
-void Pacer::wait_until(Ns t) {
-  if (rate_ <= 0.0) return;
+Ns Pacer::release_ns(Ns t) const {
   Ns due = static_cast<Ns>(static_cast<double>(t - t0_) / rate_);
   if (quantum_ > 0) due = (due + quantum_ - 1) / quantum_ * quantum_;  // end of its quantum
-  due += wall0_;
+  return due + wall0_;
+}
+
+void Pacer::wait_until(Ns t) {
+  if (rate_ <= 0.0) return;
+  const Ns due = release_ns(t);
   const Ns now = steady_now_ns();
   if (due > now) std::this_thread::sleep_for(std::chrono::nanoseconds(due - now));
 }
+
+bool Pacer::ready(Ns t) const { return rate_ <= 0.0 || release_ns(t) <= steady_now_ns(); }
 
 double Pacer::lag_s(Ns t) const {
   if (rate_ <= 0.0) return 0.0;

@@ -35,11 +35,15 @@ class Pacer {
   void start(Ns t0);
   /// Sleeps until the wall time that corresponds to scenario time `t`.
   void wait_until(Ns t);
+  /// True when wait_until(t) would not sleep: `t` is released already, so a
+  /// writer may keep collecting samples into the current burst.
+  bool ready(Ns t) const;
   /// How far wall time is behind schedule at scenario time `t` (seconds, >= 0).
   double lag_s(Ns t) const;
   double rate_factor() const { return rate_; }
 
  private:
+  Ns release_ns(Ns t) const;  ///< steady-clock time at which `t` is released
   double rate_;
   Ns quantum_ = 0;
   Ns wall0_ = 0;

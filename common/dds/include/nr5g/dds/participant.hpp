@@ -16,6 +16,8 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -193,6 +195,48 @@ class Reader {
   std::weak_ptr<void> alive_;
 };
 
+/// The sample type of an IDL *Batch type (its `samples` sequence element).
+template <class B>
+using BatchElement = typename std::decay_t<decltype(std::declval<B&>().samples())>::value_type;
+
+/// Publishes a *Batch topic (idl/nr5g_msg.idl): add() collects samples,
+/// publish() sends what was collected as one DDS sample; a full batch
+/// (MAX_BATCH) is sent by add() itself. Each sample's header.seq counts
+/// samples and the batch's header.seq counts messages, both per writer, so a
+/// reader sees lost samples as gaps in either.
+template <class B>
+class BatchWriter {
+ public:
+  using Element = BatchElement<B>;
+  explicit BatchWriter(std::unique_ptr<Writer<B>> w) : writer_(std::move(w)) {}
+  /// Returns false when a full batch had to be sent and DDS refused it.
+  bool add(const Element& s) {
+    batch_.samples().push_back(s);
+    batch_.samples().back().header().seq(seq_++);
+    return batch_.samples().size() < msg::MAX_BATCH || publish();
+  }
+  /// Sends what is pending as one message (nothing when empty).
+  bool publish() {
+    if (batch_.samples().empty()) return true;
+    batch_.robot_id(batch_.samples().front().robot_id());
+    batch_.header().stamp_ns(batch_.samples().back().header().stamp_ns());
+    const bool ok = writer_->write(batch_);
+    batch_.samples().clear();
+    return ok;
+  }
+  std::size_t pending() const { return batch_.samples().size(); }
+  /// publish(), then waits until every matched reliable reader acknowledged.
+  bool flush(double timeout_s = 2.0) { return publish() && writer_->flush(timeout_s); }
+  int matched() const { return writer_->matched(); }
+  EndpointCounters& counters() { return writer_->counters(); }
+  const std::string& topic() const { return writer_->topic(); }
+
+ private:
+  std::unique_ptr<Writer<B>> writer_;
+  B batch_;
+  uint32_t seq_ = 0;
+};
+
 class Participant {
  public:
   /// Loads config/dds/qos.xml and the transport profile file, then creates
@@ -218,6 +262,38 @@ class Participant {
     r->listener_ = std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_);
     r->reader_ = create_reader(spec, topic_for<T>(spec.name), r->listener_.get());
     return r;
+  }
+
+  template <class B>
+  std::unique_ptr<BatchWriter<B>> batch_writer(const TopicSpec& spec) {
+    return std::make_unique<BatchWriter<B>>(writer<B>(spec));
+  }
+
+  /// Reads a *Batch topic sample by sample: `each` runs for every sample of a
+  /// message in order (all with the message's ReceiveInfo), `after` (if set)
+  /// once the message is done, e.g. to publish what the samples produced. A
+  /// sample whose handler throws is counted as rejected; the rest of the
+  /// message is still handled.
+  template <class B>
+  std::unique_ptr<Reader<B>> batch_reader(const TopicSpec& spec,
+                                          std::function<void(const BatchElement<B>&, const ReceiveInfo&)> each,
+                                          std::function<void()> after = {}) {
+    auto limiter = std::make_shared<log::RateLimiter>();
+    const std::string name = spec.name;
+    return reader<B>(spec, [each = std::move(each), after = std::move(after), limiter, name](
+                               const B& batch, const ReceiveInfo& ri) {
+      for (const auto& s : batch.samples()) {
+        try {
+          each(s, ri);
+        } catch (const std::exception& e) {
+          ri.reject();
+          uint64_t suppressed = 0;
+          if (limiter->allow(suppressed))
+            spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", name, e.what(), suppressed);
+        }
+      }
+      if (after) after();
+    });
   }
 
   const std::string& process_name() const { return process_name_; }

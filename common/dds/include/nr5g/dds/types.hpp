@@ -15,14 +15,14 @@ struct TypeSupport;  // undefined for types outside the contract
     using PubSub = nr5g::msg::T##PubSubType;     \
   };
 
-NR5G_DDS_TYPE(GroundTruth)
-NR5G_DDS_TYPE(Imu)
-NR5G_DDS_TYPE(WheelOdom)
+NR5G_DDS_TYPE(GroundTruthBatch)
+NR5G_DDS_TYPE(ImuBatch)
+NR5G_DDS_TYPE(WheelOdomBatch)
 NR5G_DDS_TYPE(CellInfo)
 NR5G_DDS_TYPE(PrsObservation)
 NR5G_DDS_TYPE(UeMeasurements)
 NR5G_DDS_TYPE(UeFix)
-NR5G_DDS_TYPE(PoseEstimate)
+NR5G_DDS_TYPE(PoseEstimateBatch)
 NR5G_DDS_TYPE(RssiPose)
 NR5G_DDS_TYPE(RadioMapTile)
 NR5G_DDS_TYPE(ProcessStatus)
