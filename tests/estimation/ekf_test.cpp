@@ -134,6 +134,57 @@ TEST(Ekf, PositionNeesInsideChiSquareBand) {
   EXPECT_LT(anees, hi);
 }
 
+// Roll/pitch handed over at start-up (0.5 s after the heading initialised, as
+// the smoother takes it): the error must match the reported covariance over
+// seeds. Before the heading is known the fixes must not move roll/pitch or
+// the biases (docs/estimation.md, "Heading initialisation"); when they did,
+// this ANEES was 1.70 (seed 203: 4.3, seed 204: 4.9) against the band's 1.55.
+TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
+  const int runs = 16;
+  double sum = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    Ekf ekf(EkfConfig{});
+    test::SynthOptions o;
+    o.seed = 200 + static_cast<uint64_t>(k);
+    o.duration_s = 12.0;
+    std::mt19937_64 rng(o.seed + 99);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    sim::TruthSample truth;
+    time::Ns heading_ns = -1;
+    double nees = -1.0;
+    test::SynthSink sink;
+    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+    sink.imu = [&](const sim::ImuSample& s) {
+      ekf.process_imu(s);
+      if (nees >= 0.0 || heading_ns < 0 || truth.stamp_ns != s.stamp_ns ||
+          time::to_sec(s.stamp_ns - heading_ns) < 0.5)
+        return;
+      const Eigen::Vector3d d = so3::log_R(ekf.nav().R_BtoW.transpose() * truth.q_BtoW.toRotationMatrix());
+      const Eigen::Matrix2d P = ekf.covariance().block<2, 2>(kTh, kTh);
+      nees = d.head<2>().dot(P.ldlt().solve(d.head<2>())) / 2.0;
+    };
+    sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
+    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+      PositionFix f;
+      f.stamp_ns = e.stamp_ns;
+      f.p_inW = pA + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
+      f.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
+      ekf.process_fix(f);
+      if (heading_ns < 0 && ekf.heading_initialised()) heading_ns = e.stamp_ns;
+    };
+    test::run_synthetic(o, sink);
+    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading";
+    std::printf("  seed %d: tilt NEES/dof at hand-over %.2f\n", static_cast<int>(o.seed), nees);
+    sum += nees;
+  }
+  const double anees = sum / runs;
+  const double lo = chi2_quantile(0.025, 2.0 * runs) / (2.0 * runs);
+  const double hi = chi2_quantile(0.975, 2.0 * runs) / (2.0 * runs);
+  std::printf("EKF tilt ANEES at hand-over %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
+  RecordProperty("anees_tilt", std::to_string(anees));
+  EXPECT_LT(anees, hi);
+}
+
 TEST(Ekf, RejectsNaNOutOfOrderAndHandlesGaps) {
   Ekf ekf(EkfConfig{});
   sim::ImuSample s;

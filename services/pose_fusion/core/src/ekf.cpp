@@ -167,13 +167,16 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   const Eigen::Vector2d rp = so3::roll_pitch_of(x_.R_BtoW);
   x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
   x_.v_BinW = x_.R_BtoW * Eigen::Vector3d(odom_vx_, 0.0, 0.0);
-  const double prr = P_(kTh, kTh), ppp = P_(kTh + 1, kTh + 1);
-  // The old attitude and velocity are discarded with their correlations.
-  P_.block<3, 15>(kTh, 0).setZero();
-  P_.block<15, 3>(0, kTh).setZero();
+  // The old yaw and velocity are discarded with their correlations. Roll and
+  // pitch are kept, and so are their correlations with the position and the
+  // biases: the gravity updates at rest determine g dtheta_xy + db_a far
+  // better than either, and zeroing that correlation would make the
+  // difference direction (the roll <-> b_a,y ambiguity) overconfident.
+  P_.row(kTh + 2).setZero();
+  P_.col(kTh + 2).setZero();
+  P_(kTh + 2, kTh + 2) = s_y * s_y;
   P_.block<3, 15>(kV, 0).setZero();
   P_.block<15, 3>(0, kV).setZero();
-  P_.block<3, 3>(kTh, kTh) = Eigen::Vector3d(prr, ppp, s_y * s_y).asDiagonal();
   const double sv = odom_sigma_, snh = cfg_.nonholonomic_sigma_mps;
   P_.block<3, 3>(kV, kV) = x_.R_BtoW * Eigen::Vector3d(sv * sv, snh * snh, snh * snh).asDiagonal() *
                            x_.R_BtoW.transpose();
@@ -214,7 +217,7 @@ void Ekf::process_fix(const PositionFix& fix_in) {
   }
   if (!heading_initialised_) try_heading_init(fix);
   const Linearized L = position_model(x_, fix, cfg_.p_AinB, dt);
-  if (update(L.r, L.H, L.R, Stream::Fix)) {
+  if (update(L.r, L.H, L.R, Stream::Fix, true, !heading_initialised_)) {
     consecutive_fix_rejects_ = 0;
   } else if (++consecutive_fix_rejects_ >= cfg_.max_consecutive_fix_rejects) {
     // The filter has lost the fixes (or they jumped for good): re-anchor.
@@ -240,7 +243,7 @@ void Ekf::apply_two_d() {
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(2, 2);
   R(0, 0) = cfg_.two_d_z_sigma_m * cfg_.two_d_z_sigma_m;
   R(1, 1) = cfg_.two_d_vz_sigma_mps * cfg_.two_d_vz_sigma_mps;
-  update(r, H, R, Stream::Fix, false);
+  update(r, H, R, Stream::Fix, false, !heading_initialised_);
 }
 
 void Ekf::process_odom(const sim::OdomSample& odom) {
@@ -284,7 +287,7 @@ void Ekf::process_odom(const sim::OdomSample& odom) {
 }
 
 bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
-                 Stream stream, bool gate) {
+                 Stream stream, bool gate, bool consider_tilt_and_biases) {
   const Eigen::MatrixXd PHt = P_ * H.transpose();
   const Eigen::MatrixXd S = H * PHt + R;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);
@@ -294,7 +297,11 @@ bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen
     counters_.count(stream, Reason::Gated);
     return false;
   }
-  const Eigen::MatrixXd K = ldlt.solve(PHt.transpose()).transpose();
+  Eigen::MatrixXd K = ldlt.solve(PHt.transpose()).transpose();
+  if (consider_tilt_and_biases) {
+    K.middleRows(kTh, 3).setZero();
+    K.middleRows(kBg, 6).setZero();
+  }
   const Vec15 dx = K * r;
   const Mat15 IKH = Mat15::Identity() - K * H;
   P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();

@@ -95,8 +95,13 @@ class Ekf {
  private:
   /// The one update routine: chi^2 gate, Joseph-form update, error injection.
   /// Returns false when gated.
+  /// consider_tilt_and_biases: the attitude (yaw included; it is reset by the
+  /// heading initialisation) and the biases are consider states (Schmidt):
+  /// their gain rows are zero, and the Joseph form keeps the covariance exact
+  /// for that gain. Used by the fix and 2D updates before the heading is
+  /// initialised (docs/estimation.md, "Heading initialisation").
   bool update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
-              Stream stream, bool gate = true);
+              Stream stream, bool gate = true, bool consider_tilt_and_biases = false);
   void initialise_from_fix(const PositionFix& fix);
   void try_heading_init(const PositionFix& fix);
   void apply_two_d();
