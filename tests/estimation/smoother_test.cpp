@@ -95,10 +95,11 @@ TEST(FixedLagSmoother, ConvergesOnSyntheticRangesFromFiveGnbs) {
   EXPECT_GT(fg.history().size(), 1000u);
 }
 
-// Known failure (docs/estimation.md, "Open issues"): seed 203 keeps a ~5 sigma roll
-// error from start-up (ANEES 2.1 vs band [0.52, 1.64]); disabled until fixed.
-TEST(FixedLagSmoother, DISABLED_AneesInsideChiSquareBandOverMonteCarloRuns) {
-  const int runs = 4;
+// Consistency of the 200 Hz output over 8 Monte Carlo seeds (200..207). Each run's
+// time-averaged NEES/dof counts as one 6-dof chi^2 sample (the errors within a run
+// are correlated). Figures and history: docs/estimation.md ("Consistency").
+TEST(FixedLagSmoother, AneesInsideChiSquareBandOverMonteCarloRuns) {
+  const int runs = 8;
   double sum = 0.0;
   for (int k = 0; k < runs; ++k) {
     FixedLagSmoother fg(SmootherConfig{});
@@ -106,7 +107,8 @@ TEST(FixedLagSmoother, DISABLED_AneesInsideChiSquareBandOverMonteCarloRuns) {
     o.seed = 200 + static_cast<uint64_t>(k);
     o.duration_s = 30.0;
     const Score sc = run_smoother(fg, o, 14.0);
-    std::printf("  run %d: NEES/dof [p, theta] %.2f, p %.2f, theta %.2f\n", k, sc.anees, sc.nees_p, sc.nees_th);
+    std::printf("  run %d (seed %d): NEES/dof [p, theta] %.2f, p %.2f, theta %.2f; 2D RMSE %.4f m\n", k, 200 + k,
+                sc.anees, sc.nees_p, sc.nees_th, sc.rmse_2d);
     sum += sc.anees;
   }
   const double anees = sum / runs;

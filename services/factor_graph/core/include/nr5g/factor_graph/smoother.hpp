@@ -60,7 +60,7 @@ struct SmootherConfig {
   double rssi_max_dt_s = 0.2;
   double rssi_gate_probability = 0.999;
   double init_settle_s = 0.5;                 ///< EKF running with a heading before the first keyframe (2.0: same accuracy, resumes 1.5 s later)
-  double prior_sigma_scale = 2.0;             ///< inflates the EKF covariance of the first prior
+  double prior_sigma_scale = 1.0;             ///< inflates the EKF covariance of the first prior (1: as the start-up EKF reports it)
   double mlat_antenna_z_m = 1.0;              ///< antenna height prior of the start-up multilateration
   double mlat_antenna_z_sigma_m = 2.0;
   pose_fusion::EkfConfig init_ekf;            ///< the start-up filter (imu, lever arm shared)
