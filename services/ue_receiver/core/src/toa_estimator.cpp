@@ -112,14 +112,34 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
         z *= w;
       }
     }
-    delay_profile(h_res_, scratch_);
-    // 4. Earliest residual peak before it, above both thresholds, outside
-    // the strongest path's resolution cell.
+    // The residual's delay profile is needed only in the search-back window,
+    // so it is evaluated there in closed form instead of by a second IFFT:
+    // IFFT(h - a z)[i] = x[i] - a e^{j2π c Δf τ} S(i/N - Δf τ), with x the
+    // first IFFT and S(θ) = Σ_k e^{j2πkθ} = e^{jπ(K-1)θ} sin(πKθ) / sin(πθ)
+    // (K at θ = 0).
     const double thr = std::max(peak * std::pow(10.0, -0.1 * cfg_.first_path_rel_db),
                                 noise_mean * std::pow(10.0, 0.1 * cfg_.first_path_snr_db));
     const double strongest_bin = tau_s / bin_s;
     const double guard = 0.75 / (static_cast<double>(n_sc_) * scs) / bin_s;
     const double back = std::min(0.5 * static_cast<double>(n), cfg_.search_back_ns * 1e-9 / bin_s);
+    {
+      const auto ni = static_cast<int64_t>(n);
+      const double k_sc = static_cast<double>(n_sc_);
+      const std::complex<double> a_rot = a * std::polar(1.0, 2.0 * M_PI * c * scs * tau_s);
+      const auto first = static_cast<int64_t>(std::floor(strongest_bin - std::ceil(back))) - 2;
+      const auto last = static_cast<int64_t>(std::ceil(strongest_bin - guard)) + 2;
+      for (int64_t b = first; b <= last; ++b) {
+        const auto i = static_cast<std::size_t>(((b % ni) + ni) % ni);
+        const double theta = static_cast<double>(i) / static_cast<double>(n) - scs * tau_s;
+        const double den = std::sin(M_PI * theta);
+        const std::complex<double> sum =
+            std::abs(den) < 1e-12 ? std::complex<double>(k_sc, 0.0)
+                                  : std::polar(std::sin(M_PI * k_sc * theta) / den, M_PI * (k_sc - 1.0) * theta);
+        scratch_[i] = std::norm(tmp_[i] - a_rot * sum);
+      }
+    }
+    // 4. Earliest residual peak before it, above both thresholds, outside
+    // the strongest path's resolution cell.
     for (double j = std::ceil(back); j > guard; j -= 1.0) {
       const auto i = static_cast<std::size_t>(
           std::fmod(std::round(strongest_bin - j) + 2.0 * static_cast<double>(n), static_cast<double>(n)));
