@@ -7,4 +7,6 @@ add_library(nr5g_gnb_emulator_core
   src/bound_writer.cpp)
 add_library(nr5g::gnb_emulator_core ALIAS nr5g_gnb_emulator_core)
 target_include_directories(nr5g_gnb_emulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nr5g_gnb_emulator_core PUBLIC nr5g::radio nr5g::common PRIVATE nr5g_warnings)
+# Boost.Random (header-only): the ziggurat normal for the per-RE noise.
+find_package(Boost 1.70 REQUIRED)
+target_link_libraries(nr5g_gnb_emulator_core PUBLIC nr5g::radio nr5g::common PRIVATE Boost::headers nr5g_warnings)

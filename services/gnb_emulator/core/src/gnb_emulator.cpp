@@ -6,6 +6,8 @@
 #include <random>
 #include <stdexcept>
 
+#include <boost/random/normal_distribution.hpp>
+
 #include "nr5g/radio/bounds.hpp"
 #include "nr5g/radio/link_budget.hpp"
 #include "nr5g/radio/path_loss.hpp"
@@ -179,14 +181,37 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   obs.kind = radio::ObservationKind::Waveform;
   const std::vector<radio::PrsRe>& ref = reference(i, obs.slot);
   obs.res.resize(ref.size());
+  // Channel frequency response per subcarrier, H(k) = Σ a e^{-j2π k Δf τ},
+  // by a phasor recursion along k (re-anchored every 64 subcarriers, so the
+  // rounding stays ~1e-15) instead of one sincos per RE and tap.
   const double dw = -2.0 * M_PI * num.scs_hz();
+  int k_min = ref.empty() ? 0 : ref.front().k, k_max = k_min;
+  for (const radio::PrsRe& re : ref) {
+    k_min = std::min(k_min, re.k);
+    k_max = std::max(k_max, re.k);
+  }
+  thread_local std::vector<std::complex<double>> h_k;  // index k - k_min
+  h_k.assign(static_cast<std::size_t>(k_max - k_min) + 1, std::complex<double>(0.0, 0.0));
+  for (const Tap& t : taps) {
+    const std::complex<double> step = std::polar(1.0, dw * t.tau_s);
+    std::complex<double> ph;
+    for (int k = k_min; k <= k_max; ++k) {
+      if ((k - k_min) % 64 == 0) ph = std::polar(1.0, dw * k * t.tau_s);
+      h_k[static_cast<std::size_t>(k - k_min)] += t.a * ph;
+      ph *= step;
+    }
+  }
+  // Unit-variance complex noise per RE; Boost's ziggurat normal is several
+  // times faster than std::normal_distribution's polar method here, where
+  // the emulator draws two normals per RE.
+  boost::random::normal_distribution<double> noise01(0.0, 1.0);
   const double inv_sqrt2 = 1.0 / std::sqrt(2.0);
   for (std::size_t n = 0; n < ref.size(); ++n) {
-    std::complex<double> h(0.0, 0.0);
-    for (const Tap& t : taps) h += t.a * std::polar(1.0, dw * ref[n].k * t.tau_s);
+    const std::complex<double> h = h_k[static_cast<std::size_t>(ref[n].k - k_min)];
     const std::complex<double> r(ref[n].r.real(), ref[n].r.imag());
-    const std::complex<double> noise(inv_sqrt2 * n01(rng), inv_sqrt2 * n01(rng));
-    const std::complex<double> y = h * r + noise;
+    const double nr = noise01(rng);
+    const double ni = noise01(rng);
+    const std::complex<double> y = h * r + std::complex<double>(inv_sqrt2 * nr, inv_sqrt2 * ni);
     obs.res[n] = {static_cast<float>(y.real()), static_cast<float>(y.imag())};
   }
   return obs;
