@@ -1,6 +1,7 @@
 // robot_sim: the world (the paper's Gazebo replaced). Publishes ground truth
 // (200 Hz), IMU (200 Hz) and wheel odometry (50 Hz) from the simulation core
 // or from recorded CSV logs, paced in scenario time at a rate factor.
+#include <algorithm>
 #include <thread>
 #include <variant>
 
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     auto imu_w = participant.batch_writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
     auto odom_w = participant.batch_writer<nr5g::msg::WheelOdomBatch>(nr5g::dds::topic::kWheelOdom);
     // One message per topic and burst: what is due together goes out together.
+    // A burst ends when the pacer has to wait, or (rate 0, or a very high
+    // rate) when one topic's batch is full: all topics then go out together,
+    // so they stay within one batch (64 IMU samples, 0.32 s) of each other.
     auto publish_burst = [&] {
       gt_w->publish();
       imu_w->publish();
@@ -109,6 +113,8 @@ int main(int argc, char** argv) {
         odom_w->add(odom);
       }
       ++published;
+      if (std::max({gt_w->pending(), imu_w->pending(), odom_w->pending()}) + 1 >= nr5g::msg::MAX_BATCH)
+        publish_burst();
       if (end_ns > 0 && t >= end_ns * next_progress / 10) {
         spdlog::info("{:3d} %  t = {:7.1f} s  ({} samples, {:.3f} s behind schedule)", next_progress * 10,
                      nr5g::time::to_sec(t), published, pacer.lag_s(t));
