@@ -28,6 +28,7 @@
       <transport_descriptor>
         <transport_id>nr5g_udp_host</transport_id>
         <type>UDPv4</type>
+        <receiveBufferSize>4194304</receiveBufferSize>  <!-- 4 MiB, capped by net.core.rmem_max (config/dds/local.xml) -->
         <interfaceWhiteList>
           <address>${local_address}</address>
         </interfaceWhiteList>
@@ -35,6 +36,7 @@
       <transport_descriptor>
         <transport_id>nr5g_udp_server</transport_id>
         <type>UDPv4</type>
+        <receiveBufferSize>4194304</receiveBufferSize>  <!-- 4 MiB, capped by net.core.rmem_max (config/dds/local.xml) -->
         <interfaceWhiteList>
           <address>${ds_address}</address>
         </interfaceWhiteList>

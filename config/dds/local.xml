@@ -18,6 +18,10 @@
         <transport_id>nr5g_udp_loopback</transport_id>
         <type>UDPv4</type>
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- 4 MiB instead of the kernel default (208 KiB): a reader busy for a
+             few ms under load no longer overflows its socket (RcvbufErrors in
+             /proc/net/snmp); the kernel caps it at net.core.rmem_max. -->
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

@@ -24,6 +24,7 @@
       <transport_descriptor>
         <transport_id>nr5g_udp_host</transport_id>
         <type>UDPv4</type>
+        <receiveBufferSize>4194304</receiveBufferSize>  <!-- 4 MiB, capped by net.core.rmem_max (config/dds/local.xml) -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
         <interfaceWhiteList>
           <address>${local_address}</address>

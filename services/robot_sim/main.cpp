@@ -57,10 +57,13 @@ int main(int argc, char** argv) {
     // A burst ends when the pacer has to wait, or (rate 0, or a very high
     // rate) when one topic's batch is full: all topics then go out together,
     // so they stay within one batch (64 IMU samples, 0.32 s) of each other.
+    // Odometry first: a consumer then has the burst's velocities before it
+    // predicts through the burst's IMU samples (the EKF holds a velocity
+    // until its prediction reaches the velocity's stamp).
     auto publish_burst = [&] {
-      gt_w->publish();
-      imu_w->publish();
       odom_w->publish();
+      imu_w->publish();
+      gt_w->publish();
     };
 
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;

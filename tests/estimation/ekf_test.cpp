@@ -43,6 +43,26 @@ TEST(EkfModels, PositionJacobianMatchesNumeric) {
   PositionFix fix;
   fix.p_inW = Eigen::Vector3d(3, -4, 1.2);
   expect_jacobian([&](const NavState& x) { return position_model(x, fix, {0.1, 0.2, 1.0}, 0.01); });
+  // A late fix (dt < 0) predicted back with a body rate and an acceleration.
+  expect_jacobian([&](const NavState& x) {
+    return position_model(x, fix, {0.1, 0.2, 1.0}, -0.03, {0.2, -0.3, 0.5}, {0.4, 0.1, -0.2});
+  });
+}
+
+TEST(EkfModels, LateFixIsPredictedBackToSecondOrder) {
+  // Constant body rate and acceleration: the model of a fix dt in the past
+  // must equal the antenna's true position then.
+  NavState x;
+  x.R_BtoW = so3::exp_R({0.1, -0.05, 0.7});
+  x.p_BinW = {1.0, 2.0, 0.3};
+  x.v_BinW = {0.8, -0.2, 0.05};
+  const Eigen::Vector3d w_B(0.3, -0.2, 0.4), a_W(0.5, 0.2, -0.1), lever(0.1, 0.2, 1.0);
+  const double dt = -0.04;
+  PositionFix fix;
+  fix.p_inW = x.p_BinW + x.v_BinW * dt + 0.5 * dt * dt * a_W + x.R_BtoW * so3::exp_R(w_B * dt) * lever;
+  EXPECT_LT(position_model(x, fix, lever, dt, w_B, a_W).r.norm(), 1e-12);
+  // The first-order model (no rate, no acceleration) is off by millimetres here.
+  EXPECT_GT(position_model(x, fix, lever, dt).r.norm(), 1e-3);
 }
 
 TEST(EkfModels, BodyVelocityJacobianMatchesNumeric) {

@@ -9,6 +9,9 @@
 #include "nr5g/pose_fusion/so3.hpp"
 
 namespace nr5g::pose_fusion {
+namespace {
+constexpr std::size_t kMaxPendingOdom = 50;  // 1 s of 50 Hz odometry
+}  // namespace
 
 namespace {
 
@@ -84,6 +87,10 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
   }
   last_imu_ = imu;
   stamp_ns_ = imu.stamp_ns;
+  while (!pending_odom_.empty() && pending_odom_.front().stamp_ns <= stamp_ns_) {
+    apply_odom(pending_odom_.front());
+    pending_odom_.pop_front();
+  }
 
   if (cfg_.use_gravity && (last_gravity_ns_ < 0 ||
                            time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
@@ -216,7 +223,10 @@ void Ekf::process_fix(const PositionFix& fix_in) {
     return;
   }
   if (!heading_initialised_) try_heading_init(fix);
-  const Linearized L = position_model(x_, fix, cfg_.p_AinB, dt);
+  // Bias-corrected rate and world acceleration of the latest IMU sample.
+  const Eigen::Vector3d w_B = last_imu_.w_B - x_.b_g;
+  const Eigen::Vector3d a_W = x_.R_BtoW * (last_imu_.f_B - x_.b_a) + gravity_W();
+  const Linearized L = position_model(x_, fix, cfg_.p_AinB, dt, w_B, a_W);
   if (update(L.r, L.H, L.R, Stream::Fix, true, !heading_initialised_)) {
     consecutive_fix_rejects_ = 0;
   } else if (++consecutive_fix_rejects_ >= cfg_.max_consecutive_fix_rejects) {
@@ -260,6 +270,16 @@ void Ekf::process_odom(const sim::OdomSample& odom) {
     return;
   }
   last_odom_ns_ = odom.stamp_ns;
+  // A velocity is a measurement at its stamp: one from ahead of the filter
+  // waits for the IMU prediction to get there (at most kMaxPendingOdom wait).
+  if (initialised_ && odom.stamp_ns > stamp_ns_ && pending_odom_.size() < kMaxPendingOdom) {
+    pending_odom_.push_back(odom);
+    return;
+  }
+  apply_odom(odom);
+}
+
+void Ekf::apply_odom(const sim::OdomSample& odom) {
   odom_vx_ = odom.v_B.x();
   odom_sigma_ = odom.v_sigma_mps * cfg_.odom_sigma_scale;
   if (!initialised_ || !cfg_.use_odometry) {

@@ -5,10 +5,13 @@
 namespace nr5g::pose_fusion {
 
 Linearized position_model(const NavState& x, const PositionFix& fix,
-                          const Eigen::Vector3d& p_AinB, double dt_s) {
+                          const Eigen::Vector3d& p_AinB, double dt_s, const Eigen::Vector3d& w_B,
+                          const Eigen::Vector3d& a_W) {
   const bool antenna = fix.point == FixPoint::Antenna;
-  const Eigen::Vector3d lever = antenna ? p_AinB : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d h = x.p_BinW + x.v_BinW * dt_s + x.R_BtoW * lever;
+  // The lever arm in the body attitude at the fix's time, R Exp(w dt).
+  const Eigen::Vector3d lever = antenna ? Eigen::Vector3d(so3::exp_R(w_B * dt_s) * p_AinB)
+                                        : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d h = x.p_BinW + x.v_BinW * dt_s + 0.5 * dt_s * dt_s * a_W + x.R_BtoW * lever;
   Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
   H.block<3, 3>(0, kP).setIdentity();
   H.block<3, 3>(0, kV) = Eigen::Matrix3d::Identity() * dt_s;

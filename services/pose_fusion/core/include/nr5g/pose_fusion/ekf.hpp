@@ -104,6 +104,7 @@ class Ekf {
               Stream stream, bool gate = true, bool consider_tilt_and_biases = false);
   void initialise_from_fix(const PositionFix& fix);
   void try_heading_init(const PositionFix& fix);
+  void apply_odom(const sim::OdomSample& odom);
   void apply_two_d();
 
   EkfConfig cfg_;
@@ -123,6 +124,9 @@ class Ekf {
   int consecutive_fix_rejects_ = 0;
   double odom_vx_ = 0.0;
   double odom_sigma_ = 0.05;
+  /// Odometry stamped after the filter's time (it arrived before the IMU
+  /// samples of its time): applied when the prediction reaches its stamp.
+  std::deque<sim::OdomSample> pending_odom_;
   struct Pt {
     double t;
     Eigen::Vector2d xy;
