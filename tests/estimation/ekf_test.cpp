@@ -1,5 +1,7 @@
 // pose_fusion EKF: update Jacobians, convergence, gating, NEES, input validation.
 #include <cmath>
+#include <deque>
+#include <functional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -138,6 +140,65 @@ TEST(Ekf, GatesAnOutlierFix) {
   const EkfRun r = run_ekf(2, 30.0, 25.0);
   EXPECT_GE(r.counters.get(Stream::Fix, Reason::Gated), 1u);
   EXPECT_LT(r.rmse_2d, 0.05);
+}
+
+// Odometry that arrives ahead of the IMU samples of its time (a DDS burst
+// delivers a quantum's odometry before its IMU samples) waits until the
+// prediction reaches its stamp, so the filter ends exactly where it ends
+// when the same samples arrive in time order.
+TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
+  Ekf ekf(EkfConfig{});
+  std::vector<sim::ImuSample> imu;
+  test::SynthOptions o;
+  o.duration_s = 21.0;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  test::SynthSink sink;
+  sink.imu = [&](const sim::ImuSample& s) {
+    if (time::to_sec(s.stamp_ns) < 20.0) ekf.process_imu(s); else imu.push_back(s);
+  };
+  sink.odom = [&](const sim::OdomSample& s) {
+    if (time::to_sec(s.stamp_ns) < 20.0) ekf.process_odom(s);
+  };
+  sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+    if (time::to_sec(e.stamp_ns) >= 20.0) return;
+    PositionFix f;
+    f.stamp_ns = e.stamp_ns;
+    f.p_inW = pA + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
+    f.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
+    ekf.process_fix(f);
+  };
+  test::run_synthetic(o, sink);
+  ASSERT_TRUE(ekf.heading_initialised());
+  ASSERT_GE(imu.size(), 40u);
+  // A velocity 0.15 s ahead (past the odometry update period), 0.08 m/s off
+  // the motion, so it matters.
+  sim::OdomSample odom;
+  odom.stamp_ns = imu[30].stamp_ns;
+  odom.v_B = ekf.nav().R_BtoW.transpose() * ekf.nav().v_BinW + Eigen::Vector3d(0.08, 0.0, 0.0);
+  odom.v_sigma_mps = 0.05;
+  Ekf early = ekf, in_order = ekf, at_filter_time = ekf;
+  early.process_odom(odom);  // before the IMU samples of its time
+  EXPECT_EQ(early.nav().v_BinW, ekf.nav().v_BinW) << "applied before the prediction reached its stamp";
+  for (int k = 0; k < 40; ++k) {
+    early.process_imu(imu[static_cast<std::size_t>(k)]);
+    in_order.process_imu(imu[static_cast<std::size_t>(k)]);
+    if (k == 30) in_order.process_odom(odom);
+  }
+  EXPECT_EQ(in_order.counters().accepted_of(Stream::Odom), ekf.counters().accepted_of(Stream::Odom) + 1);
+  EXPECT_EQ(early.nav().p_BinW, in_order.nav().p_BinW);
+  EXPECT_EQ(early.nav().v_BinW, in_order.nav().v_BinW);
+  EXPECT_EQ(early.counters().accepted_of(Stream::Odom), in_order.counters().accepted_of(Stream::Odom));
+  // Applied on arrival instead (the old behaviour), the same velocity lands
+  // 20 ms early and the state differs.
+  sim::OdomSample now = odom;
+  now.stamp_ns = imu[26].stamp_ns;
+  for (int k = 0; k < 40; ++k) {
+    at_filter_time.process_imu(imu[static_cast<std::size_t>(k)]);
+    if (k == 26) at_filter_time.process_odom(now);
+  }
+  EXPECT_EQ(at_filter_time.counters().accepted_of(Stream::Odom), in_order.counters().accepted_of(Stream::Odom));
+  EXPECT_GT((at_filter_time.nav().p_BinW - in_order.nav().p_BinW).norm(), 1e-6);
 }
 
 TEST(Ekf, PositionNeesInsideChiSquareBand) {

@@ -72,6 +72,7 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
     last_imu_ = imu;
     have_imu_ = true;
     stamp_ns_ = imu.stamp_ns;
+    apply_pending_odom();
     return;
   }
   const double dt = time::to_sec(imu.stamp_ns - last_imu_.stamp_ns);
@@ -87,10 +88,7 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
   }
   last_imu_ = imu;
   stamp_ns_ = imu.stamp_ns;
-  while (!pending_odom_.empty() && pending_odom_.front().stamp_ns <= stamp_ns_) {
-    apply_odom(pending_odom_.front());
-    pending_odom_.pop_front();
-  }
+  apply_pending_odom();
 
   if (cfg_.use_gravity && (last_gravity_ns_ < 0 ||
                            time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
@@ -272,11 +270,18 @@ void Ekf::process_odom(const sim::OdomSample& odom) {
   last_odom_ns_ = odom.stamp_ns;
   // A velocity is a measurement at its stamp: one from ahead of the filter
   // waits for the IMU prediction to get there (at most kMaxPendingOdom wait).
-  if (initialised_ && odom.stamp_ns > stamp_ns_ && pending_odom_.size() < kMaxPendingOdom) {
+  if (have_imu_ && odom.stamp_ns > stamp_ns_ && pending_odom_.size() < kMaxPendingOdom) {
     pending_odom_.push_back(odom);
     return;
   }
   apply_odom(odom);
+}
+
+void Ekf::apply_pending_odom() {
+  while (!pending_odom_.empty() && pending_odom_.front().stamp_ns <= stamp_ns_) {
+    apply_odom(pending_odom_.front());
+    pending_odom_.pop_front();
+  }
 }
 
 void Ekf::apply_odom(const sim::OdomSample& odom) {

@@ -105,6 +105,7 @@ class Ekf {
   void initialise_from_fix(const PositionFix& fix);
   void try_heading_init(const PositionFix& fix);
   void apply_odom(const sim::OdomSample& odom);
+  void apply_pending_odom();  ///< those whose stamp the prediction reached
   void apply_two_d();
 
   EkfConfig cfg_;
