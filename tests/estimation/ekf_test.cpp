@@ -162,11 +162,7 @@ TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   };
   sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
     if (time::to_sec(e.stamp_ns) >= 20.0) return;
-    PositionFix f;
-    f.stamp_ns = e.stamp_ns;
-    f.p_inW = pA + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
-    f.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
-    ekf.process_fix(f);
+    ekf.process_fix(test::noisy_fix(e.stamp_ns, pA, rng, n01));
   };
   test::run_synthetic(o, sink);
   ASSERT_TRUE(ekf.heading_initialised());
@@ -246,11 +242,7 @@ TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
     };
     sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
     sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
-      PositionFix f;
-      f.stamp_ns = e.stamp_ns;
-      f.p_inW = pA + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
-      f.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
-      ekf.process_fix(f);
+      ekf.process_fix(test::noisy_fix(e.stamp_ns, pA, rng, n01));
       if (heading_ns < 0 && ekf.heading_initialised()) heading_ns = e.stamp_ns;
     };
     test::run_synthetic(o, sink);

@@ -192,11 +192,7 @@ TEST(FixedLagSmoother, LooseModeFusesPositionFixes) {
   o.duration_s = 40.0;
   Hooks h;
   h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d& pA) {
-    pose_fusion::PositionFix fix;
-    fix.stamp_ns = ep.stamp_ns;
-    fix.p_inW = pA + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
-    fix.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
-    f.add_position_fix(fix);
+    f.add_position_fix(test::noisy_fix(ep.stamp_ns, pA, rng, n01));
     return false;
   };
   const Score s = run_smoother(fg, o, 15.0, h);

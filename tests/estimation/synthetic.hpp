@@ -41,6 +41,17 @@ struct SynthSink {
   std::function<void(const pose_fusion::RangeEpoch&, const Eigen::Vector3d& p_AinW)> ranges;
 };
 
+/// A 5G fix of the antenna at `p_AinW`: white noise of 5 cm per horizontal
+/// axis and 0.5 m vertically (the 5G geometry's poor z), honest covariance.
+inline pose_fusion::PositionFix noisy_fix(time::Ns stamp_ns, const Eigen::Vector3d& p_AinW, std::mt19937_64& rng,
+                                          std::normal_distribution<double>& n01) {
+  pose_fusion::PositionFix f;
+  f.stamp_ns = stamp_ns;
+  f.p_inW = p_AinW + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
+  f.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
+  return f;
+}
+
 /// Streams the events in time order (radio after the IMU sample of its stamp).
 inline void run_synthetic(const SynthOptions& o, const SynthSink& sink) {
   sim::RobotSimConfig cfg;

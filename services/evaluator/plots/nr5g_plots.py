@@ -22,6 +22,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from tum import errors_xy, read_tum  # noqa: E402
+
 # Estimate file stem -> (label, colour, style); colours follow the paper's
 # figures (5G positioning green, NR5G-SAM/FEB red, RSSI/BEB cyan).
 ESTIMATES = [
@@ -33,26 +35,10 @@ ESTIMATES = [
 MAX_PLOT_POINTS = 20000  # decimation per series: the PNG does not need 200 Hz
 
 
-def read_tum(path):
-    """(N, 8) array: stamp_s x y z qx qy qz qw; fast path for comment-free files."""
-    with open(path) as f:
-        text = f.read()
-    if "#" in text:
-        text = "\n".join(l for l in text.splitlines() if not l.lstrip().startswith("#"))
-    a = np.array(text.split(), dtype=float)
-    if a.size % 8:
-        raise ValueError(f"{path}: not 8 numbers per line")
-    return a.reshape(-1, 8)
-
-
 def errors_2d(gt, est):
     """Stamps and |e_xy| of est against gt linearly interpolated (as nr5g_report)."""
-    t = est[:, 0]
-    keep = (t >= gt[0, 0]) & (t <= gt[-1, 0])
-    t = t[keep]
-    gx = np.interp(t, gt[:, 0], gt[:, 1])
-    gy = np.interp(t, gt[:, 0], gt[:, 2])
-    return t, np.hypot(est[keep, 1] - gx, est[keep, 2] - gy)
+    t, e = errors_xy(gt, est)
+    return t, np.hypot(e[:, 0], e[:, 1])
 
 
 def legend(ax, **kw):

@@ -33,31 +33,11 @@ import sys
 
 import numpy as np
 
+from tum import errors_xy, read_tum
+
 PRE_WINDOW_S = 30.0
 HOLD_S = 1.0
 GAP_S = 1.0  # a stretch without any gNB longer than this is an outage
-
-
-def read_tum(path):
-    """(N, 8) array: stamp_s x y z qx qy qz qw ('#' lines skipped)."""
-    with open(path) as f:
-        text = f.read()
-    if "#" in text:
-        text = "\n".join(l for l in text.splitlines() if not l.lstrip().startswith("#"))
-    a = np.array(text.split(), dtype=float)
-    if a.size % 8:
-        raise ValueError(f"{path}: not 8 numbers per line")
-    return a.reshape(-1, 8)
-
-
-def errors_xy(gt, est):
-    """Stamps and (N, 2) error vectors of est against gt linearly interpolated (as nr5g_report)."""
-    t = est[:, 0]
-    keep = (t >= gt[0, 0]) & (t <= gt[-1, 0])
-    t = t[keep]
-    gx = np.interp(t, gt[:, 0], gt[:, 1])
-    gy = np.interp(t, gt[:, 0], gt[:, 2])
-    return t, np.stack([est[keep, 1] - gx, est[keep, 2] - gy], 1)
 
 
 def outage_from_bound(path):

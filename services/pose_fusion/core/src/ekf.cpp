@@ -10,10 +10,8 @@
 
 namespace nr5g::pose_fusion {
 namespace {
-constexpr std::size_t kMaxPendingOdom = 50;  // 1 s of 50 Hz odometry
-}  // namespace
 
-namespace {
+constexpr std::size_t kMaxPendingOdom = 50;  // 1 s of 50 Hz odometry
 
 template <typename M>
 bool finite(const M& m) {

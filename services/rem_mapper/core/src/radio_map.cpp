@@ -116,14 +116,6 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
     const auto mid = nb.begin() + static_cast<std::ptrdiff_t>(m);
     if (mid != nb.end()) std::nth_element(nb.begin(), mid, nb.end(), closer);
     std::sort(nb.begin(), mid, closer);
-    // Covariance by squared cell distance: the same expression as evaluated
-    // per pair, computed once per distance.
-    if (l.cov_by_d2.empty()) {
-      const int64_t span = 2 * r + 1;  // two neighbours are at most 2r apart per axis
-      l.cov_by_d2.resize(static_cast<std::size_t>(2 * span * span + 1));
-      for (std::size_t d2 = 0; d2 < l.cov_by_d2.size(); ++d2)
-        l.cov_by_d2[d2] = s2 * std::exp(-(res * std::sqrt(static_cast<double>(d2))) / l.corr_m);
-    }
     thread_local Eigen::MatrixXd C;
     thread_local Eigen::VectorXd k, z;
     thread_local Eigen::LLT<Eigen::MatrixXd> llt;
@@ -285,6 +277,17 @@ RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio,
     l.sigma2_db2 = sigma * sigma;
     l.corr_m = cfg.kriging_correlation_m > 0.0 ? cfg.kriging_correlation_m
                                                 : radio::shadow_correlation_m(cfg.path_loss);
+    if (cfg.interpolator == Interpolator::Kriging) {
+      // The kriging covariance s2 exp(-d / L) by squared cell distance d2:
+      // two cells within the influence radius r (cells) of one query cell
+      // are at most 2r apart per axis.
+      const int64_t r = static_cast<int64_t>(std::ceil(m.influence_radius_m() / m.grid.resolution_m));
+      const int64_t span = 2 * r + 1;
+      l.cov_by_d2.resize(static_cast<std::size_t>(2 * span * span + 1));
+      for (std::size_t d2 = 0; d2 < l.cov_by_d2.size(); ++d2)
+        l.cov_by_d2[d2] = l.sigma2_db2 *
+                          std::exp(-(m.grid.resolution_m * std::sqrt(static_cast<double>(d2))) / l.corr_m);
+    }
     l.prior_dbm.resize(n);
     for (uint32_t iy = 0; iy < m.grid.height; ++iy)
       for (uint32_t ix = 0; ix < m.grid.width; ++ix)

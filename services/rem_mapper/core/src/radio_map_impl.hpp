@@ -31,7 +31,7 @@ struct Layer {
   mutable std::vector<double> resid_db;   ///< cache: residual estimate
   mutable std::vector<double> var_db2;    ///< cache: its variance
   mutable std::vector<uint8_t> stale;
-  mutable std::vector<double> cov_by_d2;  ///< kriging: s2 exp(-res sqrt(d2) / L), by squared cell distance
+  std::vector<double> cov_by_d2;  ///< kriging: s2 exp(-res sqrt(d2) / L), by squared cell distance
   std::vector<int32_t> slot;              ///< index into measured, or -1
   std::vector<MeasuredCell> measured;
   std::vector<uint8_t> tile_dirty;
