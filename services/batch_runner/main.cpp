@@ -13,6 +13,7 @@
 
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/scenario.hpp"
+#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/evaluator/results.hpp"
 #include "nr5g/evaluator/segments.hpp"
 #include "nr5g/evaluator/tum.hpp"
@@ -215,6 +216,12 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   gt.close();
   gt_antenna.close();
   bound.close();
+  try {  // the radio-inertial bound of this trajectory (docs/evaluation.md, "PCRB")
+    const std::size_t k = nr5g::eval::write_pcrb(out, scenario);
+    spdlog::info("pcrb.csv: {} samples", k);
+  } catch (const std::exception& e) {
+    spdlog::error("pcrb.csv not written: {}", e.what());
+  }
   fix_tum.close();
   pose_tum.close();
   loc_tum.close();

@@ -2,11 +2,13 @@
 // nr5g/cell_info (transient-local: late receivers learn them) and, per PRS
 // epoch and per gNB (the others muted in its slot), the PRS resource received
 // at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
-// the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv.
+// the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv
+// and, at shutdown, the radio-inertial PCRB of the run to pcrb.csv.
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
+#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
 #include "nr5g/gnb_emulator/epoch_scheduler.hpp"
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
@@ -69,6 +71,13 @@ int main(int argc, char** argv) {
     if (bound) bound->close();
     const bool acked = prs_w->flush(5.0);
     spdlog::info("emulated {} PRS epochs{}", epochs, acked ? "" : " (some readers did not acknowledge everything)");
+    if (bound && epochs > 0) {
+      try {  // the radio-inertial bound next to bound.csv (docs/evaluation.md, "PCRB")
+        spdlog::info("pcrb.csv: {} samples", nr5g::eval::write_pcrb(out, scenario));
+      } catch (const std::exception& e) {
+        spdlog::error("pcrb.csv not written: {}", e.what());
+      }
+    }
     return 0;
   });
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
 #include "nr5g/pose_fusion/chi2.hpp"
 #include "nr5g/pose_fusion/so3.hpp"
@@ -119,6 +120,78 @@ TEST(FixedLagSmoother, AneesInsideChiSquareBandOverMonteCarloRuns) {
   RecordProperty("anees", std::to_string(anees));
   EXPECT_GT(anees, lo);
   EXPECT_LT(anees, hi);
+}
+
+// Efficiency: over Monte Carlo seeds, the 200 Hz output's 2D RMSE at the base
+// against the radio-inertial PCRB of the same data (evaluator's pcrb.hpp: IMU
+// and the five gNBs' 5 cm ranges) over the same stamps. Two independent
+// pieces of code: the Ceres smoother with its preintegration and
+// marginalisation, and the covariance recursion at the truth. Below the band:
+// a bound that misses a noise term, or an estimator using information the
+// data do not hold; above it: an inefficient estimator. The smoother runs
+// without odometry so both have the same information (the start-up EKF still
+// uses the odometry at rest). Each seed draws its own IMU biases, so the pooled
+// ratio compares like with like. PCRB_RUNS=N changes the seed count;
+// PCRB_WITH_ODOMETRY=1 also prints (no assertion) both with the wheel
+// odometry. Figures: docs/evaluation.md ("PCRB").
+double rmse_over_pcrb(int runs, bool odometry, double range_sigma_m) {
+  double sum_mse = 0.0, sum_bound2 = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    test::SynthOptions o;
+    o.seed = 300 + static_cast<uint64_t>(k);
+    o.duration_s = 30.0;
+    o.range_sigma_m = range_sigma_m;
+    SmootherConfig cfg;
+    cfg.use_odometry = odometry;
+    FixedLagSmoother fg(cfg);
+    const double score_after_s = 14.0;
+    const Score sc = run_smoother(fg, o, score_after_s);
+
+    eval::PcrbModel model;
+    model.sim.seed = o.seed;
+    model.p_AinB = o.p_AinB;
+    model.use_odometry = odometry;
+    const auto gnbs = test::paper_gnbs();
+    for (std::size_t g = 0; g < gnbs.size(); ++g) model.gnb[static_cast<uint32_t>(g)] = gnbs[g];
+    model.end_ns = time::from_sec(o.duration_s);
+    std::vector<eval::RangeBoundEpoch> epochs;
+    const time::Ns period = time::from_sec(1.0 / o.radio_rate_hz);
+    for (time::Ns t = period; t <= model.end_ns; t += period) {
+      eval::RangeBoundEpoch e;
+      e.stamp_ns = t;
+      for (std::size_t g = 0; g < gnbs.size(); ++g) e.sigma_m.emplace_back(static_cast<uint32_t>(g), o.range_sigma_m);
+      epochs.push_back(std::move(e));
+    }
+    const auto bound = eval::pcrb_rms(eval::radio_inertial_pcrb(model, epochs), time::from_sec(score_after_s),
+                                      model.end_ns);
+    std::printf("  seed %d%s: 2D RMSE %.5f m, PCRB %.5f m (%zu samples), ratio %.2f\n", 300 + k,
+                odometry ? " (odometry)" : "", sc.rmse_2d, bound.base_rms_m, bound.samples,
+                sc.rmse_2d / bound.base_rms_m);
+    EXPECT_GT(bound.samples, 3000u);
+    sum_mse += sc.rmse_2d * sc.rmse_2d;
+    sum_bound2 += bound.base_rms_m * bound.base_rms_m;
+  }
+  return std::sqrt(sum_mse / sum_bound2);
+}
+
+TEST(FixedLagSmoother, RmseIsAtTheRadioInertialPcrbOverMonteCarloRuns) {
+  const int runs = std::getenv("PCRB_RUNS") ? std::max(1, std::atoi(std::getenv("PCRB_RUNS"))) : 8;
+  // 2 mm ranges (paper-like precision): the base error is then mostly the
+  // tilt under the 1 m lever arm, the part that depends on how well the
+  // estimator separates tilt from accelerometer bias. Seeds scatter 0.8-1.6
+  // (one tilt draw each); halving the bound's IMU noise moves the pooled ratio
+  // from 1.10 to 1.58, out of the band.
+  const double ratio = rmse_over_pcrb(runs, false, 0.002);
+  std::printf("FG RMSE / PCRB (IMU + ranges) over %d seeds: %.3f\n", runs, ratio);
+  RecordProperty("rmse_over_pcrb", std::to_string(ratio));
+  EXPECT_GT(ratio, 0.8);
+  EXPECT_LT(ratio, 1.4);
+  if (std::getenv("PCRB_WITH_ODOMETRY")) {
+    std::printf("FG RMSE / PCRB (IMU + ranges + odometry) over %d seeds: %.3f\n", runs,
+                rmse_over_pcrb(runs, true, 0.002));
+    std::printf("FG RMSE / PCRB at 5 cm ranges, without / with odometry: %.3f / %.3f\n",
+                rmse_over_pcrb(runs, false, 0.05), rmse_over_pcrb(runs, true, 0.05));
+  }
 }
 
 TEST(FixedLagSmoother, CoastsThroughA30sOutageAndRecoversWithin2s) {

@@ -1,42 +1,22 @@
 #include "nr5g/evaluator/bound.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
+
+#include "numeric_csv.hpp"
 
 namespace nr5g::eval {
 
 std::vector<HebSample> read_heb(const std::string& bound_csv) {
-  std::ifstream in(bound_csv);
-  if (!in) throw std::runtime_error("cannot open " + bound_csv);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(bound_csv + ": empty (expected a header line)");
-  int col_t = -1, col_heb = -1;
-  {
-    std::istringstream is(line);
-    std::string cell;
-    for (int c = 0; std::getline(is, cell, ','); ++c) {
-      if (cell == "stamp_s") col_t = c;
-      if (cell == "heb_m") col_heb = c;
-    }
-  }
+  const auto csv = detail::read_numeric_csv(bound_csv);
+  const int col_t = csv.column("stamp_s"), col_heb = csv.column("heb_m");
   if (col_t < 0 || col_heb < 0) throw std::runtime_error(bound_csv + ": header has no stamp_s / heb_m column");
   std::vector<HebSample> out;
-  std::size_t n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    std::istringstream is(line);
-    std::string cell;
-    double t = std::nan(""), heb = std::nan("");
-    for (int c = 0; std::getline(is, cell, ','); ++c) {
-      // strtod reads "nan" as NaN; an empty cell stays NaN.
-      if (c == col_t) t = std::strtod(cell.c_str(), nullptr);
-      if (c == col_heb) heb = cell.empty() ? std::nan("") : std::strtod(cell.c_str(), nullptr);
-    }
-    if (!std::isfinite(t)) throw std::runtime_error(bound_csv + ":" + std::to_string(n) + ": no stamp_s");
-    out.push_back({time::from_sec(t), heb});
+  out.reserve(csv.rows.size());
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    const double t = csv.rows[i][col_t];
+    if (!std::isfinite(t)) throw std::runtime_error(bound_csv + ": data row " + std::to_string(i + 1) + ": no stamp_s");
+    out.push_back({time::from_sec(t), csv.rows[i][col_heb]});
   }
   return out;
 }

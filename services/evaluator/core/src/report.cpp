@@ -84,6 +84,14 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
     r.bound_prior = heb_rms(heb, kMinNs, split - 1);
     r.bound_post = heb_rms(heb, split, kMaxNs);
   }
+  std::vector<PcrbSample> pcrb;
+  if (fs::exists(sdir / "pcrb.csv")) {
+    pcrb = read_pcrb_csv((sdir / "pcrb.csv").string());
+    r.have_pcrb = true;
+    r.pcrb_whole = pcrb_rms(pcrb);
+    r.pcrb_prior = pcrb_rms(pcrb, kMinNs, split - 1);
+    r.pcrb_post = pcrb_rms(pcrb, split, kMaxNs);
+  }
   std::vector<fs::path> pdirs;
   for (const auto& d : fs::directory_iterator(sdir))
     if (d.is_directory()) pdirs.push_back(d.path());
@@ -113,6 +121,16 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
       if (r.segments.known) {
         e.prior = error_2d(ref, est, kMinNs, split - 1);
         e.post = error_2d(ref, est, split, kMaxNs);
+      }
+      if (r.have_pcrb && !antenna) {
+        // The bound over the stamps this estimate is scored on (it starts after its initialisation).
+        auto over = [&](const Error2d& x) {
+          return x.count ? pcrb_rms(pcrb, x.t_first_ns, x.t_last_ns) : PcrbStats{0, std::nan(""), std::nan("")};
+        };
+        e.have_pcrb = true;
+        e.pcrb_whole = over(e.whole);
+        e.pcrb_prior = over(e.prior);
+        e.pcrb_post = over(e.post);
       }
       p.estimates.push_back(std::move(e));
     }
@@ -211,6 +229,16 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
   auto bound = [&](const BoundStats& b) { return s.have_bound && s.segments.known ? m(b.heb_rms_m) : std::string("-"); };
   os << "| HEB bound (RMS, `bound.csv`) | - | " << bound(s.bound_prior) << " | " << bound(s.bound_prior) << " | - | "
      << bound(s.bound_post) << " | " << bound(s.bound_post) << " |\n";
+  // The bound of the fused output at the base (IMU, ranges, odometry; pcrb.csv)
+  // over the stamps each profile's localization is scored on.
+  auto pcrb = [&](const ProfileResult* p, bool post) {
+    if (p == nullptr || !s.segments.known) return std::string("-");
+    for (const auto& e : p->estimates)
+      if (e.name == "localization" && e.have_pcrb) return m((post ? e.pcrb_post : e.pcrb_prior).base_rms_m);
+    return std::string("-");
+  };
+  os << "| PCRB radio-inertial, base (RMS, `pcrb.csv`) | - | " << pcrb(pp, false) << " | " << pcrb(pd, false)
+     << " | - | " << pcrb(pp, true) << " | " << pcrb(pd, true) << " |\n";
   return os.str();
 }
 
@@ -221,24 +249,26 @@ std::string ratio(double rmse, const BoundStats& b) {
 std::string detail_table(const ScenarioResult& s) {
   std::ostringstream os;
   os << "| profile | estimate | segment | samples | rate Hz | RMSE m | mean m | std m | std x / y m | bias x / y m | "
-        "max m | Eq. 18 as printed m² | RMSE / HEB |\n";
-  os << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "max m | Eq. 18 as printed m² | RMSE / HEB | RMSE / PCRB |\n";
+  os << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& p : s.profiles)
     for (const auto& e : p.estimates) {
-      auto row = [&](const char* seg, const Error2d& x, const BoundStats& b) {
+      auto row = [&](const char* seg, const Error2d& x, const BoundStats& b, const PcrbStats& pc) {
         if (x.count == 0) {
-          os << "| " << p.name << " | " << e.name << " | " << seg << " | 0 | - | - | - | - | - | - | - | - | - |\n";
+          os << "| " << p.name << " | " << e.name << " | " << seg << " | 0 | - | - | - | - | - | - | - | - | - | - |\n";
           return;
         }
+        const bool pcrb_ok = e.have_pcrb && std::isfinite(pc.base_rms_m) && pc.base_rms_m > 0;
         os << "| " << p.name << " | " << e.name << " | " << seg << " | " << x.count << " | " << fmt(1, x.rate_hz)
            << " | " << m(x.rmse_m) << " | " << m(x.mean_m) << " | " << m(x.std_m) << " | " << m(x.std_x_m) << " / "
            << m(x.std_y_m) << " | " << m(x.mean_x_m) << " / " << m(x.mean_y_m) << " | " << m(x.max_m) << " | "
-           << m(x.eq18_as_printed_m2) << " | " << (x.count ? ratio(x.rmse_m, b) : "-") << " |\n";
+           << m(x.eq18_as_printed_m2) << " | " << (x.count ? ratio(x.rmse_m, b) : "-") << " | "
+           << (pcrb_ok ? fmt(2, x.rmse_m / pc.base_rms_m) : "-") << " |\n";
       };
-      row("whole", e.whole, s.bound_whole);
+      row("whole", e.whole, s.bound_whole, e.pcrb_whole);
       if (s.segments.known) {
-        row("prior", e.prior, s.bound_prior);
-        row("post", e.post, s.bound_post);
+        row("prior", e.prior, s.bound_prior, e.pcrb_prior);
+        row("post", e.post, s.bound_post, e.pcrb_post);
       }
     }
   return os.str();
@@ -281,7 +311,8 @@ std::string streams_table(const ScenarioResult& s) {
 
 nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
-nlohmann::ordered_json error_json(const Error2d& e, const BoundStats* b, bool have_bound) {
+nlohmann::ordered_json error_json(const Error2d& e, const BoundStats* b, bool have_bound,
+                                  const PcrbStats* pc = nullptr) {
   nlohmann::ordered_json j;
   j["count"] = e.count;
   j["t_first_s"] = e.count ? num(time::to_sec(e.t_first_ns)) : nlohmann::ordered_json();
@@ -300,11 +331,20 @@ nlohmann::ordered_json error_json(const Error2d& e, const BoundStats* b, bool ha
   j["rmse_over_heb"] = c && have_bound && b && std::isfinite(b->heb_rms_m) && b->heb_rms_m > 0
                            ? num(e.rmse_m / b->heb_rms_m)
                            : nlohmann::ordered_json();
+  if (pc != nullptr) {
+    j["pcrb_base_rms_m"] = num(pc->base_rms_m);
+    j["rmse_over_pcrb"] = c && std::isfinite(pc->base_rms_m) && pc->base_rms_m > 0 ? num(e.rmse_m / pc->base_rms_m)
+                                                                                     : nlohmann::ordered_json();
+  }
   return j;
 }
 
 nlohmann::ordered_json bound_json(const BoundStats& b) {
   return {{"epochs", b.epochs}, {"heb_rms_m", num(b.heb_rms_m)}};
+}
+
+nlohmann::ordered_json pcrb_json(const PcrbStats& b) {
+  return {{"samples", b.samples}, {"base_rms_m", num(b.base_rms_m)}, {"antenna_rms_m", num(b.antenna_rms_m)}};
 }
 
 nlohmann::ordered_json paper_json() {
@@ -351,6 +391,8 @@ std::string summary_json(const RunReport& rep) {
       {"eq18_as_printed_m2", "sqrt(mean((e_x-mu_x)^2 (e_y-mu_y)^2)), Eq. 18 as printed: not a deviation, m^2"},
       {"rate_hz", "(count - 1) / (t_last - t_first) of the scored samples"},
       {"heb_rms_m", "sqrt(mean HEB^2) over the finite heb_m of bound.csv's epochs in the segment"},
+      {"pcrb.base_rms_m/antenna_rms_m", "sqrt(mean of the 2D position PCRB variance) over pcrb.csv's 200 Hz samples "
+                                        "in the segment: the radio-inertial bound (IMU, ranges, odometry)"},
       {"segments", "prior: stamp < split_ns; post: stamp >= split_ns"}};
   auto& scen = j["scenarios"];
   scen = nlohmann::ordered_json::object();
@@ -379,6 +421,12 @@ std::string summary_json(const RunReport& rep) {
                     {"post", s.segments.known ? bound_json(s.bound_post) : nlohmann::ordered_json()}};
     else
       o["bound"] = nullptr;
+    if (s.have_pcrb)
+      o["pcrb"] = {{"whole", pcrb_json(s.pcrb_whole)},
+                   {"prior", s.segments.known ? pcrb_json(s.pcrb_prior) : nlohmann::ordered_json()},
+                   {"post", s.segments.known ? pcrb_json(s.pcrb_post) : nlohmann::ordered_json()}};
+    else
+      o["pcrb"] = nullptr;
     auto& profs = o["profiles"];
     profs = nlohmann::ordered_json::object();
     for (const auto& p : s.profiles) {
@@ -390,9 +438,12 @@ std::string summary_json(const RunReport& rep) {
         eo["file"] = p.name + "/" + e.name + ".tum";
         eo["reference"] = e.reference;
         eo["samples"] = e.track.count;
-        eo["whole"] = error_json(e.whole, &s.bound_whole, s.have_bound);
-        eo["prior"] = s.segments.known ? error_json(e.prior, &s.bound_prior, s.have_bound) : nlohmann::ordered_json();
-        eo["post"] = s.segments.known ? error_json(e.post, &s.bound_post, s.have_bound) : nlohmann::ordered_json();
+        const auto pc = [&](const PcrbStats& x) { return e.have_pcrb ? &x : nullptr; };
+        eo["whole"] = error_json(e.whole, &s.bound_whole, s.have_bound, pc(e.pcrb_whole));
+        eo["prior"] = s.segments.known ? error_json(e.prior, &s.bound_prior, s.have_bound, pc(e.pcrb_prior))
+                                       : nlohmann::ordered_json();
+        eo["post"] = s.segments.known ? error_json(e.post, &s.bound_post, s.have_bound, pc(e.pcrb_post))
+                                      : nlohmann::ordered_json();
         ests[e.name] = std::move(eo);
       }
       if (p.streams_json.empty()) {
@@ -439,6 +490,10 @@ std::string report_markdown(const RunReport& rep) {
         "at the same event, the first time the base's x < the barn's west edge. Prior: t < split, post: t ≥ split.\n"
      << "- **HEB**: RMS over the PRS epochs of the segment of the horizontal error bound in `bound.csv` "
         "(docs/evaluation.md). One `bound.csv` per scenario; the profile run last wrote it.\n"
+     << "- **PCRB**: RMS over the segment of the radio-inertial posterior Cramér–Rao bound at the base in "
+        "`pcrb.csv`: the best causal estimator's 2D error with the IMU, every gNB's range (σ = its CRLB) and the "
+        "wheel-odometry velocity, evaluated along the true trajectory (docs/evaluation.md, \"PCRB\"). The "
+        "bound for `localization` and `ue_pose`; the HEB is the one for `ue_fix`.\n"
      << "- **Paper columns**: the published Tables 1–2 (sec. 5), reference data in "
         "`services/evaluator/core/include/nr5g/evaluator/paper_reference.hpp`. The paper has no EKF, RSSI or "
         "bound rows, and our pipeline has no LIO-SAM.\n";

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nr5g/evaluator/bound.hpp"
+#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/evaluator/metrics.hpp"
 #include "nr5g/evaluator/segments.hpp"
 
@@ -27,6 +28,9 @@ struct EstimateResult {
   std::string reference;   // ground_truth.tum | ground_truth_antenna.tum
   TrackSummary track;      // the whole file
   Error2d whole, prior, post;
+  /// The PCRB over the same scored spans (base-point estimates, pcrb.csv present).
+  bool have_pcrb = false;
+  PcrbStats pcrb_whole, pcrb_prior, pcrb_post;
 };
 
 struct ProfileResult {
@@ -43,6 +47,8 @@ struct ScenarioResult {
   Segments segments;
   bool have_bound = false;
   BoundStats bound_whole, bound_prior, bound_post;
+  bool have_pcrb = false;               // pcrb.csv present (docs/evaluation.md, "PCRB")
+  PcrbStats pcrb_whole, pcrb_prior, pcrb_post;  // over the whole ground truth span
   std::vector<ProfileResult> profiles;  // sorted by name
 };
 
