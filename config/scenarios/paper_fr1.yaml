@@ -84,7 +84,7 @@ ue_receiver:
     search_window_ns: 500       # +- around the expected delay (timing assistance)
     refine_iterations: 4
     min_snr_db: 10
-    range_sigma_floor_m: 0.001       # 1 mm, 2-5x the bound: at 1 cm the EKF and smoother under-weighted the ranges 50x (docs/estimation.md)
+    range_sigma_floor_m: 0.001       # 1 mm, ~5x the CRLB: at 1 cm the ranges were under-weighted 50x; at 0.1 mm the base tilt is worse (docs/estimation.md)
   multilateration:
     mode: toa                   # toa | tdoa (unknown UE clock)
     z_prior: {mode: fixed, z_m: 1.0, sigma_m: 1.0}   # antenna 1 m above terrain; relief -0.7..+0.1 m: +-1 m covers it

@@ -72,6 +72,40 @@ TEST(ToaEstimator, EstimatedSnrTracksTrueSnr) {
   }
 }
 
+// At the paper's 74-76 dB the delay profile's median bin is the strongest
+// path's sidelobes, not noise; the SNR (and so the reported CRLB, the range
+// sigma the EKF and smoother weight with) comes from the residual channel
+// once the path is removed. Before: 60 dB reported at 75 dB, sigma 5x the error.
+TEST(ToaEstimator, ReportedSnrAndSigmaHoldAtHighSnr) {
+  const radio::RadioConfig radio = fr1();
+  ToaEstimatorConfig cfg;
+  cfg.range_sigma_floor_m = 1e-9;
+  ToaEstimator est(radio, cfg);
+  const auto ref = radio::prs_resource_elements(radio.prs, 101, 0);
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> range(900.0, 1150.0);
+  const double c = radio::kSpeedOfLight_mps;
+  for (double snr_db : {45.0, 60.0, 75.0}) {
+    const int n = 100;
+    double se = 0.0, s2 = 0.0, snr_sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double tau = range(rng) / c;
+      const auto y = radio::test::single_path(ref, radio.numerology.scs_hz(), tau, snr_db, rng);
+      const ToaEstimate e = est.estimate(y, ref, tau + 20e-9);
+      ASSERT_TRUE(e.ok) << snr_db;
+      se += std::pow(c * (e.toa_s - tau), 2);
+      s2 += e.range_sigma_m * e.range_sigma_m;
+      snr_sum += e.snr_out_db;
+    }
+    const double rmse = std::sqrt(se / n), sigma = std::sqrt(s2 / n);
+    std::printf("SNR_out %.0f dB: reported %.2f dB, range RMSE %.3g m, reported sigma %.3g m\n", snr_db,
+                snr_sum / n, rmse, sigma);
+    EXPECT_NEAR(snr_sum / n, snr_db, 1.0) << snr_db;
+    EXPECT_GT(sigma, 0.75 * rmse) << snr_db;
+    EXPECT_LT(sigma, 1.33 * rmse) << snr_db;
+  }
+}
+
 TEST(ToaEstimator, WholeSampleErrorStdIsSampleOverSqrt12) {
   const radio::RadioConfig radio = fr1();
   ToaEstimatorConfig cfg;

@@ -94,6 +94,7 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
   const double noise_mean = std::max(scratch_[n / 2] / std::log(2.0), 1e-300);
 
   double tau_s = 0.0, peak = 0.0;
+  double noise_snr = noise_mean;  // refined below for the sub-sample method
   if (cfg_.method == ToaMethod::WholeSamplePeak) {
     tau_s = static_cast<double>(n_max) * bin_s;
     peak = p_[n_max];
@@ -149,8 +150,35 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
         std::complex<double> g_first;
         tau_s = refine(h_res_, scratch_, i, peak_first, g_first);
         peak = peak_first;
+        // The first path leaves the residual too (for the noise below).
+        const std::complex<double> a1 = g_first / static_cast<double>(n_sc_);
+        const std::complex<double> w1 = std::polar(1.0, -2.0 * M_PI * scs * tau_s);
+        std::complex<double> z1 = std::polar(1.0, 2.0 * M_PI * c * scs * tau_s);
+        for (std::size_t k = 0; k < h_res_.size(); ++k) {
+          h_res_[k] -= a1 * z1;
+          z1 *= w1;
+        }
         break;
       }
+    }
+    // 5. The noise the SNR (so the reported CRLB) is taken against: the
+    // residual channel per subcarrier, once the fitted path(s) are removed.
+    // The median floor above stays the detection threshold's; at high SNR it
+    // measures the strongest path's sidelobes, not the noise (paper FR1, 74 dB:
+    // 14 dB too high, every range σ 5x its CRLB; docs/radio.md). Per
+    // subcarrier |r_k|^2 count_k is exponential with the per-RE noise as mean;
+    // a delay-profile bin sums sigma^2 / count_k over the used subcarriers.
+    resid_.clear();
+    double inv_count = 0.0;
+    for (std::size_t k = 0; k < h_res_.size(); ++k) {
+      if (count_[k] == 0) continue;
+      resid_.push_back(std::norm(h_res_[k]) * static_cast<double>(count_[k]));
+      inv_count += 1.0 / static_cast<double>(count_[k]);
+    }
+    if (!resid_.empty()) {
+      const auto mid = resid_.begin() + static_cast<std::ptrdiff_t>(resid_.size() / 2);
+      std::nth_element(resid_.begin(), mid, resid_.end());
+      noise_snr = std::max(*mid / std::log(2.0) * inv_count, 1e-300);
     }
   }
 
@@ -158,7 +186,7 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
   if (tau_s < 0.0) tau_s += t_u;
   if (std::isfinite(expected_toa_s)) tau_s += std::round((expected_toa_s - tau_s) / t_u) * t_u;
 
-  const double snr = peak / noise_mean;
+  const double snr = peak / noise_snr;
   out.snr_out_db = 10.0 * std::log10(std::max(snr, 1e-30));
   out.range_crlb_m = radio::range_crlb_m(beta_hz_, snr);
   double sigma = out.range_crlb_m;
