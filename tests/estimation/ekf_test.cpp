@@ -323,12 +323,76 @@ TEST(EkfConfig, RefusesZeroOrNonsenseImuNoise) {
   EXPECT_THROW(parse_ekf_config(typo), config::ConfigError);
   const auto ok = config::Node::from_string("pose_fusion:\n  two_d_mode: true\n  antenna_lever_arm_m: [0, 0, 0.8]\n", "t.yaml");
   EXPECT_NEAR(parse_ekf_config(ok).p_AinB.z(), 0.8, 1e-12);
+  const auto sig0 = config::Node::from_string("pose_fusion:\n  heading_init_max_sigma_rad: 0\n", "t.yaml");
+  EXPECT_THROW(parse_ekf_config(sig0), config::ConfigError);
+  const auto gone = config::Node::from_string("pose_fusion:\n  heading_init_distance_m: 2\n", "t.yaml");
+  EXPECT_THROW(parse_ekf_config(gone), config::ConfigError);
 }
 
 TEST(Chi2, QuantilesMatchTables) {
   EXPECT_NEAR(chi2_quantile(0.999, 1), 10.828, 1e-3);
   EXPECT_NEAR(chi2_quantile(0.999, 3), 16.266, 1e-3);
   EXPECT_NEAR(chi2_quantile(0.95, 2), 5.991, 1e-3);
+}
+
+// Heading initialisation on noisy fixes (0.9 m white noise per axis, about the
+// `paper` profile's fr1 fixes, honest covariance), over seeds: the heading
+// error at initialisation must match the sigma the filter claims for it
+// (NEES inside the chi^2 band), and the heading must be right afterwards.
+// Before the fit's own sigma decided (docs/estimation.md, "Heading
+// initialisation on noisy fixes"), the heading was taken after 2 m between
+// the first and the last noisy fix, with a sigma divided by the
+// noise-inflated fitted speed: on these seeds ANEES 6.84, and 9 of 16 seeds
+// were 6-59 degrees off at 30 s.
+TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
+  constexpr double kDeg = 0.017453292519943295;
+  const int runs = 16;
+  const double sf = 0.9;
+  double sum = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    Ekf ekf(EkfConfig{});
+    test::SynthOptions o;
+    o.seed = 300 + static_cast<uint64_t>(k);
+    o.duration_s = 30.0;
+    std::mt19937_64 rng(o.seed + 99);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    sim::TruthSample truth;
+    double nees = -1.0, err_end = 0.0;
+    auto yaw_err = [&] {
+      const double d = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
+      return std::atan2(std::sin(d), std::cos(d));
+    };
+    test::SynthSink sink;
+    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+    sink.imu = [&](const sim::ImuSample& s) { ekf.process_imu(s); };
+    sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
+    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+      PositionFix f;
+      f.stamp_ns = e.stamp_ns;
+      f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
+      f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
+      ekf.process_fix(f);
+      if (nees < 0.0 && ekf.heading_initialised()) {
+        const double d = yaw_err();
+        nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
+      }
+      if (truth.stamp_ns == e.stamp_ns) err_end = yaw_err();
+    };
+    test::run_synthetic(o, sink);
+    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading";
+    std::printf("  seed %d: heading NEES at init %.2f, error at the end %.2f deg\n", static_cast<int>(o.seed),
+                nees, err_end / kDeg);
+    EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
+    EXPECT_LT(std::fabs(err_end), 5.0 * kDeg) << "seed " << o.seed;
+    sum += nees;
+  }
+  const double anees = sum / runs;
+  const double lo = chi2_quantile(0.025, static_cast<double>(runs)) / runs;
+  const double hi = chi2_quantile(0.975, static_cast<double>(runs)) / runs;
+  std::printf("EKF heading ANEES at init %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
+  RecordProperty("anees_heading_init", std::to_string(anees));
+  EXPECT_GT(anees, lo);
+  EXPECT_LT(anees, hi);
 }
 
 }  // namespace

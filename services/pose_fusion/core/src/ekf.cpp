@@ -1,5 +1,6 @@
 #include "nr5g/pose_fusion/ekf.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -84,6 +85,8 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
     propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, imu.f_B, imu.w_B,
               time::to_sec(imu.stamp_ns - stamp_ns_), cfg_.imu);
   }
+  // relative heading for the heading initialisation's straight-track test
+  gyro_heading_rad_ += (0.5 * (last_imu_.w_B + imu.w_B) - x_.b_g).z() * dt;
   last_imu_ = imu;
   stamp_ns_ = imu.stamp_ns;
   apply_pending_odom();
@@ -130,42 +133,78 @@ void Ekf::initialise_from_fix(const PositionFix& fix) {
 
 void Ekf::try_heading_init(const PositionFix& fix) {
   // Heading from the direction of travel: while the wheels say "moving
-  // forward", collect base positions; once they span heading_init_distance_m,
-  // the least-squares velocity direction of the track is the heading
-  // (docs/estimation.md, "Heading initialisation").
+  // forward", collect base positions; the least-squares velocity direction of
+  // that track is the heading, taken once its own sigma is below
+  // heading_init_max_sigma_rad (docs/estimation.md, "Heading initialisation").
   if (odom_vx_ < cfg_.heading_min_speed_mps) {
     heading_track_.clear();
     return;
   }
   const Eigen::Vector3d p_B = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB);
-  heading_track_.push_back({time::to_sec(fix.stamp_ns), p_B.head<2>()});
-  const double travelled = (heading_track_.back().xy - heading_track_.front().xy).norm();
-  if (heading_track_.size() < 3) return;
+  const double max_sig = cfg_.heading_init_max_sigma_rad;
+  heading_track_.push_back({time::to_sec(fix.stamp_ns), p_B.head<2>(), odom_distance_m_,
+                            0.5 * fix.cov.topLeftCorner<2, 2>().trace(), gyro_heading_rad_});
+  // A straight-line fit needs a straight track: keep only the fixes since the
+  // (gyro) heading turned by less than heading_init_max_sigma_rad.
+  while (std::fabs(heading_track_.back().psi - heading_track_.front().psi) > max_sig)
+    heading_track_.pop_front();
+  if (heading_track_.size() < 4) return;
   const double n = static_cast<double>(heading_track_.size());
-  double tm = 0.0;
+  double tm = 0.0, sm = 0.0, var_reported = 0.0;
   Eigen::Vector2d pm = Eigen::Vector2d::Zero();
   for (const auto& q : heading_track_) {
     tm += q.t / n;
+    sm += q.s / n;
     pm += q.xy / n;
+    var_reported += q.var / n;
   }
-  double stt = 0.0;
+  double stt = 0.0, sts = 0.0;
   Eigen::Vector2d stp = Eigen::Vector2d::Zero();
   for (const auto& q : heading_track_) {
     stt += (q.t - tm) * (q.t - tm);
+    sts += (q.t - tm) * (q.s - sm);
     stp += (q.t - tm) * (q.xy - pm);
   }
+  if (stt <= 0.0) return;
   const Eigen::Vector2d vel = stp / stt;
   const double yaw = std::atan2(vel.y(), vel.x());
-  const double sig_xy = std::sqrt(0.5 * fix.cov.topLeftCorner<2, 2>().trace());
-  const double sig_noise = sig_xy / std::sqrt(stt) / std::max(vel.norm(), 0.05);
-  // the regression gives the mean heading of the track; turning adds |w| T / 2
-  const double turn = std::fabs((last_imu_.w_B - x_.b_g).z()) *
-                      (heading_track_.back().t - heading_track_.front().t) * 0.5;
+  // The heading error is the cross-track error of the fitted velocity over
+  // the along-track slope. That slope comes from the wheels (the same fit of
+  // the odometry distance), not from the fixes' fitted speed, which the noise
+  // inflates.
+  const double along = std::max(sts / stt, 0.05);
+  // Noise level: the reported one, or the fit residuals' when larger (a
+  // covariance that claims too little). Residuals correlated in time (a fix
+  // held over several epochs, a filtered input) carry fewer independent
+  // samples: AR(1) effective sample size, factor (1 - rho) / (1 + rho).
+  double ss = 0.0, s1 = 0.0;
+  Eigen::Vector2d r_prev = Eigen::Vector2d::Zero();
+  bool first = true;
+  for (const auto& q : heading_track_) {
+    const Eigen::Vector2d r = q.xy - pm - vel * (q.t - tm);
+    ss += r.squaredNorm();
+    if (!first) s1 += r.dot(r_prev);
+    r_prev = r;
+    first = false;
+  }
+  const double var = std::max(var_reported, ss / (2.0 * (n - 2.0)));
+  const double rho = ss > 0.0 ? std::clamp(s1 / ss, 0.0, 0.99) : 0.0;
+  const double n_eff_factor = (1.0 - rho) / (1.0 + rho);
+  // And the fitted speed must agree with the wheels: its along-track error,
+  // beyond the odometry's own sigma, is one direct sample of the velocity
+  // error (a fix that is held, or lags, while the robot moves shows up here
+  // and not in the residuals).
+  const double dv = vel.norm() - along;
+  const double sig_vel = std::max(std::sqrt(var / (stt * n_eff_factor)),
+                                  std::sqrt(std::max(0.0, dv * dv - odom_sigma_ * odom_sigma_)));
+  const double sig_noise = sig_vel / along;
+  // The regression gives about the mean heading of the track; the heading
+  // now differs from it by what the gyro turned since.
+  double psi_mean = 0.0;
+  for (const auto& q : heading_track_) psi_mean += q.psi / n;
+  const double turn = std::fabs(heading_track_.back().psi - psi_mean);
   const double s_fit = std::sqrt(sig_noise * sig_noise + turn * turn);
-  // Done after heading_init_distance_m of travel, or earlier once the fit is
-  // as good as the floor allows (precise fixes: a few decimetres suffice,
-  // which is what makes a restarted estimator resume quickly).
-  if (travelled < cfg_.heading_init_distance_m && s_fit > cfg_.heading_min_sigma_rad) return;
+  if (s_fit > max_sig) return;
   const double s_y = std::max(cfg_.heading_min_sigma_rad, s_fit);
   const Eigen::Vector2d rp = so3::roll_pitch_of(x_.R_BtoW);
   x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
@@ -283,6 +322,9 @@ void Ekf::apply_pending_odom() {
 }
 
 void Ekf::apply_odom(const sim::OdomSample& odom) {
+  if (last_odom_apply_ns_ >= 0 && odom.stamp_ns > last_odom_apply_ns_)
+    odom_distance_m_ += 0.5 * (odom_vx_ + odom.v_B.x()) * time::to_sec(odom.stamp_ns - last_odom_apply_ns_);
+  last_odom_apply_ns_ = odom.stamp_ns;
   odom_vx_ = odom.v_B.x();
   odom_sigma_ = odom.v_sigma_mps * cfg_.odom_sigma_scale;
   if (!initialised_ || !cfg_.use_odometry) {

@@ -30,8 +30,8 @@ EkfConfig parse_ekf_config(const config::Node& root) {
   c.gravity_max_speed_mps =
       s.number("gravity_max_speed_mps", 0.0, 100.0, c.gravity_max_speed_mps, "m/s");
   c.level_samples = static_cast<int>(s.integer("level_samples", 1, 100000, c.level_samples));
-  c.heading_init_distance_m =
-      s.number("heading_init_distance_m", 0.1, 100.0, c.heading_init_distance_m, "m");
+  c.heading_init_max_sigma_rad =
+      s.number("heading_init_max_sigma_rad", 1e-3, 3.0, c.heading_init_max_sigma_rad, "rad");
   c.heading_min_speed_mps =
       s.number("heading_min_speed_mps", 0.01, 10.0, c.heading_min_speed_mps, "m/s");
   c.initial_yaw_sigma_rad =

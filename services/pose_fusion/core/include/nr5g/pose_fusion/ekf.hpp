@@ -48,7 +48,9 @@ struct EkfConfig {
   double gravity_max_speed_mps = 0.05;
   // Initialisation
   int level_samples = 20;               ///< IMU samples averaged for the initial roll/pitch
-  double heading_init_distance_m = 2.0; ///< travel needed to initialise yaw from fixes
+  /// yaw from the motion once that fit's sigma (noise from the reported
+  /// covariance or the residuals, time correlation, odometry speed) is below this
+  double heading_init_max_sigma_rad = 0.06;
   double heading_min_speed_mps = 0.2;   ///< fixes used only while odometry says moving
   double initial_yaw_sigma_rad = 3.0;   ///< until the heading is initialised
   double heading_min_sigma_rad = 0.03;  ///< floor of the motion heading's sigma (tilted lever arm, slip)
@@ -128,9 +130,17 @@ class Ekf {
   /// Odometry stamped after the filter's time (it arrived before the IMU
   /// samples of its time): applied when the prediction reaches its stamp.
   std::deque<sim::OdomSample> pending_odom_;
+  /// Wheel-odometry distance (integral of v_x), for the heading fit.
+  double odom_distance_m_ = 0.0;
+  time::Ns last_odom_apply_ns_ = -1;
+  /// Integral of the bias-corrected body z rate (relative heading).
+  double gyro_heading_rad_ = 0.0;
   struct Pt {
     double t;
     Eigen::Vector2d xy;
+    double s;    ///< odometry distance at the fix
+    double var;  ///< reported variance per horizontal axis
+    double psi;  ///< gyro-integrated heading at the fix
   };
   std::deque<Pt> heading_track_;
   double gate_thresh_[7] = {};
