@@ -4,6 +4,11 @@
 // at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
 // the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv
 // and, at shutdown, the radio-inertial PCRB of the run to pcrb.csv.
+#include <sys/resource.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
@@ -72,6 +77,9 @@ int main(int argc, char** argv) {
     const bool acked = prs_w->flush(5.0);
     spdlog::info("emulated {} PRS epochs{}", epochs, acked ? "" : " (some readers did not acknowledge everything)");
     if (bound && epochs > 0) {
+      // About a second of CPU after the run: at the lowest priority, so a
+      // stack still running beside this one (./nr5g run --jobs 2) keeps the cores.
+      if (setpriority(PRIO_PROCESS, 0, 19) != 0) spdlog::debug("setpriority: {}", std::strerror(errno));
       try {  // the radio-inertial bound next to bound.csv (docs/evaluation.md, "PCRB")
         spdlog::info("pcrb.csv: {} samples", nr5g::eval::write_pcrb(out, scenario));
       } catch (const std::exception& e) {
