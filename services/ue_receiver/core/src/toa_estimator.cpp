@@ -165,21 +165,14 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
     // residual channel per subcarrier, once the fitted path(s) are removed.
     // The median floor above stays the detection threshold's; at high SNR it
     // measures the strongest path's sidelobes, not the noise (paper FR1, 74 dB:
-    // 14 dB too high, every range σ 5x its CRLB; docs/radio.md). Per
-    // subcarrier |r_k|^2 count_k is exponential with the per-RE noise as mean;
-    // a delay-profile bin sums sigma^2 / count_k over the used subcarriers.
-    resid_.clear();
-    double inv_count = 0.0;
-    for (std::size_t k = 0; k < h_res_.size(); ++k) {
-      if (count_[k] == 0) continue;
-      resid_.push_back(std::norm(h_res_[k]) * static_cast<double>(count_[k]));
-      inv_count += 1.0 / static_cast<double>(count_[k]);
-    }
-    if (!resid_.empty()) {
-      const auto mid = resid_.begin() + static_cast<std::ptrdiff_t>(resid_.size() / 2);
-      std::nth_element(resid_.begin(), mid, resid_.end());
-      noise_snr = std::max(*mid / std::log(2.0) * inv_count, 1e-300);
-    }
+    // 14 dB too high, every range σ 5x its CRLB; docs/radio.md). E|r_k|^2 is
+    // the per-RE noise over count_k, and a delay-profile bin sums those
+    // variances, so the bin's noise is Σ|r_k|^2 over the used subcarriers
+    // (paths left in the residual make it larger: a conservative σ).
+    double resid = 0.0;
+    for (std::size_t k = 0; k < h_res_.size(); ++k)
+      if (count_[k] > 0) resid += std::norm(h_res_[k]);
+    if (resid > 0.0) noise_snr = resid;
   }
 
   tau_s = std::fmod(tau_s, t_u);

@@ -66,7 +66,7 @@ class ToaEstimator {
   int n_sc_ = 0;
   std::vector<std::complex<double>> h_, x_, tmp_;
   std::vector<int> count_;
-  std::vector<double> p_, scratch_, resid_;
+  std::vector<double> p_, scratch_;
   std::vector<std::complex<double>> h_res_;
 
   double refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p,
