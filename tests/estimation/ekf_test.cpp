@@ -203,8 +203,7 @@ TEST(Ekf, PositionNeesInsideChiSquareBand) {
   double sum = 0.0;
   for (int k = 0; k < runs; ++k) sum += run_ekf(100 + k, 30.0).anees_p;
   const double anees = sum / runs;
-  const double lo = chi2_quantile(0.025, 2.0 * runs) / (2.0 * runs);
-  const double hi = chi2_quantile(0.975, 2.0 * runs) / (2.0 * runs);
+  const auto [lo, hi] = anees_band_95(2.0 * runs);
   std::printf("EKF position ANEES %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
   RecordProperty("anees", std::to_string(anees));
   EXPECT_GT(anees, lo);
@@ -251,8 +250,7 @@ TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
     sum += nees;
   }
   const double anees = sum / runs;
-  const double lo = chi2_quantile(0.025, 2.0 * runs) / (2.0 * runs);
-  const double hi = chi2_quantile(0.975, 2.0 * runs) / (2.0 * runs);
+  const auto [lo, hi] = anees_band_95(2.0 * runs);
   std::printf("EKF tilt ANEES at hand-over %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
   RecordProperty("anees_tilt", std::to_string(anees));
   EXPECT_LT(anees, hi);
@@ -333,6 +331,9 @@ TEST(Chi2, QuantilesMatchTables) {
   EXPECT_NEAR(chi2_quantile(0.999, 1), 10.828, 1e-3);
   EXPECT_NEAR(chi2_quantile(0.999, 3), 16.266, 1e-3);
   EXPECT_NEAR(chi2_quantile(0.95, 2), 5.991, 1e-3);
+  const auto band = anees_band_95(16);  // chi^2(16): 6.908, 28.845
+  EXPECT_NEAR(band.lo, 6.908 / 16, 1e-4);
+  EXPECT_NEAR(band.hi, 28.845 / 16, 1e-4);
 }
 
 // Heading initialisation on noisy fixes (0.9 m white noise per axis, about the
@@ -387,8 +388,7 @@ TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
     sum += nees;
   }
   const double anees = sum / runs;
-  const double lo = chi2_quantile(0.025, static_cast<double>(runs)) / runs;
-  const double hi = chi2_quantile(0.975, static_cast<double>(runs)) / runs;
+  const auto [lo, hi] = anees_band_95(runs);
   std::printf("EKF heading ANEES at init %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
   RecordProperty("anees_heading_init", std::to_string(anees));
   EXPECT_GT(anees, lo);

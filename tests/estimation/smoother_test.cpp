@@ -113,9 +113,7 @@ TEST(FixedLagSmoother, AneesInsideChiSquareBandOverMonteCarloRuns) {
     sum += sc.anees;
   }
   const double anees = sum / runs;
-  const double dof = 6.0 * runs;
-  const double lo = pose_fusion::chi2_quantile(0.025, dof) / dof;
-  const double hi = pose_fusion::chi2_quantile(0.975, dof) / dof;
+  const auto [lo, hi] = pose_fusion::anees_band_95(6.0 * runs);
   std::printf("FG ANEES [p, theta] %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
   RecordProperty("anees", std::to_string(anees));
   EXPECT_GT(anees, lo);

@@ -88,6 +88,10 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
   auto s_drift = [&](int g) { return 16 + 2 * g; };
   const double phi = sync ? std::exp(-dt / model.sync_drift_tau_s) : 1.0;
   const double q_drift = model.sync_drift_sigma_m * model.sync_drift_sigma_m * (1.0 - phi * phi);
+  // Per-step transition of the sync states: offsets constant, drifts decay by phi.
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(n - 15);
+  if (sync)
+    for (int g = 0; g < ng; ++g) d(s_drift(g) - 15) = phi;
 
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
   P.block<3, 3>(pf::kTh, pf::kTh).diagonal().setConstant(model.prior_attitude_sigma_rad * model.prior_attitude_sigma_rad);
@@ -151,8 +155,6 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
       // [F 0; 0 D] P [F 0; 0 D]^T + blkdiag(Q, q) with D = diag(1, phi, ...).
       P.topLeftCorner<15, 15>() = F * P.topLeftCorner<15, 15>() * F.transpose() + Q;
       if (sync) {
-        Eigen::VectorXd d = Eigen::VectorXd::Ones(n - 15);
-        for (int g = 0; g < ng; ++g) d(s_drift(g) - 15) = phi;
         P.topRightCorner(15, n - 15) = F * P.topRightCorner(15, n - 15) * d.asDiagonal();
         P.bottomLeftCorner(n - 15, 15) = P.topRightCorner(15, n - 15).transpose();
         P.bottomRightCorner(n - 15, n - 15) = d.asDiagonal() * P.bottomRightCorner(n - 15, n - 15) * d.asDiagonal();

@@ -415,18 +415,15 @@ std::string summary_json(const RunReport& rep) {
       seg["post"] = {{"from_s", time::to_sec(s.segments.split_ns)}, {"to_s", time::to_sec(s.gt_last_ns)}};
     }
     o["segments"] = seg;
-    if (s.have_bound)
-      o["bound"] = {{"whole", bound_json(s.bound_whole)},
-                    {"prior", s.segments.known ? bound_json(s.bound_prior) : nlohmann::ordered_json()},
-                    {"post", s.segments.known ? bound_json(s.bound_post) : nlohmann::ordered_json()}};
-    else
-      o["bound"] = nullptr;
-    if (s.have_pcrb)
-      o["pcrb"] = {{"whole", pcrb_json(s.pcrb_whole)},
-                   {"prior", s.segments.known ? pcrb_json(s.pcrb_prior) : nlohmann::ordered_json()},
-                   {"post", s.segments.known ? pcrb_json(s.pcrb_post) : nlohmann::ordered_json()}};
-    else
-      o["pcrb"] = nullptr;
+    // {whole, prior, post} of a per-segment statistic; null when absent.
+    auto by_segment = [&](bool have, const auto& whole, const auto& prior, const auto& post, auto to_json) {
+      if (!have) return nlohmann::ordered_json();
+      return nlohmann::ordered_json{{"whole", to_json(whole)},
+                                    {"prior", s.segments.known ? to_json(prior) : nlohmann::ordered_json()},
+                                    {"post", s.segments.known ? to_json(post) : nlohmann::ordered_json()}};
+    };
+    o["bound"] = by_segment(s.have_bound, s.bound_whole, s.bound_prior, s.bound_post, bound_json);
+    o["pcrb"] = by_segment(s.have_pcrb, s.pcrb_whole, s.pcrb_prior, s.pcrb_post, pcrb_json);
     auto& profs = o["profiles"];
     profs = nlohmann::ordered_json::object();
     for (const auto& p : s.profiles) {
