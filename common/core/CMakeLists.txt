@@ -2,6 +2,7 @@ add_library(nr5g_common
   src/config.cpp
   src/log.cpp
   src/time.cpp
+  src/progress_gate.cpp
   src/shutdown.cpp
   src/scenario.cpp)
 add_library(nr5g::common ALIAS nr5g_common)

@@ -271,7 +271,8 @@ class Launcher {
       if (!c->running) continue;
       c->stop_requested = true;
       kill(-c->pid, SIGINT);
-      const nr5g::time::Ns until = nr5g::time::steady_now_ns() + nr5g::time::from_sec(stack_.stop_timeout_s);
+      const double stop_s = c->spec.stop_timeout_s > 0 ? c->spec.stop_timeout_s : stack_.stop_timeout_s;
+      const nr5g::time::Ns until = nr5g::time::steady_now_ns() + nr5g::time::from_sec(stop_s);
       int status = 0;
       bool exited = false;
       while (nr5g::time::steady_now_ns() < until) {
@@ -282,8 +283,7 @@ class Launcher {
         }
       }
       if (!exited) {
-        say("WARNING: " + c->spec.name + " did not stop within " + std::to_string(stack_.stop_timeout_s) +
-            " s: killing it");
+        say("WARNING: " + c->spec.name + " did not stop within " + std::to_string(static_cast<int>(stop_s)) + " s: killing it");
         kill(-c->pid, SIGKILL);
         reaped(*c, &status, 0);
         if (result == 0) result = 1;

@@ -128,6 +128,7 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
     ps.ends_stack = p.flag("ends_stack", false);
     ps.restart = p.choice("restart", {"never", "on-failure"}, "never");
     ps.max_restarts = static_cast<int>(p.integer("max_restarts", 0, 100, 3));
+    ps.stop_timeout_s = p.number("stop_timeout_s", 0.1, 3600.0, -1.0, "s");
     ps.start_delay_s = p.number("start_delay_s", 0.0, 600.0, 0.0, "s");
     ps.netns = sub(p, "netns", p.text("netns", ""));
     const bool enabled = parse_bool(p, "enabled", sub(p, "enabled", p.text("enabled", "true")));

@@ -18,6 +18,7 @@ struct ProcessSpec {
   double start_delay_s = 0.0;
   std::string netns;                        // run inside `ip netns exec NETNS`
   bool stop_last = false;                   // stopped after every other process (discovery server)
+  double stop_timeout_s = -1.0;             // SIGINT then SIGKILL after this; < 0: the stack's
 };
 
 /// A file the launcher renders before starting anything: `template` with

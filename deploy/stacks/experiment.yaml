@@ -9,7 +9,15 @@ description: the paper's experiment, every process on this host over DDS (loopba
 vars:
   scenario: paper_fr1
   profile: default
-  rate: "4"
+  rate: "0"                   # 0: as fast as the lockstep allows; R > 0: wall-clock pacing at R x real time
+  # robot_sim --lockstep: the processes it paces by (nr5g/progress); empty:
+  # wall-clock pacing only (./nr5g run --rate R sets it empty).
+  lockstep: gnb_emulator,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
+  lead: "0.2"                 # robot_sim --lead: scenario s the world may run ahead of the slowest
+  # pose_fusion / factor_graph / rem_mapper --hold: IMU (epochs) held until
+  # the radio input (the localization) has got there, so arrival order does
+  # not matter; at most this much scenario time; 0 with --rate.
+  hold: "0.5"
   burst_ms: "5"               # robot_sim --burst-ms: at most 5 ms late, none at 1x (docs/running.md)
   out: results/manual
   domain: "0"
@@ -20,24 +28,28 @@ env:
 processes:
   - name: robot_sim
     command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}", --burst-ms, "${burst_ms}",
+              --lockstep, "${lockstep}", --lead, "${lead}",
               --wait, "nr5g/ground_truth:2", --wait, "nr5g/imu:2", --wait, "nr5g/wheel_odom:2"]
     ends_stack: true
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
+    # It computes the run's PCRB when it stops (seconds of CPU at nice 19,
+    # minutes on a loaded machine): it must not be killed for that.
+    stop_timeout_s: 600
   - name: ue_receiver
     command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:2"]
   - name: pose_fusion
-    command: [pose_fusion, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_pose:1"]
+    command: [pose_fusion, --scenario, "${scenario}", --profile, "${profile}", --hold, "${hold}", --wait, "nr5g/ue_pose:1"]
   - name: factor_graph
-    command: [factor_graph, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+    command: [factor_graph, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}", --hold, "${hold}",
               --wait, "nr5g/localization:2"]
     restart: on-failure         # a crash costs the localization seconds, not the run (tests/faults)
   # rem_mapper waits only for the evaluator's rssi_pose reader: factor_graph
   # subscribes to rssi_pose after its own wait (for rem_mapper's localization
   # reader), so waiting for both would deadlock.
   - name: rem_mapper
-    command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
+    command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}", --hold, "${hold}",
               --wait, "nr5g/rssi_pose:1"]
     restart: on-failure         # restarted, it reloads its persisted map (tests/faults)
   - name: evaluator

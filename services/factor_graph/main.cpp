@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <variant>
 
+#include "nr5g/common/hold_queue.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
@@ -22,6 +24,14 @@ int main(int argc, char** argv) {
   nr5g::dds::Service service("factor_graph", "nr5g-sam factor_graph: the NR5G-SAM fixed-lag smoother (FEB)");
   std::string out;
   service.cli().add_option("--out,-o", out, "run directory: write the smoothed trajectory there (empty: none)");
+  double hold_s = 0.0;
+  service.cli()
+      .add_option("--hold", hold_s,
+                   "lockstep: hold IMU and odometry until the radio input has got there (ue_receiver's progress; "
+                   "loose: the ue_pose stream), at most this much scenario time; 0 = use each sample at once "
+                   "(real time; docs/running.md)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     auto cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
@@ -47,6 +57,37 @@ int main(int argc, char** argv) {
     uint64_t published = 0;
     int64_t next_fix_ns = 0;
     bool coasting = false;
+    // One localization sample per IMU sample.
+    auto on_imu = [&](const nr5g::msg::Imu& m) {
+      smoother.add_imu(nr5g::pose_fusion_msg::from_msg(m));
+      const auto s = smoother.latest();
+      if (!s.valid) return;
+      if (s.coasting != coasting) {
+        coasting = s.coasting;
+        if (coasting) {
+          spdlog::warn("no radio at t = {:.2f} s: coasting on IMU and wheel odometry", nr5g::time::to_sec(s.stamp_ns));
+          status.set_state("degraded", "no radio: coasting on IMU and wheel odometry");
+        } else {
+          spdlog::info("radio back at t = {:.2f} s", nr5g::time::to_sec(s.stamp_ns));
+          status.set_state("running");
+        }
+      }
+      nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, msg_out);
+      loc_w->add(msg_out);
+      ++published;
+      if (loc_w->pending() + 1 >= nr5g::msg::MAX_BATCH) loc_w->publish();
+    };
+    // IMU and odometry in arrival order through the hold (lockstep: until the
+    // radio input has got there, so the smoother sees both in stamp order).
+    using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
+    nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
+    auto release = [&] {
+      hold.release([&](const Clock& c) {
+        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
+        else smoother.add_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+      });
+      loc_w->publish();
+    };
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
         nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
           gnbs[m.gnb_id()] = Eigen::Vector3d(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z());
@@ -57,9 +98,15 @@ int main(int argc, char** argv) {
       // The paper's NR5G factor: the EKF pose, one per 5G epoch.
       ue_pose_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
           nr5g::dds::topic::kUePose, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() != scenario.robot_id || m.header().stamp_ns() < next_fix_ns) return;
-            next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
-            smoother.add_position_fix(nr5g::pose_fusion_msg::position_of(m));
+            if (m.robot_id() != scenario.robot_id) return;
+            if (m.header().stamp_ns() >= next_fix_ns) {
+              next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
+              smoother.add_position_fix(nr5g::pose_fusion_msg::position_of(m));
+            }
+            if (hold.enabled()) {  // lockstep: the EKF has got here
+              hold.set_watermark(m.header().stamp_ns());
+              release();
+            }
           });
     } else {
       meas_r = participant.reader<nr5g::msg::UeMeasurements>(
@@ -78,38 +125,41 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::pose_fusion_msg::from_msg(m));
         });
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
+    if (hold.enabled()) {
+      if (loose)
+        spdlog::info("lockstep: IMU held until nr5g/ue_pose got there (at most {} s)", hold_s);
+      else
+        progress_r = nr5g::dds::progress_reader(participant, "ue_receiver", [&](nr5g::time::Ns t) {
+          hold.set_watermark(t);
+          release();
+        });
+    }
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) smoother.add_odom(nr5g::pose_fusion_msg::from_msg(m));
+          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m);
         });
-    // One localization sample per IMU sample, one message per IMU message.
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
-          smoother.add_imu(nr5g::pose_fusion_msg::from_msg(m));
-          status.set_scenario_time(m.header().stamp_ns());
-          const auto s = smoother.latest();
-          if (!s.valid) return;
-          if (s.coasting != coasting) {
-            coasting = s.coasting;
-            if (coasting) {
-              spdlog::warn("no radio at t = {:.2f} s: coasting on IMU and wheel odometry", nr5g::time::to_sec(s.stamp_ns));
-              status.set_state("degraded", "no radio: coasting on IMU and wheel odometry");
-            } else {
-              spdlog::info("radio back at t = {:.2f} s", nr5g::time::to_sec(s.stamp_ns));
-              status.set_state("running");
-            }
-          }
-          nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, msg_out);
-          loc_w->add(msg_out);
-          ++published;
+          hold.push(m.header().stamp_ns(), m);
+          status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
         },
-        [&] { loc_w->publish(); });
+        release);
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     imu_r.reset();
     odom_r.reset();
+    progress_r.reset();
+    {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      hold.set_watermark(INT64_MAX);  // end of input: what is held goes in
+      release();
+      if (hold.released_by_horizon())
+        spdlog::info("lockstep: {} IMU/odometry samples released before the radio input got there (quiet for "
+                     "{} s)", hold.released_by_horizon(), hold_s);
+    }
     rssi_r.reset();
     meas_r.reset();
     ue_pose_r.reset();

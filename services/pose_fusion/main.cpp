@@ -1,6 +1,9 @@
 // pose_fusion: the UEB's EKF (the paper used robot_localization). Predicts
 // with every IMU sample, updates with 5G fixes (their covariance) and wheel
 // odometry, and publishes nr5g/ue_pose at IMU rate.
+#include <variant>
+
+#include "nr5g/common/hold_queue.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
@@ -10,6 +13,13 @@
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("pose_fusion", "nr5g-sam pose_fusion: EKF of IMU, wheel odometry and 5G fixes (UEB)");
+  double hold_s = 0.0;
+  service.cli()
+      .add_option("--hold", hold_s,
+                   "lockstep: hold IMU and odometry until ue_receiver has got there (nr5g/progress), at most this "
+                   "much scenario time; 0 = use each sample at once (real time; docs/running.md)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     auto cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
@@ -28,28 +38,58 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::pose_fusion_msg::from_msg(m));
         });
+    // One pose per IMU sample.
+    auto on_imu = [&](const nr5g::msg::Imu& m) {
+      ekf.process_imu(nr5g::pose_fusion_msg::from_msg(m));
+      const auto s = ekf.state();
+      if (!s.valid) return;
+      nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, out);
+      pose_w->add(out);
+      ++published;
+      if (pose_w->pending() + 1 >= nr5g::msg::MAX_BATCH) pose_w->publish();
+    };
+    // IMU and odometry in arrival order through the hold (lockstep: until
+    // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
+    using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
+    nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
+    auto release = [&] {
+      hold.release([&](const Clock& c) {
+        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
+        else ekf.process_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+      });
+      pose_w->publish();
+    };
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
+    if (hold.enabled())
+      progress_r = nr5g::dds::progress_reader(participant, "ue_receiver", [&](nr5g::time::Ns t) {
+        hold.set_watermark(t);
+        release();
+      });
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) ekf.process_odom(nr5g::pose_fusion_msg::from_msg(m));
+          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m);
         });
-    // One pose per IMU sample, published as one message per IMU message.
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
-          ekf.process_imu(nr5g::pose_fusion_msg::from_msg(m));
-          status.set_scenario_time(m.header().stamp_ns());
-          const auto s = ekf.state();
-          if (!s.valid) return;
-          nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, out);
-          pose_w->add(out);
-          ++published;
+          hold.push(m.header().stamp_ns(), m);
+          status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
         },
-        [&] { pose_w->publish(); });
+        release);
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     imu_r.reset();
     odom_r.reset();
+    progress_r.reset();
+    {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      hold.set_watermark(INT64_MAX);  // end of input: what is held goes in
+      release();
+      if (hold.released_by_horizon())
+        spdlog::info("lockstep: {} IMU/odometry samples released before ue_receiver got there (quiet for {} s)",
+                     hold.released_by_horizon(), hold_s);
+    }
     fix_r.reset();
     status.set_state("stopping");
     const bool acked = pose_w->flush(5.0);

@@ -14,6 +14,7 @@
 #include <map>
 #include <thread>
 
+#include "nr5g/common/hold_queue.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
@@ -54,6 +55,13 @@ void fill_tile(const rm::GridSpec& g, const rm::TileView& t, uint64_t version, u
 int main(int argc, char** argv) {
   nr5g::dds::Service service("rem_mapper", "nr5g-sam rem_mapper: radio environment maps and RSSI positioning (BEB)");
   std::string out, map_path;
+  double hold_s = 0.0;
+  service.cli()
+      .add_option("--hold", hold_s,
+                  "lockstep: hold each 5G epoch until nr5g/localization has got to its stamp (so the FEB pose is "
+                  "interpolated, never missing or stale), at most this much scenario time; 0 = at once (real time)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
   service.cli().add_option("--out,-o", out, "run directory: export the REMs to <out>/<scenario>/<profile>/rem/ at the end");
   service.cli().add_option("--map", map_path,
                            "persisted map file, reloaded at start and rewritten atomically after every publication "
@@ -159,39 +167,55 @@ int main(int argc, char** argv) {
     status.set_state("running");
 
     nr5g::msg::RssiPose pose_msg;
+    nr5g::dds::EndpointCounters* meas_counters = nullptr;  // set by the first epoch
+    // One 5G epoch: its RSSI vector into the map and the RSSI pose.
+    auto on_epoch = [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo* info) {
+      rm::RssiEpoch e;
+      e.stamp_ns = m.header().stamp_ns();
+      for (const auto& g : m.gnbs())
+        if (g.flags() & nr5g::msg::MEAS_RSSI_VALID) e.rss.push_back({g.gnb_id(), g.rssi_dbm()});
+      auto refused = [&] {
+        const auto& c = mapper.counters();
+        return c.not_finite + c.out_of_range + c.unknown_gnb + c.outside_area;
+      };
+      const uint64_t refused_before = refused();
+      const auto fix = mapper.add_epoch(e);
+      // A sample the map refused (NaN, out of range, unknown gNB, outside
+      // the area) marks the epoch rejected; one without a FEB pose yet
+      // (counted as no_pose) is not bad input.
+      if (refused() > refused_before) {
+        if (info) info->reject();
+        else meas_counters->rejected.fetch_add(1, std::memory_order_relaxed);
+      }
+      if (e.stamp_ns > last_epoch_ns.load()) last_epoch_ns = e.stamp_ns;
+      if (!fix || !fix->ok) return;
+      pose_msg.robot_id(scenario.robot_id);
+      pose_msg.header().stamp_ns(fix->stamp_ns);
+      pose_msg.p_BinW(nr5g::dds::to_msg(fix->p_BinW));
+      for (int i = 0; i < 9; ++i) pose_msg.cov()[static_cast<std::size_t>(i)] = fix->cov(i / 3, i % 3);
+      pose_msg.fitness_db(fix->fitness_db);
+      pose_msg.n_gnbs(fix->n_gnbs);
+      if (pose_w->write(pose_msg)) ++poses;
+    };
+    // Lockstep: an epoch waits until the localization has got to its stamp.
+    nr5g::time::HoldQueue<nr5g::msg::UeMeasurements> hold(nr5g::time::from_sec(hold_s));
+    auto release = [&] { hold.release([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); }); };
     auto loc_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           mapper.add_localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
-        });
+          hold.set_watermark(m.header().stamp_ns());
+        },
+        release);
     auto meas_r = participant.reader<nr5g::msg::UeMeasurements>(
         nr5g::dds::topic::kUeMeasurements,
         [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
           if (m.robot_id() != scenario.robot_id) return;
-          rm::RssiEpoch e;
-          e.stamp_ns = m.header().stamp_ns();
-          for (const auto& g : m.gnbs())
-            if (g.flags() & nr5g::msg::MEAS_RSSI_VALID) e.rss.push_back({g.gnb_id(), g.rssi_dbm()});
-          auto refused = [&] {
-            const auto& c = mapper.counters();
-            return c.not_finite + c.out_of_range + c.unknown_gnb + c.outside_area;
-          };
-          const uint64_t refused_before = refused();
-          const auto fix = mapper.add_epoch(e);
-          // A sample the map refused (NaN, out of range, unknown gNB, outside
-          // the area) marks the epoch rejected; one without a FEB pose yet
-          // (counted as no_pose) is not bad input.
-          if (refused() > refused_before) info.reject();
-          if (e.stamp_ns > last_epoch_ns.load()) last_epoch_ns = e.stamp_ns;
-          status.set_scenario_time(e.stamp_ns);
-          if (!fix || !fix->ok) return;
-          pose_msg.robot_id(scenario.robot_id);
-          pose_msg.header().stamp_ns(fix->stamp_ns);
-          pose_msg.p_BinW(nr5g::dds::to_msg(fix->p_BinW));
-          for (int i = 0; i < 9; ++i) pose_msg.cov()[static_cast<std::size_t>(i)] = fix->cov(i / 3, i % 3);
-          pose_msg.fitness_db(fix->fitness_db);
-          pose_msg.n_gnbs(fix->n_gnbs);
-          if (pose_w->write(pose_msg)) ++poses;
+          meas_counters = info.counters;
+          status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
+          if (!hold.enabled()) return on_epoch(m, &info);
+          hold.push(m.header().stamp_ns(), m);
+          release();
         });
     // The paper's BEB smooths the GA fixes with the UEB's EKF (IMU + odometry).
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::ImuBatch>> imu_r;
@@ -213,6 +237,13 @@ int main(int argc, char** argv) {
     loc_r.reset();
     imu_r.reset();
     odom_r.reset();
+    {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      hold.drain([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });  // end of input
+      if (hold.released_by_horizon())
+        spdlog::info("lockstep: {} epochs used before the localization got there (quiet for {} s)",
+                     hold.released_by_horizon(), hold_s);
+    }
     status.set_state("stopping");
     publish();
     const bool acked = pose_w->flush(5.0) && map_w->flush(5.0);

@@ -2,9 +2,12 @@
 // (200 Hz), IMU (200 Hz) and wheel odometry (50 Hz) from the simulation core
 // or from recorded CSV logs, paced in scenario time at a rate factor.
 #include <algorithm>
+#include <condition_variable>
+#include <sstream>
 #include <thread>
 #include <variant>
 
+#include "nr5g/common/progress_gate.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
@@ -19,6 +22,9 @@ int main(int argc, char** argv) {
   double burst_ms = 0.0;
   double duration_s = 0.0;
   std::string replay_dir;
+  std::string lockstep;
+  double lead_s = 0.2;
+  double stall_s = 3.0;
   auto& cli = service.cli();
   cli.add_option("--rate,-r", rate, "rate factor: scenario seconds per wall second (0 = as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0))
@@ -31,6 +37,18 @@ int main(int argc, char** argv) {
   cli.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--replay", replay_dir, "replay ground_truth.csv, imu.csv, wheel_odom.csv from DIR");
+  cli.add_option("--lockstep", lockstep,
+                 "comma-separated processes to pace by (nr5g/progress): a sample stamped t goes out only when each "
+                 "has got to t - lead, so nothing is dropped because a consumer is busy (empty: pace by the wall "
+                 "clock only; docs/running.md)");
+  cli.add_option("--lead", lead_s, "lockstep: how far (scenario s) the world may run ahead of the slowest process")
+      ->check(CLI::Range(0.01, 10.0))
+      ->capture_default_str();
+  cli.add_option("--stall", stall_s,
+                 "lockstep: a process whose progress has not moved for this much wall time is taken as idle (no "
+                 "input, e.g. a radio outage) and not waited for until it reports again, s")
+      ->check(CLI::Range(0.1, 600.0))
+      ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     // Parse (and so validate) the configuration before touching DDS.
@@ -48,8 +66,28 @@ int main(int argc, char** argv) {
     if (duration_s <= 0.0) duration_s = scenario.duration_s;
     if (duration_s > 0.0) end_ns = end_ns > 0 ? std::min(end_ns, nr5g::time::from_sec(duration_s)) : nr5g::time::from_sec(duration_s);
 
+    std::vector<std::string> gated;
+    {
+      std::stringstream ss(lockstep);
+      for (std::string name; std::getline(ss, name, ',');)
+        if (!name.empty()) gated.push_back(name);
+    }
+    nr5g::time::ProgressGate gate(gated, nr5g::time::from_sec(lead_s), nr5g::time::from_sec(stall_s));
+    std::mutex gate_mutex;
+    std::condition_variable gate_cv;
+
     nr5g::dds::Participant participant("robot_sim", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
+    if (gate.enabled())
+      progress_r = participant.reader<nr5g::msg::Progress>(
+          nr5g::dds::topic::kProgress, [&](const nr5g::msg::Progress& m, const nr5g::dds::ReceiveInfo&) {
+            {
+              std::lock_guard<std::mutex> lock(gate_mutex);
+              if (!gate.report(m.process().to_string(), m.header().stamp_ns(), nr5g::time::steady_now_ns())) return;
+            }
+            gate_cv.notify_all();
+          });
     auto gt_w = participant.batch_writer<nr5g::msg::GroundTruthBatch>(nr5g::dds::topic::kGroundTruth);
     auto imu_w = participant.batch_writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
     auto odom_w = participant.batch_writer<nr5g::msg::WheelOdomBatch>(nr5g::dds::topic::kWheelOdom);
@@ -67,7 +105,38 @@ int main(int argc, char** argv) {
     };
 
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+    if (gate.enabled()) {
+      // Every paced process must be there before the first sample: one that
+      // joins later would miss the start (volatile streams).
+      std::unique_lock<std::mutex> lock(gate_mutex);
+      const bool all = gate_cv.wait_for(lock, std::chrono::duration<double>(service.args().wait_timeout_s), [&] {
+        return gate.all_reported() || nr5g::shutdown_requested();
+      });
+      if (nr5g::shutdown_requested()) return 0;
+      if (!all) {
+        spdlog::error("--lockstep: no nr5g/progress from {} after {:.0f} s: giving up", gate.missing(),
+                      service.args().wait_timeout_s);
+        return 4;
+      }
+      spdlog::info("lockstep: paced by {} ({} s lead)", lockstep, lead_s);
+    }
     status.set_state("running");
+    // Lockstep: wait until every paced process has got to t - lead. Waits in
+    // short slices, so a stall (an idle process) is noticed and shutdown too.
+    nr5g::time::Ns gate_wait_ns = 0;
+    auto wait_gate = [&](nr5g::time::Ns t) {
+      if (!gate.enabled()) return;
+      std::unique_lock<std::mutex> lock(gate_mutex);
+      const auto w0 = nr5g::time::steady_now_ns();
+      const uint64_t stalls0 = gate.stalls();
+      while (!gate.open(t, nr5g::time::steady_now_ns()) && !nr5g::shutdown_requested())
+        gate_cv.wait_for(lock, std::chrono::milliseconds(50));
+      gate_wait_ns += nr5g::time::steady_now_ns() - w0;
+      if (gate.stalls() > stalls0)
+        spdlog::info("lockstep: at t = {:.2f} s a process made no progress for {:.1f} s: not waiting for it until "
+                     "it reports again (stalls so far: {})",
+                     nr5g::time::to_sec(t), stall_s, gate.stall_summary());
+    };
 
     nr5g::time::Pacer pacer(rate, static_cast<nr5g::time::Ns>(burst_ms * 1e6));
     bool started = false;
@@ -90,6 +159,17 @@ int main(int argc, char** argv) {
       if (!pacer.ready(t)) {
         publish_burst();
         pacer.wait_until(t);
+      }
+      if (gate.enabled()) {
+        bool open_now;
+        {
+          std::lock_guard<std::mutex> lock(gate_mutex);
+          open_now = gate.open(t, nr5g::time::steady_now_ns());
+        }
+        if (!open_now) {
+          publish_burst();  // what is out already lets the slowest get on
+          wait_gate(t);
+        }
       }
       if (nr5g::shutdown_requested()) break;
       status.set_scenario_time(t);
@@ -119,8 +199,12 @@ int main(int argc, char** argv) {
       if (std::max({gt_w->pending(), imu_w->pending(), odom_w->pending()}) + 1 >= nr5g::msg::MAX_BATCH)
         publish_burst();
       if (end_ns > 0 && t >= end_ns * next_progress / 10) {
-        spdlog::info("{:3d} %  t = {:7.1f} s  ({} samples, {:.3f} s behind schedule)", next_progress * 10,
-                     nr5g::time::to_sec(t), published, pacer.lag_s(t));
+        if (gate.enabled())
+          spdlog::info("{:3d} %  t = {:7.1f} s  ({} samples, {:.1f} s waiting for the slowest)", next_progress * 10,
+                       nr5g::time::to_sec(t), published, nr5g::time::to_sec(gate_wait_ns));
+        else
+          spdlog::info("{:3d} %  t = {:7.1f} s  ({} samples, {:.3f} s behind schedule)", next_progress * 10,
+                       nr5g::time::to_sec(t), published, pacer.lag_s(t));
         ++next_progress;
       }
     }
@@ -130,6 +214,9 @@ int main(int argc, char** argv) {
     const bool acked = gt_w->flush(5.0) && imu_w->flush(5.0) && odom_w->flush(5.0);
     spdlog::info("published {} samples up to t = {:.2f} s{}", published, nr5g::time::to_sec(last_ns),
                  acked ? "" : " (some readers did not acknowledge everything)");
+    if (gate.enabled())
+      spdlog::info("lockstep: {:.1f} s waiting for the slowest process; idle processes not waited for: {}",
+                   nr5g::time::to_sec(gate_wait_ns), gate.stall_summary());
     return 0;
   });
 }

@@ -74,7 +74,13 @@ int main(int argc, char** argv) {
       for (const auto& r : result.ranges)
         if (r.reason == RejectReason::None) clock_ns = std::max(clock_ns, epoch_stamp);
       ++epochs;
-      status.set_scenario_time(epoch_stamp);
+      // Lockstep progress once this epoch's outputs are written (a consumer
+      // holding its IMU for them may go on to this stamp).
+      struct Progress {
+        nr5g::dds::StatusPublisher& s;
+        int64_t t;
+        ~Progress() { s.set_scenario_time(t); }
+      } progress{status, epoch_stamp};
       nr5g::msg::UeMeasurements mm;
       mm.robot_id(scenario.robot_id);
       mm.header().stamp_ns(epoch_stamp);

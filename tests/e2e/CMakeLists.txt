@@ -8,4 +8,4 @@ add_dependencies(e2e_tests robot_sim gnb_emulator ue_receiver pose_fusion factor
 # one batch run (SetUpTestSuite); discovered one by one, ctest would run the
 # stack four times.
 add_test(NAME e2e_smoke_all_seven_processes COMMAND e2e_tests)
-set_tests_properties(e2e_smoke_all_seven_processes PROPERTIES TIMEOUT 300 PROCESSORS 2 RUN_SERIAL TRUE)
+set_tests_properties(e2e_smoke_all_seven_processes PROPERTIES TIMEOUT 480 PROCESSORS 2 RUN_SERIAL TRUE)

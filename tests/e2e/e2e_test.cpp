@@ -1,8 +1,9 @@
 // End to end: the `smoke` scenario through all seven processes over DDS (the
-// same stack `./nr5g run` uses), then the batch runner on the same scenario.
-// Asserts what a user relies on: every results file is there, the
-// localization is accurate, no IMU sample was lost on the way, and the DDS
-// run and the deterministic batch run agree.
+// same stack `./nr5g run` uses, lockstep), then once more beside two
+// busy-loop processes, then the batch runner on the same scenario. Asserts
+// what a user relies on: every results file is there, the localization is
+// accurate, no IMU sample was lost on the way, the DDS run and the
+// deterministic batch run agree, and a loaded machine gives the same tables.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,6 +29,25 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+/// Two busy loops (one per core) for at most `seconds`: the artificial load.
+struct CpuLoad {
+  std::vector<std::unique_ptr<nr5g::test::Process>> loops;
+  explicit CpuLoad(int seconds) {
+    for (int i = 0; i < 2; ++i)
+      loops.push_back(std::make_unique<nr5g::test::Process>(
+          std::vector<std::string>{"timeout", std::to_string(seconds), "sh", "-c", "while :; do :; done"}));
+  }
+};
+
+uint64_t stream_field(const std::string& streams_json, const std::string& topic, const std::string& field) {
+  std::smatch m;
+  if (!std::regex_search(streams_json, m, std::regex("\"" + topic + "\"\\s*:\\s*\\{([^}]*)\\}"))) return ~0ull;
+  const std::string block = m[1];
+  std::smatch v;
+  if (!std::regex_search(block, v, std::regex("\"" + field + "\"\\s*:\\s*(\\d+)"))) return ~0ull;
+  return std::stoull(v[1]);
+}
+
 double rmse(const std::string& run, const std::string& estimate) {
   const bool fix = estimate == "ue_fix";
   const auto gt = nr5g::eval::read_tum(run + "/smoke/" + (fix ? "ground_truth_antenna.tum" : "ground_truth.tum"));
@@ -39,8 +59,10 @@ class E2e : public testing::Test {
  protected:
   static void SetUpTestSuite() {
     dds_ = testing::TempDir() + "/e2e_dds";
+    loaded_ = testing::TempDir() + "/e2e_dds_loaded";
     batch_ = testing::TempDir() + "/e2e_batch";
     fs::remove_all(dds_);
+    fs::remove_all(loaded_);
     fs::remove_all(batch_);
     // A radio-map subscriber for the whole run, so rem_mapper really
     // publishes its tiles while the 200 Hz streams flow.
@@ -55,11 +77,20 @@ class E2e : public testing::Test {
         });
     auto [code, log] = nr5g::test::run(
         {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-         "scenario=smoke", "--set", "rate=5", "--set", "out=" + dds_, "--set", "domain=134", "--timeout", "150"},
+         "scenario=smoke", "--set", "out=" + dds_, "--set", "domain=134", "--timeout", "150"},
         {}, std::chrono::seconds(180));
     map_r.reset();
     dds_code_ = code;
     dds_log_ = log;
+    {
+      const CpuLoad load(170);  // ends with the run, or after 170 s at the latest
+      auto [lcode, llog] = nr5g::test::run(
+          {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
+           "scenario=smoke", "--set", "out=" + loaded_, "--set", "domain=135", "--timeout", "150"},
+          {}, std::chrono::seconds(180));
+      loaded_code_ = lcode;
+      loaded_log_ = llog;
+    }
     auto [bcode, blog] = nr5g::test::run(
         {nr5g::test::bin("batch_runner"), "--scenario", "smoke", "--profile", "default", "--out", batch_},
         {}, std::chrono::seconds(120));
@@ -69,13 +100,13 @@ class E2e : public testing::Test {
     report_code_ = rcode;
     report_log_ = rlog;
   }
-  static std::string dds_, batch_, dds_log_, batch_log_, report_log_;
-  static int dds_code_, batch_code_, report_code_;
+  static std::string dds_, loaded_, batch_, dds_log_, loaded_log_, batch_log_, report_log_;
+  static int dds_code_, loaded_code_, batch_code_, report_code_;
   static std::atomic<uint64_t> tiles_, measured_counts_;
   static std::set<uint32_t> layers_;
 };
-std::string E2e::dds_, E2e::batch_, E2e::dds_log_, E2e::batch_log_, E2e::report_log_;
-int E2e::dds_code_ = -1, E2e::batch_code_ = -1, E2e::report_code_ = -1;
+std::string E2e::dds_, E2e::loaded_, E2e::batch_, E2e::dds_log_, E2e::loaded_log_, E2e::batch_log_, E2e::report_log_;
+int E2e::dds_code_ = -1, E2e::loaded_code_ = -1, E2e::batch_code_ = -1, E2e::report_code_ = -1;
 std::atomic<uint64_t> E2e::tiles_{0}, E2e::measured_counts_{0};
 std::set<uint32_t> E2e::layers_;
 
@@ -149,5 +180,26 @@ TEST_F(E2e, DdsRunAndBatchRunAgreeWithinFivePercent) {
     const double d = rmse(dds_, est), b = rmse(batch_, est);
     std::printf("%-22s DDS %.4f mm, batch %.4f mm (%+.1f %%)\n", est, 1e3 * d, 1e3 * b, 100.0 * (d - b) / b);
     EXPECT_NEAR(d, b, 0.05 * b) << est << ": DDS " << d << " m, batch " << b << " m";
+  }
+}
+
+// Issue 13: lockstep pacing makes the run independent of how busy the
+// machine is. Beside two busy loops (the two cores taken) the same stack
+// loses nothing and gives the same estimates as on the quiet machine.
+TEST_F(E2e, LoadedMachineGivesTheSameEstimatesAndLosesNothing) {
+  ASSERT_EQ(dds_code_, 0) << dds_log_;
+  ASSERT_EQ(loaded_code_, 0) << loaded_log_;
+  const std::string js = slurp(loaded_ + "/smoke/default/streams.json");
+  for (const char* topic : {"nr5g/imu", "nr5g/ground_truth", "nr5g/ue_pose", "nr5g/localization", "nr5g/ue_fix"}) {
+    EXPECT_EQ(stream_field(js, topic, "seq_gaps"), 0u) << topic << " lost samples under load:\n" << js;
+    EXPECT_EQ(stream_field(js, topic, "samples"), stream_field(slurp(dds_ + "/smoke/default/streams.json"), topic,
+                                                               "samples"))
+        << topic << ": not as many samples as on the quiet machine";
+  }
+  EXPECT_EQ(loaded_log_.find("sample(s) lost"), std::string::npos) << "DDS reported lost samples under load";
+  for (const char* est : {"ue_fix", "ue_pose", "localization", "localization_smoothed"}) {
+    const double q = rmse(dds_, est), l = rmse(loaded_, est);
+    std::printf("%-22s quiet %.4f mm, loaded %.4f mm (%+.2f %%)\n", est, 1e3 * q, 1e3 * l, 100.0 * (l - q) / q);
+    EXPECT_NEAR(l, q, 0.01 * q) << est << ": quiet " << q << " m, loaded " << l << " m";
   }
 }

@@ -15,13 +15,55 @@ uint32_t process_key(const std::string& process) {
   return h;
 }
 
-StatusPublisher::StatusPublisher(Participant& participant, double period_s)
+std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant, const std::string& process,
+                                                       std::function<void(time::Ns)> cb) {
+  return participant.reader<msg::Progress>(
+      topic::kProgress, [process, cb = std::move(cb)](const msg::Progress& m, const ReceiveInfo&) {
+        if (m.process().to_string() == process) cb(m.header().stamp_ns());
+      });
+}
+
+StatusPublisher::StatusPublisher(Participant& participant, double period_s, double progress_step_s)
     : participant_(participant),
       period_s_(period_s),
       writer_(participant.writer<msg::ProcessStatus>(topic::kStatus)),
+      progress_writer_(participant.writer<msg::Progress>(topic::kProgress)),
+      progress_step_ns_(time::from_sec(progress_step_s)),
       start_wall_ns_(time::steady_now_ns()),
       last_publish_ns_(start_wall_ns_) {
+  progress_msg_.process_key(process_key(participant_.process_name()));
+  progress_msg_.process(participant_.process_name().substr(0, 64));
+  progress_msg_.pid(static_cast<uint32_t>(getpid()));
+  progress_msg_.header().stamp_ns(-1);  // nothing handled yet: a lockstep source sees the process
+  progress_writer_->write(progress_msg_);
   thread_ = std::thread([this] { run(); });
+}
+
+void StatusPublisher::set_scenario_time(time::Ns t) {
+  scenario_ns_.store(t, std::memory_order_relaxed);
+  {
+    std::lock_guard<std::mutex> lock(progress_mutex_);
+    if (progress_sent_ns_ != INT64_MIN && t < progress_sent_ns_ + progress_step_ns_ && t >= progress_sent_ns_)
+      return;
+    progress_sent_ns_ = t;
+  }
+  // Written by the status thread, never here: this is often a reader
+  // callback, and a write from it would be delivered (intra-process) to this
+  // participant's own progress reader, which waits for the callback mutex.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    progress_due_ = true;
+  }
+  cv_.notify_all();
+}
+
+void StatusPublisher::write_progress(time::Ns t) {
+  // No lock of ours is held while DDS writes: the sample may be delivered
+  // (intra-process) to this participant's progress reader, whose listener
+  // waits for the callback mutex, whose holder may be in set_scenario_time.
+  msg::Progress m = progress_msg_;
+  m.header().stamp_ns(t);
+  progress_writer_->write(m);
 }
 
 StatusPublisher::~StatusPublisher() {
@@ -33,6 +75,8 @@ StatusPublisher::~StatusPublisher() {
   cv_.notify_all();
   thread_.join();
   publish_now();
+  write_progress(scenario_ns_.load(std::memory_order_relaxed));  // the last one
+  progress_writer_->flush(0.2);
   writer_->flush(0.5);
 }
 
@@ -44,12 +88,23 @@ void StatusPublisher::set_state(const std::string& state, const std::string& not
 
 void StatusPublisher::run() {
   std::unique_lock<std::mutex> lock(mutex_);
+  auto next = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                      std::chrono::duration<double>(period_s_));
   while (!stop_) {
-    cv_.wait_for(lock, std::chrono::duration<double>(period_s_));
+    cv_.wait_until(lock, next, [this] { return stop_ || progress_due_; });
     if (stop_) break;
-    lock.unlock();
-    publish_now();
-    lock.lock();
+    if (progress_due_) {
+      progress_due_ = false;
+      lock.unlock();
+      write_progress(scenario_ns_.load(std::memory_order_relaxed));
+      lock.lock();
+    }
+    if (std::chrono::steady_clock::now() >= next) {
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s_));
+      lock.unlock();
+      publish_now();
+      lock.lock();
+    }
   }
 }
 
@@ -73,7 +128,7 @@ void StatusPublisher::publish_now() {
     s.note(note_.substr(0, 128));
   }
   for (const auto& c : participant_.counters()) {
-    if (c->topic() == topic::kStatus.name) continue;
+    if (c->topic() == topic::kStatus.name || c->topic() == topic::kProgress.name) continue;
     if (s.topics().size() >= msg::MAX_STATUS_TOPICS) break;
     const auto snap = c->snapshot(period);
     msg::TopicStatus t;

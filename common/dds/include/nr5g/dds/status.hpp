@@ -1,10 +1,14 @@
 // nr5g/status publisher: once per wall second, every endpoint's counters of
 // this process (rates, matches, lost, rejected, deadline misses, QoS
-// mismatches, latency percentiles) plus the process state.
+// mismatches, latency percentiles) plus the process state; and on
+// nr5g/progress how far in scenario time the process has got (every
+// progress_step of scenario time), for robot_sim's lockstep mode.
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -17,16 +21,24 @@ namespace nr5g::dds {
 /// FNV-1a of the process name: the ProcessStatus key.
 uint32_t process_key(const std::string& process);
 
+/// Reads nr5g/progress of one process (by name): cb(t) for each of its
+/// reports, under the participant's callback mutex like every reader.
+std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant, const std::string& process,
+                                                       std::function<void(time::Ns)> cb);
+
 class StatusPublisher {
  public:
-  explicit StatusPublisher(Participant& participant, double period_s = 1.0);
+  /// progress_step_s: scenario time between two nr5g/progress samples.
+  explicit StatusPublisher(Participant& participant, double period_s = 1.0, double progress_step_s = 0.05);
   ~StatusPublisher();
   StatusPublisher(const StatusPublisher&) = delete;
   StatusPublisher& operator=(const StatusPublisher&) = delete;
 
   void set_state(const std::string& state, const std::string& note = "");
-  /// The latest scenario time the process has seen (header stamp of status).
-  void set_scenario_time(time::Ns t) { scenario_ns_.store(t, std::memory_order_relaxed); }
+  /// The latest scenario time the process has handled (header stamp of
+  /// status); publishes nr5g/progress when it moved on by >= progress_step.
+  /// Call it once a sample is handled (its outputs written), from any thread.
+  void set_scenario_time(time::Ns t);
   /// Publishes one status sample now (also done by the timer thread).
   void publish_now();
 
@@ -35,7 +47,14 @@ class StatusPublisher {
   Participant& participant_;
   double period_s_;
   std::unique_ptr<Writer<msg::ProcessStatus>> writer_;
+  std::unique_ptr<Writer<msg::Progress>> progress_writer_;
   std::atomic<time::Ns> scenario_ns_{0};
+  time::Ns progress_step_ns_;
+  std::mutex progress_mutex_;
+  time::Ns progress_sent_ns_ = INT64_MIN;  ///< stamp of the last nr5g/progress sample
+  bool progress_due_ = false;              ///< the status thread writes it (under mutex_)
+  msg::Progress progress_msg_;
+  void write_progress(time::Ns t);
   std::mutex mutex_;
   std::condition_variable cv_;
   bool stop_ = false;

@@ -22,6 +22,7 @@ inline constexpr TopicSpec kLocalization{"nr5g/localization", "estimate_200hz"};
 inline constexpr TopicSpec kRssiPose{"nr5g/rssi_pose", "radio_epoch"};
 inline constexpr TopicSpec kRadioMap{"nr5g/radio_map", "latched"};
 inline constexpr TopicSpec kStatus{"nr5g/status", "status"};
+inline constexpr TopicSpec kProgress{"nr5g/progress", "progress"};
 }  // namespace topic
 
 }  // namespace nr5g::dds

@@ -26,6 +26,7 @@ NR5G_DDS_TYPE(PoseEstimateBatch)
 NR5G_DDS_TYPE(RssiPose)
 NR5G_DDS_TYPE(RadioMapTile)
 NR5G_DDS_TYPE(ProcessStatus)
+NR5G_DDS_TYPE(Progress)
 
 #undef NR5G_DDS_TYPE
 

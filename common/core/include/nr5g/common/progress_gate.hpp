@@ -1,0 +1,69 @@
+// Flow control of the lockstep experiment mode (docs/running.md, "Lockstep").
+//
+// The source of the world (robot_sim) releases a sample stamped t only when
+// every process of the stack has got to t - lead in scenario time (each one
+// reports how far it has got on nr5g/progress). So no process is ever more
+// than `lead` behind the source, the reliable queues between them never hold
+// more than `lead` of data, and nothing is dropped because a consumer is
+// busy: a slow or loaded machine runs the same experiment, only slower.
+//
+// A process whose progress has not moved for `stall_s` of wall time while it
+// holds the gate is taken as idle (it has no input: a radio outage starves
+// ue_receiver and rem_mapper of PRS) and is not waited for until it reports
+// again; the stall is counted and reported. Pure logic, no DDS, no threads:
+// the caller feeds reports and asks, with the wall time of its choice.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "nr5g/common/time.hpp"
+
+namespace nr5g::time {
+
+class ProgressGate {
+ public:
+  /// `processes`: the names to wait for (empty: the gate is always open).
+  /// `lead`: how far (scenario time) the source may run ahead of the slowest.
+  /// `stall`: wall time after which an unmoving process is taken as idle.
+  ProgressGate(std::vector<std::string> processes, Ns lead, Ns stall);
+
+  /// A progress report: `process` has handled its input up to scenario time `t`.
+  /// Reports from processes not in the list are ignored; returns whether it was used.
+  bool report(const std::string& process, Ns t, Ns wall_now);
+  /// True when the sample stamped `t` may be released at wall time `wall_now`.
+  /// Marks processes as stalled (see above) as a side effect.
+  bool open(Ns t, Ns wall_now);
+  /// Every listed process has reported at least once.
+  bool all_reported() const;
+
+  /// The process holding the gate at `t` (empty if open), for logs.
+  std::string holder(Ns t) const;
+  /// Names that have not reported yet, comma-separated (for the start-up error).
+  std::string missing() const;
+  /// The slowest reported progress (INT64_MAX if none are listed).
+  Ns slowest() const;
+  uint64_t stalls() const { return stalls_; }
+  /// Per process: how many times it was taken as idle.
+  std::string stall_summary() const;
+  Ns lead() const { return lead_; }
+  bool enabled() const { return !procs_.empty(); }
+
+ private:
+  struct Proc {
+    bool reported = false;
+    Ns t = -1;            ///< latest reported scenario time
+    Ns moved_wall = 0;    ///< wall time of the last change of t
+    bool idle = false;    ///< stalled: not waited for until it reports again
+    uint64_t stalls = 0;
+  };
+  bool holds(const Proc& p, Ns t) const { return !p.idle && p.t < t - lead_; }
+  std::map<std::string, Proc> procs_;
+  Ns lead_;
+  Ns stall_;
+  uint64_t stalls_ = 0;
+};
+
+}  // namespace nr5g::time

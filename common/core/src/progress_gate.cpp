@@ -1,0 +1,83 @@
+#include "nr5g/common/progress_gate.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace nr5g::time {
+
+ProgressGate::ProgressGate(std::vector<std::string> processes, Ns lead, Ns stall) : lead_(lead), stall_(stall) {
+  if (lead <= 0) throw std::invalid_argument("lockstep lead must be > 0 s");
+  if (stall <= 0) throw std::invalid_argument("lockstep stall time must be > 0 s");
+  for (auto& p : processes) {
+    if (p.empty()) throw std::invalid_argument("lockstep: empty process name");
+    procs_[p];
+  }
+}
+
+bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now) {
+  auto it = procs_.find(process);
+  if (it == procs_.end()) return false;
+  Proc& p = it->second;
+  if (!p.reported || t != p.t) {
+    // A restarted process reports from where its new input starts; an older
+    // stamp than before is taken as it comes (it is that process's truth).
+    p.moved_wall = wall_now;
+    p.idle = false;
+  }
+  p.reported = true;
+  p.t = t;
+  return true;
+}
+
+bool ProgressGate::open(Ns t, Ns wall_now) {
+  bool ok = true;
+  for (auto& [name, p] : procs_) {
+    if (!holds(p, t)) continue;
+    if (p.reported && wall_now - p.moved_wall > stall_) {
+      p.idle = true;
+      ++p.stalls;
+      ++stalls_;
+      continue;
+    }
+    ok = false;
+  }
+  return ok;
+}
+
+bool ProgressGate::all_reported() const {
+  return std::all_of(procs_.begin(), procs_.end(), [](const auto& kv) { return kv.second.reported; });
+}
+
+std::string ProgressGate::holder(Ns t) const {
+  const Proc* worst = nullptr;
+  std::string name;
+  for (const auto& [n, p] : procs_)
+    if (holds(p, t) && (!worst || p.t < worst->t)) {
+      worst = &p;
+      name = n;
+    }
+  return name;
+}
+
+std::string ProgressGate::missing() const {
+  std::string out;
+  for (const auto& [n, p] : procs_)
+    if (!p.reported) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+Ns ProgressGate::slowest() const {
+  Ns m = std::numeric_limits<Ns>::max();
+  for (const auto& [n, p] : procs_) m = std::min(m, p.t);
+  return m;
+}
+
+std::string ProgressGate::stall_summary() const {
+  std::string out;
+  for (const auto& [n, p] : procs_)
+    if (p.stalls) out += (out.empty() ? "" : " ") + n + "=" + std::to_string(p.stalls);
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace nr5g::time

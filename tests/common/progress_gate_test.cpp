@@ -1,0 +1,150 @@
+// ProgressGate: the lockstep rule (a sample at t goes out only when every
+// paced process has got to t - lead), idle detection, start-up.
+#include <gtest/gtest.h>
+
+#include "nr5g/common/progress_gate.hpp"
+
+namespace {
+
+using nr5g::time::from_sec;
+using nr5g::time::Ns;
+using nr5g::time::ProgressGate;
+
+constexpr Ns kLead = 200'000'000;   // 0.2 s
+constexpr Ns kStall = 1'000'000'000;  // 1 s of wall time
+
+TEST(ProgressGate, EmptyListIsAlwaysOpen) {
+  ProgressGate g({}, kLead, kStall);
+  EXPECT_FALSE(g.enabled());
+  EXPECT_TRUE(g.all_reported());
+  EXPECT_TRUE(g.open(from_sec(1e6), 0));
+}
+
+TEST(ProgressGate, OpensOnlyWithinTheLeadOfTheSlowest) {
+  ProgressGate g({"a", "b"}, kLead, kStall);
+  EXPECT_FALSE(g.all_reported());
+  EXPECT_EQ(g.missing(), "a,b");
+  g.report("a", from_sec(1.0), 0);
+  g.report("b", from_sec(0.5), 0);
+  EXPECT_TRUE(g.all_reported());
+  EXPECT_TRUE(g.open(from_sec(0.7), 10));    // 0.7 - 0.2 = 0.5: b is there
+  EXPECT_FALSE(g.open(from_sec(0.71), 10));  // b is 0.01 s short
+  EXPECT_EQ(g.holder(from_sec(0.71)), "b");
+  g.report("b", from_sec(0.6), 20);
+  EXPECT_TRUE(g.open(from_sec(0.71), 20));
+  EXPECT_EQ(g.holder(from_sec(0.71)), "");
+  EXPECT_EQ(g.slowest(), from_sec(0.6));
+  EXPECT_EQ(g.stalls(), 0u);
+}
+
+TEST(ProgressGate, IgnoresProcessesNotListed) {
+  ProgressGate g({"a"}, kLead, kStall);
+  EXPECT_FALSE(g.report("stranger", from_sec(-5.0), 0));
+  EXPECT_TRUE(g.report("a", from_sec(1.0), 0));
+  EXPECT_TRUE(g.open(from_sec(1.2), 0));
+}
+
+TEST(ProgressGate, NotYetReportedHoldsOnlyBeyondTheLead) {
+  // Before its first report a process counts as at -1 ns: the first lead of
+  // the scenario may go out, nothing beyond (it could not take it in yet).
+  ProgressGate g({"a"}, kLead, kStall);
+  EXPECT_TRUE(g.open(from_sec(0.1), 0));
+  EXPECT_FALSE(g.open(from_sec(0.3), 0));
+}
+
+TEST(ProgressGate, AStalledProcessIsTakenAsIdleUntilItReportsAgain) {
+  ProgressGate g({"rx", "pf"}, kLead, kStall);
+  const Ns t0 = 0;
+  g.report("rx", from_sec(2.0), t0);
+  g.report("pf", from_sec(2.9), t0);
+  // rx holds at 3.0 but has not moved for only 0.5 s of wall time: wait.
+  EXPECT_FALSE(g.open(from_sec(3.0), t0 + from_sec(0.5)));
+  // After 1 s without moving it is idle (a radio outage: no input).
+  EXPECT_TRUE(g.open(from_sec(3.0), t0 + from_sec(1.5)));
+  EXPECT_EQ(g.stalls(), 1u);
+  EXPECT_EQ(g.stall_summary(), "rx=1");
+  g.report("pf", from_sec(2.95), t0 + from_sec(1.5));        // pf moves on
+  EXPECT_TRUE(g.open(from_sec(3.1), t0 + from_sec(1.6)));   // pf paces: 3.1 - 0.2 <= 2.95
+  EXPECT_FALSE(g.open(from_sec(3.2), t0 + from_sec(1.6)));  // pf holds (it moved 0.1 s ago)
+  // rx reports again (input is back): it is waited for once more.
+  g.report("rx", from_sec(2.5), t0 + from_sec(2.0));
+  g.report("pf", from_sec(4.0), t0 + from_sec(2.0));
+  EXPECT_FALSE(g.open(from_sec(3.0), t0 + from_sec(2.1)));
+  EXPECT_EQ(g.holder(from_sec(3.0)), "rx");
+  g.report("rx", from_sec(2.8), t0 + from_sec(2.2));
+  EXPECT_TRUE(g.open(from_sec(3.0), t0 + from_sec(2.2)));
+}
+
+TEST(ProgressGate, AMovingProcessIsNeverTakenAsIdle) {
+  // A slow process that keeps moving holds the gate however long it takes.
+  ProgressGate g({"slow"}, kLead, kStall);
+  Ns wall = 0;
+  for (int i = 0; i < 100; ++i) {
+    g.report("slow", from_sec(0.01 * i), wall);
+    wall += from_sec(0.5);  // 0.5 s of wall time per 10 ms of scenario time
+    EXPECT_FALSE(g.open(from_sec(0.01 * i + 0.3), wall));
+  }
+  EXPECT_EQ(g.stalls(), 0u);
+}
+
+TEST(ProgressGate, RejectsNonsenseSettings) {
+  EXPECT_THROW(ProgressGate({"a"}, 0, kStall), std::invalid_argument);
+  EXPECT_THROW(ProgressGate({"a"}, kLead, 0), std::invalid_argument);
+  EXPECT_THROW(ProgressGate({""}, kLead, kStall), std::invalid_argument);
+}
+
+}  // namespace
+
+// HoldQueue: the clock stream held until the upstream producer got there.
+#include "nr5g/common/hold_queue.hpp"
+
+namespace {
+
+using nr5g::time::HoldQueue;
+
+TEST(HoldQueue, ReleasesUpToTheWatermarkInArrivalOrder) {
+  HoldQueue<int> q(from_sec(0.5));
+  std::vector<int> out;
+  auto take = [&](int v) { out.push_back(v); };
+  for (int i = 1; i <= 10; ++i) q.push(from_sec(0.01 * i), i);
+  q.release(take);
+  EXPECT_TRUE(out.empty());  // no watermark yet, 0.09 s < horizon
+  q.set_watermark(from_sec(0.045));
+  q.release(take);
+  EXPECT_EQ(out, (std::vector<int>{1, 2, 3, 4}));
+  q.set_watermark(from_sec(0.02));  // never goes back
+  EXPECT_EQ(q.watermark(), from_sec(0.045));
+  q.set_watermark(from_sec(0.1));
+  q.release(take);
+  EXPECT_EQ(out.size(), 10u);
+  EXPECT_EQ(q.released_by_horizon(), 0u);
+}
+
+TEST(HoldQueue, AQuietProducerHoldsAtMostTheHorizon) {
+  HoldQueue<int> q(from_sec(0.5));
+  std::vector<int> out;
+  auto take = [&](int v) { out.push_back(v); };
+  q.set_watermark(from_sec(0.0));
+  for (int i = 1; i <= 100; ++i) {  // 1 s of 100 Hz samples, producer silent
+    q.push(from_sec(0.01 * i), i);
+    q.release(take);
+  }
+  // Everything older than newest - 0.5 s went out: samples 1..50.
+  ASSERT_EQ(out.size(), 50u);
+  EXPECT_EQ(out.back(), 50);
+  EXPECT_EQ(q.released_by_horizon(), 50u);
+  EXPECT_EQ(q.size(), 50u);
+  q.drain(take);
+  EXPECT_EQ(out.size(), 100u);
+}
+
+TEST(HoldQueue, DisabledReleasesAtOnce) {
+  HoldQueue<int> q(0);
+  std::vector<int> out;
+  q.push(from_sec(5.0), 1);
+  q.release([&](int v) { out.push_back(v); });
+  EXPECT_EQ(out, (std::vector<int>{1}));
+  EXPECT_FALSE(q.enabled());
+}
+
+}  // namespace
