@@ -1,5 +1,7 @@
 // summary.json / report.md / console tables of nr5g_report against a
 // synthetic run with known errors (synthetic_run.hpp).
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -28,6 +30,13 @@ std::string slurp(const fs::path& p) {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
+}
+
+const EstimateResult* estimate(const ProfileResult* p, const std::string& name) {
+  if (p)
+    for (const auto& e : p->estimates)
+      if (e.name == name) return &e;
+  return nullptr;
 }
 
 /// Runs a command, returns its exit status and stdout.
@@ -60,9 +69,15 @@ TEST(Report, ConstantOffsetsGiveKnownRmse) {
   EXPECT_NEAR(d->estimates.front().whole.std_m, 0.0, 1e-6);
   EXPECT_NEAR(d->estimates.front().whole.rate_hz, 25.0, 1e-6);
   EXPECT_EQ(d->estimates.front().reference, "ground_truth_antenna.tum");
-  EXPECT_NEAR(p->estimates.front().whole.rmse_m, 0.5, 1e-6);
-  EXPECT_NEAR(p->estimates.front().whole.mean_x_m, 0.3, 1e-6);
-  EXPECT_NEAR(p->estimates.front().whole.mean_y_m, 0.4, 1e-6);
+  // Table order: ue_fix, ue_pose, localization.
+  ASSERT_EQ(p->estimates.size(), 3u);
+  EXPECT_EQ(p->estimates[1].name, "ue_pose");
+  EXPECT_NEAR(p->estimates[1].whole.rmse_m, 0.4, 1e-6);
+  const auto* loc = estimate(p, "localization");
+  ASSERT_NE(loc, nullptr);
+  EXPECT_NEAR(loc->whole.rmse_m, 0.5, 1e-6);
+  EXPECT_NEAR(loc->whole.mean_x_m, 0.3, 1e-6);
+  EXPECT_NEAR(loc->whole.mean_y_m, 0.4, 1e-6);
 }
 
 TEST(Report, PriorPostSplitAtSegmentsJson) {
@@ -70,8 +85,8 @@ TEST(Report, PriorPostSplitAtSegmentsJson) {
   test::make_synthetic_run(tmp.path);
   const auto rep = evaluate_run(tmp.path.string());
   const auto& s = rep.scenarios[0];
-  const auto& loc = rep.profile(s, "default")->estimates.at(1);
-  ASSERT_EQ(loc.name, "localization");
+  ASSERT_NE(estimate(rep.profile(s, "default"), "localization"), nullptr);
+  const auto& loc = *estimate(rep.profile(s, "default"), "localization");
   EXPECT_NEAR(loc.prior.rmse_m, 0.1, 1e-6);
   EXPECT_NEAR(loc.post.rmse_m, 0.3, 1e-6);
   // 200 Hz over [0, 5) s and [5, 10] s.
@@ -135,7 +150,7 @@ TEST(Report, SummaryJsonEqualsRecomputationFromTumFiles) {
         ++checked;
       }
     }
-  EXPECT_EQ(checked, 9);  // default: ue_fix, localization; paper: localization; x 3 segments
+  EXPECT_EQ(checked, 18);  // default and paper: ue_fix, ue_pose, localization; x 3 segments
   const auto heb = read_heb((sdir / "bound.csv").string());
   EXPECT_DOUBLE_EQ(sc["bound"]["prior"]["heb_rms_m"].get<double>(), heb_rms(heb, INT64_MIN, split - 1).heb_rms_m);
   EXPECT_DOUBLE_EQ(sc["bound"]["post"]["heb_rms_m"].get<double>(), heb_rms(heb, split).heb_rms_m);
@@ -150,11 +165,12 @@ TEST(Report, StreamsJsonIsMergedIntoSummary) {
   const auto j = nlohmann::json::parse(summary_json(rep));
   const auto& st = j["scenarios"]["paper_fr1"]["profiles"]["default"]["streams"];
   ASSERT_TRUE(st.is_object());
-  EXPECT_EQ(st["topics"]["nr5g/imu"]["seq_gaps"], 3);
+  EXPECT_EQ(st["topics"]["nr5g/imu"]["seq_gaps"], 0);
+  EXPECT_EQ(st["topics"]["nr5g/ue_pose"]["flags"]["no_radio"], 0);
   EXPECT_DOUBLE_EQ(st["topics"]["nr5g/localization"]["latency_ms"]["p99"].get<double>(), 4.5);
   EXPECT_TRUE(j["scenarios"]["paper_fr1"]["profiles"]["paper"]["streams"].is_null());
   const std::string md = report_markdown(rep);
-  EXPECT_NE(md.find("| default | nr5g/imu | 2000 | 200.0 | 3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| default | nr5g/imu | 2001 | 200.0 | 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("1.25 / 4.50 / 9.75"), std::string::npos);
 }
 
@@ -172,8 +188,9 @@ TEST(Report, MarkdownHasTheTableLayoutAndThePapersNumbers) {
   EXPECT_NE(md.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | 0.1 ± 0 | 0.52 ± 0.46 | 0.5 ± 0 | 0.3 ± 0 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| 5G positioning (`ue_fix`) | 0.90 ± 0.66 | (not recorded) | 0.1 ± 0 | 0.91 ± 0.65 |"),
+  EXPECT_NE(md.find("| 5G positioning (`ue_fix`) | 0.90 ± 0.66 | 0.2 ± 0 | 0.1 ± 0 | 0.91 ± 0.65 |"),
             std::string::npos);
+  EXPECT_NE(md.find("| EKF (`ue_pose`) | - | 0.4 ± 0 | 0.2 ± 0 | - | 0.4 ± 0 | 0.2 ± 0 |"), std::string::npos);
   EXPECT_NE(md.find("52.87 ± 106.84"), std::string::npos);
   EXPECT_NE(md.find("| HEB bound (RMS, `bound.csv`) | - | 0.01 | 0.01 | - | 0.02 | 0.02 |"), std::string::npos);
   EXPECT_NE(md.find("Eq. 18"), std::string::npos);
@@ -191,10 +208,32 @@ TEST(Report, CommandWritesSummaryAndReportAndPrintsTables) {
   std::string out;
   ASSERT_EQ(run_command(std::string(NR5G_REPORT_BIN) + " " + tmp.path.string(), &out), 0) << out;
   EXPECT_NE(out.find("Table 1 layout"), std::string::npos) << out;
+  EXPECT_NE(out.find("run health: ok (2 runs"), std::string::npos) << out;
   EXPECT_NE(out.find("0.55 ± 0.47"), std::string::npos);
   ASSERT_TRUE(fs::exists(tmp.path / "summary.json"));
   ASSERT_TRUE(fs::exists(tmp.path / "report.md"));
   EXPECT_FALSE(fs::exists(tmp.path / "summary.json.part"));
   EXPECT_NE(slurp(tmp.path / "report.md").find("0.52 ± 0.46"), std::string::npos);
   EXPECT_NO_THROW(load_json(tmp.path / "summary.json"));
+}
+
+TEST(Report, CommandExitsThreeAndPrintsTheCauseOfAFailedRun) {
+  test::TempDir tmp("cmd_failed");
+  test::make_synthetic_run(tmp.path);
+  // factor_graph never initialised: no localization.tum.
+  fs::remove(tmp.path / "paper_fr1" / "default" / "localization.tum");
+  std::string out;
+  const int status = run_command(std::string(NR5G_REPORT_BIN) + " " + tmp.path.string(), &out);
+  ASSERT_TRUE(WIFEXITED(status)) << out;
+  EXPECT_EQ(WEXITSTATUS(status), kExitRunFailed) << out;
+  EXPECT_EQ(kExitRunFailed, 3);
+  EXPECT_NE(out.find("run health: FAILED: 1 of 2 runs"), std::string::npos) << out;
+  EXPECT_NE(out.find("  FAILED paper_fr1/default [incomplete]: factor_graph published no localization\n"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | FAILED [1] |"), std::string::npos) << out;
+  // The report is still written, with the verdict.
+  const auto j = load_json(tmp.path / "summary.json");
+  EXPECT_FALSE(j["health"]["ok"].get<bool>());
+  EXPECT_NE(slurp(tmp.path / "report.md").find("factor_graph published no localization"), std::string::npos);
 }

@@ -55,3 +55,27 @@ TEST(StreamStats, JsonListsEveryTopic) {
   EXPECT_EQ(j["topics"]["nr5g/localization"]["recorded_as"], "localization.tum");
   EXPECT_EQ(j["scenario"], "smoke");
 }
+
+TEST(StreamStats, PoseFlagsAreCountedPerNamedBit) {
+  std::map<std::string, StreamStats> m;
+  m.emplace("nr5g/localization", StreamStats(true, "localization.tum", true));
+  m.emplace("nr5g/imu", StreamStats(false, ""));
+  auto& loc = m.at("nr5g/localization");
+  const uint32_t flags[] = {0, 1, 1, 2, 3, 0, 8};  // no_radio x3, initialising x2, an unnamed bit 3 once
+  uint64_t seq = 0;
+  for (uint32_t f : flags) {
+    loc.add(seq, static_cast<nr5g::time::Ns>(seq) * 5'000'000, 0, 0);
+    loc.add_flags(f);
+    ++seq;
+  }
+  EXPECT_EQ(loc.flagged(), 5u);
+  EXPECT_EQ(loc.flag_count(0), 3u);
+  EXPECT_EQ(loc.flag_count(1), 2u);
+  const auto j = nlohmann::json::parse(nr5g::eval::streams_json(m, {"smoke", "default", 1.0}));
+  const auto& f = j["topics"]["nr5g/localization"]["flags"];
+  EXPECT_EQ(f["any"], 5);
+  EXPECT_EQ(f["no_radio"], 3);
+  EXPECT_EQ(f["initialising"], 2);
+  EXPECT_EQ(f["bit3"], 1);
+  EXPECT_FALSE(j["topics"]["nr5g/imu"].contains("flags"));
+}

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -34,4 +35,18 @@ TEST(Tum, MalformedLineNamesFileAndLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.tum:2"), std::string::npos) << e.what();
   }
+}
+
+TEST(Tum, NonFinitePositionsAreReadNotRejected) {
+  // A diverged estimator writes "nan": the report must score it (health.hpp), not stop.
+  const std::string path = testing::TempDir() + "/nan.tum";
+  std::ofstream(path) << "0.5 nan -nan 1 0 0 0 1\n0.6 inf 2 3 0 0 0 1\n";
+  const auto poses = nr5g::eval::read_tum(path);
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].stamp_ns, 500'000'000);
+  EXPECT_TRUE(std::isnan(poses[0].p.x()));
+  EXPECT_TRUE(std::isnan(poses[0].p.y()));
+  EXPECT_TRUE(std::isinf(poses[1].p.x()));
+  std::ofstream(path) << "nan 1 2 3 0 0 0 1\n";
+  EXPECT_THROW(nr5g::eval::read_tum(path), std::runtime_error);
 }

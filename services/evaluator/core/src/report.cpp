@@ -31,6 +31,14 @@ const ProfileResult* RunReport::profile(const ScenarioResult& s, const std::stri
   return nullptr;
 }
 
+bool RunReport::healthy() const {
+  if (!unfinished_scenarios.empty()) return false;
+  for (const auto& s : scenarios)
+    for (const auto& p : s.profiles)
+      if (!p.health.ok()) return false;
+  return true;
+}
+
 namespace {
 
 constexpr time::Ns kMinNs = INT64_MIN, kMaxNs = INT64_MAX;
@@ -77,8 +85,11 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
   const auto gt_antenna = r.have_antenna ? read_tum((sdir / "ground_truth_antenna.tum").string()) : gt;
   r.segments = find_segments(sdir);
   const time::Ns split = r.segments.known ? r.segments.split_ns : kMaxNs;
+  std::size_t prs_epochs = 0, observable_epochs = 0;  // for the health checks
   if (fs::exists(sdir / "bound.csv")) {
     const auto heb = read_heb((sdir / "bound.csv").string());
+    prs_epochs = heb.size();
+    for (const auto& h : heb) observable_epochs += std::isfinite(h.heb_m) ? 1 : 0;
     r.have_bound = true;
     r.bound_whole = heb_rms(heb);
     r.bound_prior = heb_rms(heb, kMinNs, split - 1);
@@ -100,14 +111,26 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
     ProfileResult p;
     p.name = pdir.filename().string();
     std::vector<fs::path> files;
-    for (const auto& f : fs::directory_iterator(pdir))
-      if (f.is_regular_file() && f.path().extension() == ".tum") files.push_back(f.path());
+    std::vector<std::string> unfinished;  // NAME of each NAME.tum.part
+    for (const auto& f : fs::directory_iterator(pdir)) {
+      if (!f.is_regular_file()) continue;
+      if (f.path().extension() == ".tum") files.push_back(f.path());
+      const std::string fn = f.path().filename().string();
+      if (fn.size() > 9 && fn.compare(fn.size() - 9, 9, ".tum.part") == 0) unfinished.push_back(fn.substr(0, fn.size() - 9));
+    }
     std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
       const int ra = rank_of(a.stem().string()), rb = rank_of(b.stem().string());
       return ra != rb ? ra < rb : a < b;
     });
     const bool have_streams = fs::exists(pdir / "streams.json");
-    if (files.empty() && !have_streams) continue;  // not a profile folder (e.g. plots/)
+    if (files.empty() && unfinished.empty() && !have_streams) continue;  // not a profile folder (e.g. plots/)
+    RunFacts facts;
+    facts.scenario = r.name;
+    facts.profile = p.name;
+    facts.ground_truth_samples = gt.size();
+    facts.have_bound = r.have_bound;
+    facts.prs_epochs = prs_epochs;
+    facts.observable_epochs = observable_epochs;
     for (const auto& f : files) {
       EstimateResult e;
       e.name = f.stem().string();
@@ -117,6 +140,7 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
       const auto est = read_tum(f.string());
       const auto& ref = antenna ? gt_antenna : gt;
       e.track = summarize(est);
+      facts.estimates.push_back(estimate_facts(e.name, ref, est, divergence_limit_m(r.name, e.name)));
       e.whole = error_2d(ref, est);
       if (r.segments.known) {
         e.prior = error_2d(ref, est, kMinNs, split - 1);
@@ -135,6 +159,18 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
       p.estimates.push_back(std::move(e));
     }
     if (have_streams) p.streams_json = read_text(pdir / "streams.json");
+    for (const auto& stem : unfinished) {
+      auto it = std::find_if(facts.estimates.begin(), facts.estimates.end(),
+                             [&](const EstimateFacts& x) { return x.stem == stem; });
+      if (it == facts.estimates.end()) {
+        EstimateFacts x;
+        x.stem = stem;
+        it = facts.estimates.insert(facts.estimates.end(), x);
+      }
+      it->unfinished = true;
+    }
+    facts.streams_json = p.streams_json;
+    p.health = assess_run(facts);
     r.profiles.push_back(std::move(p));
   }
   return r;
@@ -204,6 +240,13 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
   os << "### " << s.name << ": " << (t ? std::string(t->id) + " layout (" + std::string(t->setup) + ")" : "Table 1/2 layout")
      << ", 2D RMSE ± std of the 2D error, m\n\n";
   os << segment_span(s) << "; split from " << (s.segments.known ? s.segments.source : "-") << ".\n\n";
+  // A failed run's column reads FAILED [k]; footnote k below names its causes.
+  int footnotes = 0;
+  const int kp = pp && !pp->health.ok() ? ++footnotes : 0;
+  const int kd = pd && !pd->health.ok() ? ++footnotes : 0;
+  auto ours = [&](const ProfileResult* p, int k, const char* stem, bool post) {
+    return k ? "FAILED [" + std::to_string(k) + "]" : our_cell(p, stem, post, s.segments.known);
+  };
   const std::string paper_hdr = t ? "paper " + std::string(t->id) : "paper";
   os << "| method | prior: " << paper_hdr << " | prior: ours `paper` | prior: ours `default` | post: " << paper_hdr
      << " | post: ours `paper` | post: ours `default` |\n";
@@ -218,9 +261,9 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
     const std::string method = k.label;
     const std::string paper_name = method == "5G positioning" ? "5G Positioning" : method;
     os << "| " << method << " (`" << k.file_stem << "`) | " << paper_cell(paper_name, false) << " | "
-       << our_cell(pp, k.file_stem, false, s.segments.known) << " | " << our_cell(pd, k.file_stem, false, s.segments.known)
-       << " | " << paper_cell(paper_name, true) << " | " << our_cell(pp, k.file_stem, true, s.segments.known) << " | "
-       << our_cell(pd, k.file_stem, true, s.segments.known) << " |\n";
+       << ours(pp, kp, k.file_stem, false) << " | " << ours(pd, kd, k.file_stem, false) << " | "
+       << paper_cell(paper_name, true) << " | " << ours(pp, kp, k.file_stem, true) << " | "
+       << ours(pd, kd, k.file_stem, true) << " |\n";
   }
   const std::string na = "not implemented";
   os << "| LIO-SAM (paper's baseline) | " << paper_cell("LIO-SAM", false) << " | " << na << " | " << na << " | "
@@ -239,6 +282,13 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
   };
   os << "| PCRB radio-inertial, base (RMS, `pcrb.csv`) | - | " << pcrb(pp, false) << " | " << pcrb(pd, false)
      << " | - | " << pcrb(pp, true) << " | " << pcrb(pd, true) << " |\n";
+  if (footnotes) os << "\n";
+  for (const auto& [k, p] : {std::pair{kp, pp}, std::pair{kd, pd}}) {
+    if (!k) continue;
+    os << "FAILED [" << k << "] `" << p->name << "` run:";
+    for (std::size_t i = 0; i < p->health.causes.size(); ++i) os << (i ? "; " : " ") << p->health.causes[i].text;
+    os << "\n";
+  }
   return os.str();
 }
 
@@ -254,12 +304,13 @@ std::string detail_table(const ScenarioResult& s) {
   for (const auto& p : s.profiles)
     for (const auto& e : p.estimates) {
       auto row = [&](const char* seg, const Error2d& x, const BoundStats& b, const PcrbStats& pc) {
+        const std::string profile = p.health.ok() ? p.name : p.name + " (FAILED)";
         if (x.count == 0) {
-          os << "| " << p.name << " | " << e.name << " | " << seg << " | 0 | - | - | - | - | - | - | - | - | - | - |\n";
+          os << "| " << profile << " | " << e.name << " | " << seg << " | 0 | - | - | - | - | - | - | - | - | - | - |\n";
           return;
         }
         const bool pcrb_ok = e.have_pcrb && std::isfinite(pc.base_rms_m) && pc.base_rms_m > 0;
-        os << "| " << p.name << " | " << e.name << " | " << seg << " | " << x.count << " | " << fmt(1, x.rate_hz)
+        os << "| " << profile << " | " << e.name << " | " << seg << " | " << x.count << " | " << fmt(1, x.rate_hz)
            << " | " << m(x.rmse_m) << " | " << m(x.mean_m) << " | " << m(x.std_m) << " | " << m(x.std_x_m) << " / "
            << m(x.std_y_m) << " | " << m(x.mean_x_m) << " / " << m(x.mean_y_m) << " | " << m(x.max_m) << " | "
            << m(x.eq18_as_printed_m2) << " | " << (x.count ? ratio(x.rmse_m, b) : "-") << " | "
@@ -347,6 +398,23 @@ nlohmann::ordered_json pcrb_json(const PcrbStats& b) {
   return {{"samples", b.samples}, {"base_rms_m", num(b.base_rms_m)}, {"antenna_rms_m", num(b.antenna_rms_m)}};
 }
 
+nlohmann::ordered_json health_json(const RunHealth& h) {
+  nlohmann::ordered_json j;
+  j["ok"] = h.ok();
+  j["causes"] = nlohmann::ordered_json::array();
+  for (const auto& c : h.causes)
+    j["causes"].push_back({{"kind", kind_name(c.kind)}, {"check", c.check}, {"subject", c.subject}, {"text", c.text}});
+  j["notes"] = h.notes;
+  return j;
+}
+
+/// Every profile run, for the run-level health lines.
+template <typename F>
+void for_each_run(const RunReport& rep, F f) {
+  for (const auto& s : rep.scenarios)
+    for (const auto& p : s.profiles) f(s, p);
+}
+
 nlohmann::ordered_json paper_json() {
   nlohmann::ordered_json j;
   j["source"] =
@@ -370,9 +438,15 @@ RunReport evaluate_run(const std::string& run_dir) {
   RunReport rep;
   rep.run_dir = run_dir;
   std::vector<fs::path> sdirs;
-  for (const auto& d : fs::directory_iterator(run))
-    if (d.is_directory() && fs::exists(d.path() / "ground_truth.tum")) sdirs.push_back(d.path());
+  for (const auto& d : fs::directory_iterator(run)) {
+    if (!d.is_directory()) continue;
+    if (fs::exists(d.path() / "ground_truth.tum"))
+      sdirs.push_back(d.path());
+    else if (fs::exists(d.path() / "ground_truth.tum.part"))
+      rep.unfinished_scenarios.push_back(d.path().filename().string());
+  }
   std::sort(sdirs.begin(), sdirs.end());
+  std::sort(rep.unfinished_scenarios.begin(), rep.unfinished_scenarios.end());
   for (const auto& s : sdirs) rep.scenarios.push_back(evaluate_scenario(s));
   return rep;
 }
@@ -382,6 +456,25 @@ std::string summary_json(const RunReport& rep) {
   j["schema"] = "nr5g-sam/summary/1";
   j["generated_by"] = "nr5g_report";
   j["run_dir"] = rep.run_dir;
+  {
+    // The run-level verdict (docs/evaluation.md, "Run health"); each profile has its own block too.
+    nlohmann::ordered_json h;
+    std::size_t runs = 0;
+    nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+    for_each_run(rep, [&](const ScenarioResult& s, const ProfileResult& p) {
+      ++runs;
+      if (p.health.ok()) return;
+      nlohmann::ordered_json c = nlohmann::ordered_json::array();
+      for (const auto& x : p.health.causes) c.push_back(x.text);
+      failed.push_back({{"run", s.name + "/" + p.name}, {"causes", c}});
+    });
+    h["ok"] = rep.healthy();
+    h["exit_code"] = rep.exit_code();
+    h["runs"] = runs;
+    h["failed"] = failed;
+    h["unfinished_scenarios"] = rep.unfinished_scenarios;
+    j["health"] = h;
+  }
   j["metrics"] = {
       {"error", "horizontal distance |e_xy| of each estimate sample to the ground truth linearly interpolated at "
                 "its stamp; samples outside the ground truth's span are not scored"},
@@ -443,6 +536,7 @@ std::string summary_json(const RunReport& rep) {
                                       : nlohmann::ordered_json();
         ests[e.name] = std::move(eo);
       }
+      po["health"] = health_json(p.health);
       if (p.streams_json.empty()) {
         po["streams"] = nullptr;
       } else {
@@ -470,6 +564,34 @@ std::string console_tables(const RunReport& rep) {
   return os.str();
 }
 
+std::string console_health(const RunReport& rep) {
+  std::ostringstream os;
+  std::size_t runs = 0, failed = 0, notes = 0;
+  for_each_run(rep, [&](const ScenarioResult&, const ProfileResult& p) {
+    ++runs;
+    failed += p.health.ok() ? 0 : 1;
+    notes += p.health.notes.size();
+  });
+  const std::string note_words =
+      notes ? "; " + std::to_string(notes) + " note" + (notes > 1 ? "s" : "") + " in report.md" : std::string();
+  if (rep.healthy()) {
+    os << "run health: ok (" << runs << " run" << (runs == 1 ? "" : "s") << note_words << ")\n";
+    return os.str();
+  }
+  os << "run health: FAILED: " << failed << " of " << runs << " runs";
+  if (!rep.unfinished_scenarios.empty()) os << ", " << rep.unfinished_scenarios.size() << " scenario(s) unfinished";
+  os << " (nr5g_report exits " << kExitRunFailed << "; causes in report.md and summary.json \"health\"" << note_words
+     << ")\n";
+  for (const auto& u : rep.unfinished_scenarios)
+    os << "  FAILED " << u << " [incomplete]: ground_truth.tum was never finished (ground_truth.tum.part left): "
+       << "the scenario was not scored\n";
+  for_each_run(rep, [&](const ScenarioResult& s, const ProfileResult& p) {
+    for (const auto& c : p.health.causes)
+      os << "  FAILED " << s.name << "/" << p.name << " [" << kind_name(c.kind) << "]: " << c.text << "\n";
+  });
+  return os.str();
+}
+
 std::string report_markdown(const RunReport& rep) {
   std::ostringstream os;
   os << "# nr5g-sam run report: `" << rep.run_dir << "`\n\n"
@@ -493,7 +615,14 @@ std::string report_markdown(const RunReport& rep) {
         "bound for `localization` and `ue_pose`; the HEB is the one for `ue_fix`.\n"
      << "- **Paper columns**: the published Tables 1–2 (sec. 5), reference data in "
         "`services/evaluator/core/include/nr5g/evaluator/paper_reference.hpp`. The paper has no EKF, RSSI or "
-        "bound rows, and our pipeline has no LIO-SAM.\n";
+        "bound rows, and our pipeline has no LIO-SAM.\n"
+     << "- **Run health**: each scenario × profile run is checked for lost samples, missing or thin outputs, "
+        "divergence and degraded pose flags (docs/evaluation.md, \"Run health\"); a failed run's cells read "
+        "FAILED [k] and its causes follow the table.\n";
+  if (!rep.healthy()) os << "\n**" << console_health(rep).substr(0, console_health(rep).find('\n')) << "**\n";
+  for (const auto& u : rep.unfinished_scenarios)
+    os << "\n**FAILED** `" << u << "`: ground_truth.tum was never finished (ground_truth.tum.part left); the "
+       << "scenario was not scored.\n";
   for (const auto& s : rep.scenarios) {
     os << "\n## " << s.name << "\n\n" << paper_table(rep, s) << "\n";
     os << "#### Detail\n\nGround truth: " << s.ground_truth.count << " samples over "
@@ -503,7 +632,12 @@ std::string report_markdown(const RunReport& rep) {
                         : std::string("no bound.csv"))
        << ".\n\n"
        << detail_table(s) << "\n#### Streams (evaluator service)\n\n"
-       << streams_table(s);
+       << streams_table(s) << "\n#### Run health\n\n";
+    for (const auto& p : s.profiles) {
+      os << "- `" << p.name << "`: " << (p.health.ok() ? "ok" : "**FAILED**") << "\n";
+      for (const auto& c : p.health.causes) os << "  - FAILED [" << kind_name(c.kind) << "]: " << c.text << "\n";
+      for (const auto& n : p.health.notes) os << "  - note: " << n << "\n";
+    }
   }
   if (rep.scenarios.empty()) os << "\n(no <scenario>/ground_truth.tum in this run)\n";
   return os.str();

@@ -9,8 +9,8 @@
 
 namespace nr5g::eval {
 
-StreamStats::StreamStats(bool latency, std::string recorded_as)
-    : latency_(latency), recorded_as_(std::move(recorded_as)) {
+StreamStats::StreamStats(bool latency, std::string recorded_as, bool pose_flags)
+    : latency_(latency), recorded_as_(std::move(recorded_as)), pose_flags_(pose_flags) {
   // About 10 min at 200 Hz before the first reallocation.
   if (latency_) latency_ms_.reserve(1u << 17);
 }
@@ -30,6 +30,13 @@ void StreamStats::add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, 
   last_ns_ = stamp_ns;
   ++samples_;
   if (latency_) latency_ms_.push_back(static_cast<float>(static_cast<double>(receive_wall_ns - source_wall_ns) * 1e-6));
+}
+
+void StreamStats::add_flags(uint32_t flags) {
+  if (flags == 0) return;  // the common case
+  ++flagged_;
+  for (std::size_t k = 0; k < flag_counts_.size(); ++k)
+    if (flags & (1u << k)) ++flag_counts_[k];
 }
 
 double StreamStats::rate_hz() const {
@@ -82,6 +89,18 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
       const auto l = s.latency();
       o["latency_ms"] = {{"samples", l.samples}, {"p50", l.p50_ms}, {"p99", l.p99_ms}, {"max", l.max_ms},
                          {"mean", l.mean_ms}};
+    }
+    if (s.counts_flags()) {
+      nlohmann::ordered_json f;
+      f["any"] = s.flagged();
+      uint32_t named = 0;
+      for (const auto& b : kPoseFlagBits) {
+        named |= 1u << b.bit;
+        f[b.name] = s.flag_count(b.bit);
+      }
+      for (int k = 0; k < 32; ++k)
+        if (!(named & (1u << k)) && s.flag_count(k) > 0) f["bit" + std::to_string(k)] = s.flag_count(k);
+      o["flags"] = std::move(f);
     }
     t[name] = std::move(o);
   }

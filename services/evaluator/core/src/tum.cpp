@@ -1,10 +1,11 @@
 #include "nr5g/evaluator/tum.hpp"
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace nr5g::eval {
@@ -51,11 +52,19 @@ std::vector<TumPose> read_tum(const std::string& path) {
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line[0] == '#') continue;
-    std::istringstream is(line);
-    double t, x, y, z, qx, qy, qz, qw;
-    if (!(is >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 8 numbers (stamp x y z qx qy qz qw)");
-    out.push_back({time::from_sec(t), Eigen::Vector3d(x, y, z), Eigen::Quaterniond(qw, qx, qy, qz)});
+    // strtod, not >>: a diverged estimator's "nan" / "-nan" / "inf" position is read (and
+    // scored as beyond any bound, health.hpp), not an error that stops the whole report.
+    double v[8];
+    const char* c = line.c_str();
+    for (double& x : v) {
+      char* end = nullptr;
+      x = std::strtod(c, &end);
+      if (end == c)
+        throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 8 numbers (stamp x y z qx qy qz qw)");
+      c = end;
+    }
+    if (!std::isfinite(v[0])) throw std::runtime_error(path + ":" + std::to_string(n) + ": the stamp is not finite");
+    out.push_back({time::from_sec(v[0]), Eigen::Vector3d(v[1], v[2], v[3]), Eigen::Quaterniond(v[7], v[4], v[5], v[6])});
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nr5g/evaluator/bound.hpp"
+#include "nr5g/evaluator/health.hpp"
 #include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/evaluator/metrics.hpp"
 #include "nr5g/evaluator/segments.hpp"
@@ -37,6 +38,7 @@ struct ProfileResult {
   std::string name;                     // default | paper
   std::vector<EstimateResult> estimates;
   std::string streams_json;             // streams.json's text, empty when absent
+  RunHealth health;                     // health.hpp: the run's checks; !ok() marks its cells FAILED
 };
 
 struct ScenarioResult {
@@ -55,8 +57,14 @@ struct ScenarioResult {
 struct RunReport {
   std::string run_dir;
   std::vector<ScenarioResult> scenarios;  // sorted by name
+  /// <scenario>/ folders with ground_truth.tum.part but no ground_truth.tum: not scored, failed.
+  std::vector<std::string> unfinished_scenarios;
 
   const ProfileResult* profile(const ScenarioResult& s, const std::string& name) const;
+  /// Every run passed its health check (and no scenario was left unfinished).
+  bool healthy() const;
+  /// nr5g_report's exit status for a written report: 0, or kExitRunFailed.
+  int exit_code() const { return healthy() ? 0 : kExitRunFailed; }
 };
 
 /// Scores every <scenario>/ with a ground_truth.tum under run_dir. The split
@@ -74,7 +82,14 @@ std::string summary_json(const RunReport& report);
 std::string report_markdown(const RunReport& report);
 void write_report_markdown(const RunReport& report, const std::string& path);
 
-/// The compact tables nr5g_report prints (the Table 1/2 layout).
+/// The compact tables nr5g_report prints (the Table 1/2 layout). A failed
+/// run's cells read "FAILED [k]", the causes below the table; a clean run's
+/// tables are as they were before the health checks.
 std::string console_tables(const RunReport& report);
+
+/// The health lines nr5g_report prints after the tables: "run health: ok
+/// (N runs)", or one "  FAILED <scenario>/<profile> [<kind>]: <cause>" line
+/// per cause, upstream causes first, then the notes.
+std::string console_health(const RunReport& report);
 
 }  // namespace nr5g::eval

@@ -2,10 +2,12 @@
 // stamp span and observed rate in scenario time, lost samples from
 // header.seq gaps (seq is a per-writer counter), reordering, and for the
 // pose topics the latency from the writer's DDS source timestamp to our
-// callback. add() is O(1) and allocation-free in steady state: it runs in
-// DDS callbacks of 200 Hz streams.
+// callback and how many samples carried each PoseEstimate flag. add() and
+// add_flags() are O(1) and allocation-free in steady state: they run in DDS
+// callbacks of 200 Hz streams.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -15,13 +17,25 @@
 
 namespace nr5g::eval {
 
+/// The bits of PoseEstimate.flags (idl/nr5g_msg.idl, POSE_*; the evaluator
+/// service checks at compile time that they match) with their streams.json
+/// names. A new bit is one more row; unnamed bits are counted as "bit<k>".
+struct PoseFlagBit {
+  int bit;           // mask 1 << bit
+  const char* name;
+};
+inline constexpr std::array<PoseFlagBit, 2> kPoseFlagBits{{{0, "no_radio"}, {1, "initialising"}}};
+
 class StreamStats {
  public:
   /// `latency`: keep per-sample latencies (for p50/p99); `recorded_as`: the
-  /// file the samples go to ("" for counted-only topics such as nr5g/imu).
-  explicit StreamStats(bool latency = false, std::string recorded_as = "");
+  /// file the samples go to ("" for counted-only topics such as nr5g/imu);
+  /// `pose_flags`: count PoseEstimate flags (add_flags) into streams.json.
+  explicit StreamStats(bool latency = false, std::string recorded_as = "", bool pose_flags = false);
 
   void add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns);
+  /// One sample's PoseEstimate.flags (call once per add() on pose topics).
+  void add_flags(uint32_t flags);
 
   uint64_t samples() const { return samples_; }
   /// Samples missing between consecutive seqs (seq jumps forward by > 1).
@@ -43,10 +57,17 @@ class StreamStats {
   Latency latency() const;
   bool keeps_latency() const { return latency_; }
   const std::string& recorded_as() const { return recorded_as_; }
+  bool counts_flags() const { return pose_flags_; }
+  /// Samples with any flag set; samples with bit k set.
+  uint64_t flagged() const { return flagged_; }
+  uint64_t flag_count(int bit) const { return bit >= 0 && bit < 32 ? flag_counts_[static_cast<std::size_t>(bit)] : 0; }
 
  private:
   bool latency_;
   std::string recorded_as_;
+  bool pose_flags_;
+  uint64_t flagged_ = 0;
+  std::array<uint64_t, 32> flag_counts_{};
   uint64_t samples_ = 0, seq_gaps_ = 0, seq_ooo_ = 0, stamp_ooo_ = 0;
   uint64_t last_seq_ = 0;
   time::Ns first_ns_ = 0, last_ns_ = 0, min_ns_ = 0, max_ns_ = 0;
@@ -59,7 +80,8 @@ struct StreamsContext {
 };
 
 /// streams.json: {"schema", "scenario", "profile", "wall_duration_s",
-/// "topics": {TOPIC: {...}}}. Written through NAME.part; throws std::runtime_error.
+/// "topics": {TOPIC: {...}}}; pose topics have "flags": {"any", NAME: count
+/// per kPoseFlagBits row, "bit<k>" for other bits that occurred}. Written through NAME.part; throws std::runtime_error.
 std::string streams_json(const std::map<std::string, StreamStats>& topics, const StreamsContext& ctx);
 void write_streams_json(const std::string& path, const std::map<std::string, StreamStats>& topics,
                         const StreamsContext& ctx);

@@ -1,0 +1,268 @@
+// Run health (health.hpp, docs/evaluation.md "Run health"): the synthetic run
+// (synthetic_run.hpp) is clean; each test breaks one thing the way a busy
+// machine or a broken estimator does and checks the named cause, the FAILED
+// cells and the exit status.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "nr5g/evaluator/health.hpp"
+#include "nr5g/evaluator/report.hpp"
+#include "synthetic_run.hpp"
+
+using namespace nr5g::eval;
+namespace fs = std::filesystem;
+using nr5g::time::Ns;
+
+namespace {
+
+const ProfileResult& profile(const RunReport& rep, const std::string& name) {
+  const auto* p = rep.profile(rep.scenarios.at(0), name);
+  if (!p) throw std::runtime_error("no profile " + name);
+  return *p;
+}
+
+std::vector<std::string> cause_texts(const RunHealth& h) {
+  std::vector<std::string> v;
+  for (const auto& c : h.causes) v.push_back(c.text);
+  return v;
+}
+
+fs::path default_dir(const test::TempDir& tmp) { return tmp.path / "paper_fr1" / "default"; }
+
+/// The synthetic run with default/streams.json changed by `edit`.
+void edit_streams(const test::TempDir& tmp, const std::function<void(nlohmann::ordered_json&)>& edit) {
+  auto j = test::clean_streams_json();
+  edit(j);
+  test::write_json(default_dir(tmp) / "streams.json", j);
+}
+
+}  // namespace
+
+TEST(Health, CleanRunIsOkAndItsTablesAreUnchanged) {
+  test::TempDir tmp("health_clean");
+  test::make_synthetic_run(tmp.path);
+  const auto rep = evaluate_run(tmp.path.string());
+  ASSERT_EQ(rep.scenarios.size(), 1u);
+  for (const auto& p : rep.scenarios[0].profiles) {
+    SCOPED_TRACE(p.name);
+    EXPECT_TRUE(p.health.checked);
+    EXPECT_TRUE(p.health.ok()) << ::testing::PrintToString(cause_texts(p.health));
+  }
+  EXPECT_TRUE(rep.healthy());
+  EXPECT_EQ(rep.exit_code(), 0);
+  // The paper profile has no streams.json (a batch run): a note, not a failure.
+  ASSERT_EQ(profile(rep, "paper").health.notes.size(), 1u);
+  EXPECT_NE(profile(rep, "paper").health.notes[0].find("no streams.json"), std::string::npos);
+  EXPECT_TRUE(profile(rep, "default").health.notes.empty())
+      << ::testing::PrintToString(profile(rep, "default").health.notes);
+  // The tables of a clean run are the tables of a run never assessed: no marker.
+  RunReport unassessed = rep;
+  for (auto& s : unassessed.scenarios)
+    for (auto& p : s.profiles) p.health = RunHealth{};
+  EXPECT_EQ(console_tables(rep), console_tables(unassessed));
+  const std::string tables = console_tables(rep);
+  EXPECT_EQ(tables.find("FAILED"), std::string::npos) << tables;
+  EXPECT_NE(tables.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | 0.1 ± 0 | 0.52 ± 0.46 | 0.5 ± 0 | 0.3 ± 0 |"),
+            std::string::npos)
+      << tables;
+  EXPECT_EQ(console_health(rep), "run health: ok (2 runs; 1 note in report.md)\n");
+  const auto j = nlohmann::json::parse(summary_json(rep));
+  EXPECT_TRUE(j["health"]["ok"].get<bool>());
+  EXPECT_EQ(j["health"]["exit_code"], 0);
+  EXPECT_EQ(j["health"]["runs"], 2);
+  EXPECT_TRUE(j["health"]["failed"].empty());
+  EXPECT_TRUE(j["scenarios"]["paper_fr1"]["profiles"]["default"]["health"]["ok"].get<bool>());
+}
+
+TEST(Health, MissingFixesFailWithTheCause) {
+  test::TempDir tmp("health_fixes");
+  test::make_synthetic_run(tmp.path);
+  // ue_receiver fell behind after 1.8 s: 45 of the 250 observable epochs have a fix.
+  test::write_track(default_dir(tmp) / "ue_fix.tum", 40'000'000, [](Ns) { return Eigen::Vector3d(0, 0.1, 1); },
+                    [](Ns t) { return t < 1'800'000'000; });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text, "ue_receiver fell behind: 82 % of fixes missing (205 of 250 PRS epochs)");
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Overload);
+  EXPECT_EQ(h.causes[0].subject, "ue_fix");
+  EXPECT_TRUE(profile(rep, "paper").health.ok());
+  EXPECT_FALSE(rep.healthy());
+  EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+  // The default column reads FAILED [1] in every row; the paper column keeps its numbers.
+  const std::string tables = console_tables(rep);
+  EXPECT_NE(tables.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | FAILED [1] | 0.52 ± 0.46 | 0.5 ± 0 | "
+                        "FAILED [1] |"),
+            std::string::npos)
+      << tables;
+  EXPECT_NE(tables.find("FAILED [1] `default` run: ue_receiver fell behind: 82 % of fixes missing"), std::string::npos)
+      << tables;
+  EXPECT_NE(console_health(rep).find(
+                "  FAILED paper_fr1/default [overload]: ue_receiver fell behind: 82 % of fixes missing (205 of 250 "
+                "PRS epochs)\n"),
+            std::string::npos)
+      << console_health(rep);
+  const std::string md = report_markdown(rep);
+  EXPECT_NE(md.find("| default (FAILED) | ue_fix | whole |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- `default`: **FAILED**"), std::string::npos) << md;
+}
+
+TEST(Health, FewMissingFixesAreANoteNotAFailure) {
+  test::TempDir tmp("health_fewfixes");
+  test::make_synthetic_run(tmp.path);
+  // 10 epochs dropped, 9 of them observable (the kept fix at bound.csv's NaN epoch
+  // counts): 4 %, under the 10 % threshold.
+  test::write_track(default_dir(tmp) / "ue_fix.tum", 40'000'000, [](Ns) { return Eigen::Vector3d(0, 0.1, 1); },
+                    [](Ns t) { return t < 4'000'000'000 || t >= 4'400'000'000; });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  EXPECT_TRUE(h.ok()) << ::testing::PrintToString(cause_texts(h));
+  ASSERT_EQ(h.notes.size(), 1u);
+  EXPECT_EQ(h.notes[0], "ue_fix: 4 % of fixes missing (9 of 250 PRS epochs), under the 10 % threshold");
+  EXPECT_EQ(rep.exit_code(), 0);
+}
+
+TEST(Health, MissingLocalizationFails) {
+  test::TempDir tmp("health_noloc");
+  test::make_synthetic_run(tmp.path);
+  fs::remove(default_dir(tmp) / "localization.tum");
+  edit_streams(tmp, [](auto& j) { j["topics"]["nr5g/localization"]["samples"] = 0; });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text, "factor_graph published no localization");
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Incomplete);
+  EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+}
+
+TEST(Health, LocalizationThatStopsEarlyFails) {
+  test::TempDir tmp("health_thinloc");
+  test::make_synthetic_run(tmp.path);
+  test::write_track(default_dir(tmp) / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
+                    [](Ns t) { return t < 4'000'000'000; });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text,
+            "factor_graph fell behind or stopped: localization covers 40 % of the run (800 of 2001 ground-truth "
+            "samples)");
+}
+
+TEST(Health, EkfDriftingToKilometresIsDiverged) {
+  test::TempDir tmp("health_drift");
+  test::make_synthetic_run(tmp.path);
+  // 20 m/s^2 of drift: 2 km after 10 s, beyond the 50 m bound from t = 1.58 s.
+  auto drift = [](Ns t) {
+    const double s = nr5g::time::to_sec(t);
+    return Eigen::Vector3d(20.0 * s * s, 0, 0);
+  };
+  test::write_track(default_dir(tmp) / "ue_pose.tum", 5'000'000, drift);
+  std::size_t beyond = 0;
+  for (Ns t = 0; t <= test::kEndNs; t += 5'000'000) beyond += drift(t).x() > 50.0 ? 1 : 0;
+  ASSERT_EQ(beyond, 1684u);
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text, "ue_pose diverged: 2D error > 50 m over 84 % of the run (1684 of 2001 samples)");
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Estimate);
+  EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+}
+
+TEST(Health, DivergenceBoundIsTheSmallerOf50mAnd100xThePaper) {
+  EXPECT_DOUBLE_EQ(divergence_limit_m("paper_fr1", "ue_fix"), 50.0);        // 100 x 0.91 m
+  EXPECT_DOUBLE_EQ(divergence_limit_m("paper_fr2", "ue_fix"), 22.0);        // 100 x 0.22 m
+  EXPECT_DOUBLE_EQ(divergence_limit_m("field_fr2", "localization"), 23.0);  // 100 x 0.23 m (prior)
+  EXPECT_DOUBLE_EQ(divergence_limit_m("paper_fr2", "ue_pose"), 50.0);       // the paper has no EKF row
+  EXPECT_DOUBLE_EQ(divergence_limit_m("smoke", "localization"), 50.0);      // no table
+}
+
+TEST(Health, ABriefSpikeOrANanIsCounted) {
+  test::TempDir tmp("health_spike");
+  test::make_synthetic_run(tmp.path);
+  // 10 samples (0.5 %) 100 m off: a note. A NaN position counts as beyond the bound.
+  test::write_track(default_dir(tmp) / "ue_pose.tum", 5'000'000, [](Ns t) {
+    if (t == 5'000'000'000) return Eigen::Vector3d(std::nan(""), 0, 0);
+    return t > 3'000'000'000 && t <= 3'045'000'000 ? Eigen::Vector3d(100, 0, 0) : Eigen::Vector3d(0, 0.2, 0);
+  });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  EXPECT_TRUE(h.ok()) << ::testing::PrintToString(cause_texts(h));
+  ASSERT_EQ(h.notes.size(), 1u);
+  EXPECT_EQ(h.notes[0], "ue_pose: 2D error > 50 m over 0.5 % of the run (10 of 2001 samples), under the 1 % threshold");
+}
+
+TEST(Health, StreamLossesFail) {
+  test::TempDir tmp("health_loss");
+  test::make_synthetic_run(tmp.path);
+  edit_streams(tmp, [](auto& j) {
+    j["topics"]["nr5g/imu"]["seq_gaps"] = 3;
+    j["topics"]["nr5g/ue_fix"]["seq_gaps"] = 2;
+    // Derived pairs are not DDS streams: their gaps are not losses.
+    j["topics"]["imu->localization"] = {{"samples", 10}, {"seq_gaps", 1000}};
+  });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text,
+            "DDS lost 5 samples on the way to the evaluator (header.seq gaps: nr5g/imu 3, nr5g/ue_fix 2)");
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Overload);
+  EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+}
+
+TEST(Health, DegradedPoseFlagsFailOverAMaterialPartOfTheRun) {
+  test::TempDir tmp("health_flags");
+  test::make_synthetic_run(tmp.path);
+  edit_streams(tmp, [](auto& j) {
+    j["topics"]["nr5g/localization"]["flags"] = {{"any", 800}, {"no_radio", 800}, {"initialising", 0}};
+    j["topics"]["nr5g/ue_pose"]["flags"] = {{"any", 20}, {"no_radio", 20}, {"initialising", 0}};
+  });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  // The allowance: 10 % plus the outage epochs (1 of bound.csv's 251 has no HEB).
+  EXPECT_EQ(h.causes[0].text,
+            "localization coasted without radio over 40 % of its samples (800 of 2001, flag no_radio; allowed 10 %, "
+            "with the scenario's outages)");
+  ASSERT_EQ(h.notes.size(), 1u);
+  EXPECT_NE(h.notes[0].find("ue_pose coasted without radio over 1.0 % of its samples"), std::string::npos) << h.notes[0];
+}
+
+TEST(Health, UnfinishedFilesFail) {
+  test::TempDir tmp("health_part");
+  test::make_synthetic_run(tmp.path);
+  fs::rename(default_dir(tmp) / "ue_pose.tum", default_dir(tmp) / "ue_pose.tum.part");
+  // A scenario whose ground truth was never closed is not scored, and fails the run.
+  fs::create_directories(tmp.path / "paper_fr2");
+  std::ofstream(tmp.path / "paper_fr2" / "ground_truth.tum.part") << "0 0 0 0 0 0 0 1\n";
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text,
+            "ue_pose.tum was never finished (ue_pose.tum.part left): the evaluator did not shut down cleanly");
+  EXPECT_EQ(rep.unfinished_scenarios, std::vector<std::string>{"paper_fr2"});
+  EXPECT_NE(console_health(rep).find("  FAILED paper_fr2 [incomplete]: ground_truth.tum was never finished"),
+            std::string::npos);
+  const auto j = nlohmann::json::parse(summary_json(rep));
+  EXPECT_EQ(j["health"]["unfinished_scenarios"][0], "paper_fr2");
+}
+
+TEST(Health, SummaryJsonHasTheCauses) {
+  test::TempDir tmp("health_summary");
+  test::make_synthetic_run(tmp.path);
+  fs::remove(default_dir(tmp) / "localization.tum");
+  edit_streams(tmp, [](auto& j) { j["topics"]["nr5g/imu"]["seq_gaps"] = 7; });
+  const auto j = nlohmann::json::parse(summary_json(evaluate_run(tmp.path.string())));
+  EXPECT_FALSE(j["health"]["ok"].get<bool>());
+  EXPECT_EQ(j["health"]["exit_code"], kExitRunFailed);
+  ASSERT_EQ(j["health"]["failed"].size(), 1u);
+  EXPECT_EQ(j["health"]["failed"][0]["run"], "paper_fr1/default");
+  const auto& ph = j["scenarios"]["paper_fr1"]["profiles"]["default"]["health"];
+  EXPECT_FALSE(ph["ok"].get<bool>());
+  ASSERT_EQ(ph["causes"].size(), 2u);
+  // Upstream first: the losses, then the missing output.
+  EXPECT_EQ(ph["causes"][0]["check"], "stream_loss");
+  EXPECT_EQ(ph["causes"][0]["kind"], "overload");
+  EXPECT_EQ(ph["causes"][1]["text"], "factor_graph published no localization");
+  EXPECT_EQ(ph["causes"][1]["kind"], "incomplete");
+  EXPECT_TRUE(j["scenarios"]["paper_fr1"]["profiles"]["paper"]["health"]["ok"].get<bool>());
+}
