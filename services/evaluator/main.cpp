@@ -1,8 +1,9 @@
 // evaluator: records ground truth and every estimate topic into the run's
 // results folder as TUM files (docs/evaluation.md), the scenario's prior/post
 // split as segments.json, and at shutdown what it saw of each stream
-// (streams.json: rates, lost samples, reordering, pose latency). nr5g_report
-// scores the files; the recording is what everything else is checked from.
+// (streams.json: rates, lost samples, reordering, pose latency, pose flags).
+// nr5g_report scores the files and checks the run's health from them; the
+// recording is what everything else is checked from.
 #include <algorithm>
 #include <deque>
 #include <map>
@@ -24,6 +25,10 @@ using nr5g::eval::TumPose;
 using nr5g::eval::TumWriter;
 
 using nr5g::dds::to_eigen;
+
+// streams.json names the PoseEstimate flag bits from the DDS-free core's table.
+static_assert((1u << nr5g::eval::kPoseFlagBits[0].bit) == nr5g::msg::POSE_NO_RADIO, "kPoseFlagBits vs the IDL");
+static_assert((1u << nr5g::eval::kPoseFlagBits[1].bit) == nr5g::msg::POSE_INITIALISING, "kPoseFlagBits vs the IDL");
 
 /// One recorded stream: its TUM file and the span it covers.
 struct Track {
@@ -79,8 +84,8 @@ int main(int argc, char** argv) {
     std::deque<std::pair<nr5g::time::Ns, nr5g::time::Ns>> imu_sent;  // (stamp, source wall), last 4 s at 200 Hz
     streams.emplace(topic::kUeFix.name, StreamStats(false, "ue_fix.tum"));
     streams.emplace(topic::kRssiPose.name, StreamStats(false, "rssi_pose.tum"));
-    streams.emplace(topic::kUePose.name, StreamStats(true, "ue_pose.tum"));
-    streams.emplace(topic::kLocalization.name, StreamStats(true, "localization.tum"));
+    streams.emplace(topic::kUePose.name, StreamStats(true, "ue_pose.tum", true));
+    streams.emplace(topic::kLocalization.name, StreamStats(true, "localization.tum", true));
     nr5g::time::Ns wall_first_ns = 0, wall_last_ns = 0;
     auto count = [&](StreamStats& s, const auto& header, const nr5g::dds::ReceiveInfo& ri) {
       if (wall_first_ns == 0) wall_first_ns = ri.receive_wall_ns;
@@ -92,6 +97,7 @@ int main(int argc, char** argv) {
       return [&, name](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
         if (m.robot_id() != scenario.robot_id) return;
         count(stats, m.header(), ri);
+        stats.add_flags(m.flags());  // degraded-flag fractions for nr5g_report's health check
         track(name, layout.estimate_tum(name)).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW())});
       };
     };
