@@ -144,8 +144,45 @@ TEST(Health, LocalizationThatStopsEarlyFails) {
   const auto& h = profile(rep, "default").health;
   ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
   EXPECT_EQ(h.causes[0].text,
-            "factor_graph fell behind or stopped: localization covers 40 % of the run (800 of 2001 ground-truth "
-            "samples)");
+            "factor_graph fell behind or stopped: localization covers 40 % of the run after its first sample (800 "
+            "of 2001 ground-truth samples)");
+}
+
+TEST(Health, ALateStartIsAllowedUpToAQuarterOfTheRunOrAMinute) {
+  // In the 10 s synthetic run the allowance is 60 s: a start 4 s in is fine ...
+  test::TempDir tmp("health_late");
+  test::make_synthetic_run(tmp.path);
+  test::write_track(default_dir(tmp) / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
+                    [](Ns t) { return t >= 4'000'000'000; });
+  const auto rep = evaluate_run(tmp.path.string());
+  EXPECT_TRUE(profile(rep, "default").health.ok()) << ::testing::PrintToString(cause_texts(profile(rep, "default").health));
+  // ... and with a 2 s allowance it is not.
+  HealthThresholds t;
+  t.max_start_s = 2.0;
+  RunFacts f;
+  f.scenario = "paper_fr1";
+  f.profile = "default";
+  f.ground_truth_samples = test::kGtSamples;
+  f.ground_truth_first_ns = 0;
+  f.ground_truth_last_ns = test::kEndNs;
+  for (const char* stem : {"ue_fix", "ue_pose"}) {
+    EstimateFacts e;
+    e.stem = stem;
+    e.present = true;
+    e.samples = e.scored = e.reference_since_first = test::kGtSamples;
+    f.estimates.push_back(e);
+  }
+  EstimateFacts loc;
+  loc.stem = "localization";
+  loc.present = true;
+  loc.samples = loc.scored = loc.reference_since_first = 1201;
+  loc.first_ns = 4'000'000'000;
+  f.estimates.push_back(loc);
+  const auto h = assess_run(f, t);
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text,
+            "factor_graph initialised late: the first localization sample at t = 4.0 s, 40 % into the run; allowed 2 s");
+  EXPECT_EQ(h.causes[0].check, "output_late");
 }
 
 TEST(Health, EkfDriftingToKilometresIsDiverged) {

@@ -90,10 +90,15 @@ EstimateFacts estimate_facts(const std::string& stem, const std::vector<TumPose>
   for (const auto& e : estimate) {
     Eigen::Vector3d p;
     if (!interpolate(reference, e.stamp_ns, p)) continue;
+    if (f.scored == 0) f.first_ns = e.stamp_ns;
     ++f.scored;
     const double d = (e.p - p).head<2>().norm();
     if (!std::isfinite(d) || d > limit_m) ++f.beyond;  // NaN compares false: count it explicitly
   }
+  if (f.scored > 0)
+    f.reference_since_first = static_cast<std::size_t>(
+        reference.end() - std::lower_bound(reference.begin(), reference.end(), f.first_ns,
+                                           [](const TumPose& a, time::Ns b) { return a.stamp_ns < b; }));
   return f;
 }
 
@@ -185,14 +190,25 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
         h.notes.push_back(std::string(out.stem) + ": " + pct(frac) + " of fixes missing (" + counts +
                           "), under the " + pct(t.max_missing_fix_fraction) + " threshold");
     } else if (out.rate == ExpectedOutput::Rate::ImuSample) {
-      const std::size_t expected = run.ground_truth_samples;
-      const double cov = expected ? static_cast<double>(std::min(e->scored, expected)) / static_cast<double>(expected)
-                                  : 1.0;
-      const std::string counts = std::to_string(std::min(e->scored, expected)) + " of " + std::to_string(expected);
+      // Started in time (initialisation takes seconds; the paper profile's smoother ~41 s) ...
+      const double run_s = time::to_sec(run.ground_truth_last_ns - run.ground_truth_first_ns);
+      const double start_s = time::to_sec(e->first_ns - run.ground_truth_first_ns);
+      const double allowed_s = std::max(t.max_start_s, t.max_start_fraction * run_s);
+      char when[96];
+      std::snprintf(when, sizeof when, "t = %.1f s, %s into the run; allowed %.0f s", start_s,
+                    pct(run_s > 0 ? start_s / run_s : 0.0).c_str(), allowed_s);
+      if (e->scored > 0 && start_s > allowed_s)
+        cause(K::Overload, "output_late", out.stem,
+              std::string(out.producer) + " initialised late: the first " + out.stem + " sample at " + when);
+      // ... and kept up from then on.
+      const std::size_t expected = e->reference_since_first;
+      const std::size_t have = std::min(e->scored, expected);
+      const double cov = expected ? static_cast<double>(have) / static_cast<double>(expected) : 1.0;
+      const std::string counts = std::to_string(have) + " of " + std::to_string(expected);
       if (cov < t.min_pose_coverage)
         cause(K::Overload, "output_rate", out.stem,
               std::string(out.producer) + " fell behind or stopped: " + out.stem + " covers " + pct(cov) +
-                  " of the run (" + counts + " ground-truth samples)");
+                  " of the run after its first sample (" + counts + " ground-truth samples)");
     }
   }
   for (auto& c : missing) h.causes.push_back(std::move(c));

@@ -128,6 +128,8 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
     facts.scenario = r.name;
     facts.profile = p.name;
     facts.ground_truth_samples = gt.size();
+    facts.ground_truth_first_ns = r.gt_first_ns;
+    facts.ground_truth_last_ns = r.gt_last_ns;
     facts.have_bound = r.have_bound;
     facts.prs_epochs = prs_epochs;
     facts.observable_epochs = observable_epochs;

@@ -25,8 +25,13 @@ struct HealthThresholds {
   std::size_t max_lost_samples = 0;
   /// ue_fix: PRS epochs with a finite HEB (bound.csv) that have no fix.
   double max_missing_fix_fraction = 0.10;
-  /// ue_pose / localization: samples over the ground truth's samples (both at the IMU rate).
+  /// ue_pose / localization: from their first sample on, samples over the ground truth's
+  /// samples (both at the IMU rate) ...
   double min_pose_coverage = 0.90;
+  /// ... and that first sample no later than max(this, max_start_fraction of the run) after
+  /// the ground truth's first (the paper profile's smoother starts ~41 s in on paper_fr1).
+  double max_start_s = 60.0;
+  double max_start_fraction = 0.25;
   /// The sanity bound on the 2D error: min(divergence_max_m, divergence_paper_factor x the
   /// paper's RMSE for that method and frequency range, where the paper has one) ...
   double divergence_max_m = 50.0;
@@ -63,6 +68,8 @@ struct EstimateFacts {
   bool unfinished = false;         // NAME.tum.part left (the writer never closed it)
   std::size_t samples = 0;         // lines in NAME.tum
   std::size_t scored = 0;          // samples inside the ground truth's span
+  time::Ns first_ns = 0;           // the first scored sample's stamp
+  std::size_t reference_since_first = 0;  // reference samples from first_ns on
   double limit_m = 0.0;            // the sanity bound on the 2D error
   std::size_t beyond = 0;          // scored samples with |e_xy| > limit_m or a non-finite position
 };
@@ -71,6 +78,7 @@ struct EstimateFacts {
 struct RunFacts {
   std::string scenario, profile;
   std::size_t ground_truth_samples = 0;
+  time::Ns ground_truth_first_ns = 0, ground_truth_last_ns = 0;
   bool have_bound = false;          // bound.csv
   std::size_t prs_epochs = 0;       // its rows
   std::size_t observable_epochs = 0;  // rows with a finite HEB (some gNB transmitted, position observable)
