@@ -303,3 +303,16 @@ TEST(Health, SummaryJsonHasTheCauses) {
   EXPECT_EQ(ph["causes"][1]["kind"], "incomplete");
   EXPECT_TRUE(j["scenarios"]["paper_fr1"]["profiles"]["paper"]["health"]["ok"].get<bool>());
 }
+
+TEST(Health, AnOutputOutsideTheGroundTruthSpanIsMissing) {
+  test::TempDir tmp("health_outside");
+  test::make_synthetic_run(tmp.path);
+  {
+    TumWriter w((default_dir(tmp) / "ue_pose.tum").string());
+    for (Ns t = 20'000'000'000; t < 21'000'000'000; t += 5'000'000) w.write({t, {0, 0, 0}, Eigen::Quaterniond::Identity()});
+  }
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].text, "pose_fusion published 200 ue_pose samples, none inside the ground truth's span");
+}

@@ -189,6 +189,10 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
       else if (miss > 0)
         h.notes.push_back(std::string(out.stem) + ": " + pct(frac) + " of fixes missing (" + counts +
                           "), under the " + pct(t.max_missing_fix_fraction) + " threshold");
+    } else if (out.rate == ExpectedOutput::Rate::ImuSample && e->scored == 0) {
+      cause(K::Incomplete, "output_missing", out.stem,
+            std::string(out.producer) + " published " + std::to_string(e->samples) + " " + out.stem +
+                " samples, none inside the ground truth's span");
     } else if (out.rate == ExpectedOutput::Rate::ImuSample) {
       // Started in time (initialisation takes seconds; the paper profile's smoother ~41 s) ...
       const double run_s = time::to_sec(run.ground_truth_last_ns - run.ground_truth_first_ns);
@@ -197,7 +201,7 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
       char when[96];
       std::snprintf(when, sizeof when, "t = %.1f s, %s into the run; allowed %.0f s", start_s,
                     pct(run_s > 0 ? start_s / run_s : 0.0).c_str(), allowed_s);
-      if (e->scored > 0 && start_s > allowed_s)
+      if (start_s > allowed_s)
         cause(K::Overload, "output_late", out.stem,
               std::string(out.producer) + " initialised late: the first " + out.stem + " sample at " + when);
       // ... and kept up from then on.
