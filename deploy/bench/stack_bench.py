@@ -31,6 +31,7 @@ def run(rate, scenario, profile, build, domain):
     out = tempfile.mkdtemp(prefix="nr5g_bench_")
     cmd = [os.path.join(build, "bin", "nr5g_launch"), os.path.join(ROOT, "deploy/stacks/experiment.yaml"),
            "--set", f"scenario={scenario}", "--set", f"profile={profile}", "--set", f"rate={rate}",
+           "--set", "lockstep=", "--set", "hold=0",  # real-time mode: wall-clock pacing only
            "--set", f"out={out}", "--set", f"domain={domain}", "--log-dir", os.path.join(out, "logs"),
            "--timeout", "900"]
     t0 = time.monotonic()

@@ -203,3 +203,50 @@ TEST_F(E2e, LoadedMachineGivesTheSameEstimatesAndLosesNothing) {
     EXPECT_NEAR(l, q, 0.01 * q) << est << ": quiet " << q << " m, loaded " << l << " m";
   }
 }
+
+// Issue 13: a real-time run far beyond what the machine can do (smoke at
+// 100x, wall-clock pacing, no lockstep) loses data; the report must say so
+// by name and exit 3, and no estimator may publish a diverged state.
+class Overload : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = testing::TempDir() + "/e2e_overload";
+    fs::remove_all(out_);
+    auto [code, log] = nr5g::test::run(
+        {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
+         "scenario=smoke", "--set", "rate=100", "--set", "lockstep=", "--set", "hold=0", "--set", "out=" + out_,
+         "--set", "domain=136", "--timeout", "150"},
+        {}, std::chrono::seconds(180));
+    code_ = code;
+    log_ = log;
+    auto [rcode, rlog] = nr5g::test::run({nr5g::test::bin("nr5g_report"), out_}, {}, std::chrono::seconds(60));
+    report_code_ = rcode;
+    report_log_ = rlog;
+  }
+  static std::string out_, log_, report_log_;
+  static int code_, report_code_;
+};
+std::string Overload::out_, Overload::log_, Overload::report_log_;
+int Overload::code_ = -1, Overload::report_code_ = -1;
+
+TEST_F(Overload, RealTimeRunBeyondTheMachineFailsLoudlyWithTheCause) {
+  ASSERT_EQ(code_, 0) << "the stack itself must survive the overload:\n" << log_;
+  EXPECT_EQ(report_code_, 3) << report_log_;
+  EXPECT_NE(report_log_.find("FAILED smoke/default"), std::string::npos) << report_log_;
+  EXPECT_NE(report_log_.find("[overload]"), std::string::npos) << "the cause is named as an overload:\n"
+                                                               << report_log_;
+}
+
+TEST_F(Overload, NoEstimatorPublishesADivergedState) {
+  ASSERT_EQ(code_, 0) << log_;
+  // Whatever the estimators published stays within a metre of the truth:
+  // with its input starved an estimator may coast or stop, never drift off.
+  for (const char* est : {"ue_pose", "localization"}) {
+    const std::string path = out_ + "/smoke/default/" + std::string(est) + ".tum";
+    if (!fs::exists(path)) continue;  // publishing nothing is allowed
+    const auto gt = nr5g::eval::read_tum(out_ + "/smoke/ground_truth.tum");
+    const auto e = nr5g::eval::error_2d(gt, nr5g::eval::read_tum(path));
+    std::printf("overloaded %-12s 2D RMSE %.4f m, max %.4f m over %zu samples\n", est, e.rmse_m, e.max_m, e.count);
+    EXPECT_LT(e.max_m, 1.0) << est;
+  }
+}
