@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Cholesky>
 
@@ -50,6 +51,9 @@ void Ekf::reset(time::Ns stamp_ns, const NavState& x, const Mat15& P, bool headi
   initialised_ = true;
   heading_initialised_ = heading_known;
   heading_track_.clear();
+  consecutive_fix_rejects_ = 0;
+  rejected_.clear();
+  last_accepted_fix_ns_ = stamp_ns;  // the caller's state counts as fresh
 }
 
 void Ekf::process_imu(const sim::ImuSample& imu) {
@@ -106,14 +110,27 @@ void Ekf::process_imu(const sim::ImuSample& imu) {
   }
 }
 
-void Ekf::initialise_from_fix(const PositionFix& fix) {
-  const Eigen::Matrix3d level =
-      level_count_ > 0 ? so3::level_from_specific_force(level_sum_ / static_cast<double>(level_count_))
-                       : Eigen::Matrix3d::Identity();
-  const Eigen::Vector2d rp = so3::roll_pitch_of(level);
-  heading_initialised_ = cfg_.initial_yaw_rad.has_value();
+void Ekf::initialise_from_fix(const PositionFix& fix, bool reinit) {
+  Eigen::Vector2d rp;
+  double yaw = cfg_.initial_yaw_rad.value_or(0.0);
+  if (reinit) {
+    // Roll and pitch come from gravity (updates at rest, the IMU), not from
+    // the fixes, so they are the part of the state a fix disagreement does
+    // not discredit; keep them (with the start-up sigma) and the yaw value
+    // (with the no-heading sigma). Everything else restarts from the prior.
+    rp = so3::roll_pitch_of(x_.R_BtoW);
+    yaw = so3::yaw_of(x_.R_BtoW);
+    heading_initialised_ = false;
+  } else {
+    const Eigen::Matrix3d level =
+        level_count_ > 0 ? so3::level_from_specific_force(level_sum_ / static_cast<double>(level_count_))
+                         : Eigen::Matrix3d::Identity();
+    rp = so3::roll_pitch_of(level);
+    heading_initialised_ = cfg_.initial_yaw_rad.has_value();
+  }
+  const double dt = time::to_sec(fix.stamp_ns - last_imu_.stamp_ns);  // <= 0: the fix is not ahead
   x_ = NavState{};
-  x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), cfg_.initial_yaw_rad.value_or(0.0));
+  x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
   x_.p_BinW = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB);
   P_.setZero();
   const double s_rp = 0.03;
@@ -122,13 +139,105 @@ void Ekf::initialise_from_fix(const PositionFix& fix) {
   P_.block<3, 3>(kP, kP) = fix.cov;
   if (fix.planar) P_(kP + 2, kP + 2) = 1.0;
   P_.block<3, 3>(kP, kP) += Eigen::Matrix3d::Identity() * 1e-4;
-  P_.block<3, 3>(kV, kV) = Eigen::Matrix3d::Identity() * cfg_.initial_velocity_sigma_mps *
-                           cfg_.initial_velocity_sigma_mps;
+  // The velocity is unknown: zero, with the prior sigma, and on a
+  // re-initialisation also the wheel speed (its direction is not known),
+  // which also covers the motion between the fix stamp and the state's.
+  double sv2 = cfg_.initial_velocity_sigma_mps * cfg_.initial_velocity_sigma_mps;
+  if (reinit) {
+    sv2 += odom_vx_ * odom_vx_;
+    P_.block<3, 3>(kP, kP) += Eigen::Matrix3d::Identity() * (odom_vx_ * dt) * (odom_vx_ * dt);
+  }
+  P_.block<3, 3>(kV, kV) = Eigen::Matrix3d::Identity() * sv2;
   const double sbg = cfg_.imu.gyroscope_bias_sigma0, sba = cfg_.imu.accelerometer_bias_sigma0;
   P_.block<3, 3>(kBg, kBg) = Eigen::Matrix3d::Identity() * sbg * sbg;
   P_.block<3, 3>(kBa, kBa) = Eigen::Matrix3d::Identity() * sba * sba;
   stamp_ns_ = last_imu_.stamp_ns;
   initialised_ = true;
+  heading_track_.clear();
+  consecutive_fix_rejects_ = 0;
+  rejected_.clear();
+  last_accepted_fix_ns_ = fix.stamp_ns;
+}
+
+bool Ekf::rejected_fixes_agree() const {
+  // Random outliers scatter; fixes that are right while the filter is not
+  // (a jump for good, a wrong heading, a drift) lie on one track. Fit
+  // p(t) = a + b t per axis (the robot's motion over a few tenths of a
+  // second is nearly straight) and gate the chi^2 of the residuals against
+  // the fixes' own covariances, dof m (n - 2).
+  const std::size_t n = rejected_.size();
+  if (n < 3) return false;
+  if (cfg_.gate_probability >= 1.0) return true;
+  int m = 3;
+  for (const auto& q : rejected_) m = std::min(m, q.m);
+  double tm = 0.0;
+  Eigen::Vector3d pm = Eigen::Vector3d::Zero();
+  for (const auto& q : rejected_) {
+    tm += q.t / static_cast<double>(n);
+    pm += q.p / static_cast<double>(n);
+  }
+  double stt = 0.0;
+  Eigen::Vector3d stp = Eigen::Vector3d::Zero();
+  for (const auto& q : rejected_) {
+    stt += (q.t - tm) * (q.t - tm);
+    stp += (q.t - tm) * (q.p - pm);
+  }
+  const Eigen::Vector3d vel = stt > 0.0 ? Eigen::Vector3d(stp / stt) : Eigen::Vector3d::Zero();
+  double chi2 = 0.0;
+  for (const auto& q : rejected_) {
+    const Eigen::VectorXd r = (q.p - pm - vel * (q.t - tm)).head(m);
+    chi2 += r.dot(q.cov.topLeftCorner(m, m).ldlt().solve(r));
+  }
+  const double dof = static_cast<double>(m) * static_cast<double>(n - 2);
+  return std::isfinite(chi2) && chi2 <= chi2_quantile(cfg_.gate_probability, dof);
+}
+
+double Ekf::horizontal_sigma_m() const {
+  const double a = P_(kP, kP), b = P_(kP, kP + 1), d = P_(kP + 1, kP + 1);
+  const double lmax = 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+  return std::sqrt(std::max(lmax, 0.0));
+}
+
+const char* to_string(EkfHealth h) {
+  switch (h) {
+    case EkfHealth::Initialising: return "initialising";
+    case EkfHealth::Ok: return "ok";
+    case EkfHealth::Coasting: return "coasting";
+    case EkfHealth::Diverged: return "diverged";
+  }
+  return "?";
+}
+
+EkfHealth Ekf::health() const {
+  if (!initialised_) return EkfHealth::Initialising;
+  if (!std::isfinite(horizontal_sigma_m()) || horizontal_sigma_m() > cfg_.diverged_sigma_m ||
+      consecutive_fix_rejects_ >= cfg_.diverged_after_rejects || !x_.p_BinW.allFinite())
+    return EkfHealth::Diverged;
+  if (last_accepted_fix_ns_ < 0 || time::to_sec(stamp_ns_ - last_accepted_fix_ns_) > cfg_.coast_after_s)
+    return EkfHealth::Coasting;
+  if (!heading_initialised_) return EkfHealth::Initialising;
+  return EkfHealth::Ok;
+}
+
+std::string Ekf::health_reason() const {
+  char buf[160];
+  switch (health()) {
+    case EkfHealth::Initialising:
+      return initialised_ ? "heading not yet initialised (waiting for straight motion)" : "no fix yet";
+    case EkfHealth::Ok: return "";
+    case EkfHealth::Coasting:
+      std::snprintf(buf, sizeof buf, "coasting: no fix accepted for %.1f s",
+                    last_accepted_fix_ns_ < 0 ? 0.0 : time::to_sec(stamp_ns_ - last_accepted_fix_ns_));
+      return buf;
+    case EkfHealth::Diverged:
+      if (consecutive_fix_rejects_ >= cfg_.diverged_after_rejects)
+        std::snprintf(buf, sizeof buf, "diverged: %d consecutive fixes gated", consecutive_fix_rejects_);
+      else
+        std::snprintf(buf, sizeof buf, "diverged: horizontal position sigma %.1f m > %.1f m",
+                      horizontal_sigma_m(), cfg_.diverged_sigma_m);
+      return buf;
+  }
+  return "";
 }
 
 void Ekf::try_heading_init(const PositionFix& fix) {
@@ -253,7 +362,7 @@ void Ekf::process_fix(const PositionFix& fix_in) {
     return;
   }
   const double dt = time::to_sec(fix.stamp_ns - stamp_ns_);
-  if (std::fabs(dt) > cfg_.max_fix_latency_s) {
+  if (std::fabs(dt) > cfg_.max_fix_extrapolation_s) {
     counters_.count(Stream::Fix, Reason::TooOld);
     return;
   }
@@ -264,17 +373,21 @@ void Ekf::process_fix(const PositionFix& fix_in) {
   const Linearized L = position_model(x_, fix, cfg_.p_AinB, dt, w_B, a_W);
   if (update(L.r, L.H, L.R, Stream::Fix, true, !heading_initialised_)) {
     consecutive_fix_rejects_ = 0;
-  } else if (++consecutive_fix_rejects_ >= cfg_.max_consecutive_fix_rejects) {
-    // The filter has lost the fixes (or they jumped for good): re-anchor.
-    const Eigen::Vector3d p_new =
-        fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB) - x_.v_BinW * dt;
-    x_.p_BinW.head(m) = p_new.head(m);
-    P_.block<3, 15>(kP, 0).setZero();
-    P_.block<15, 3>(0, kP).setZero();
-    P_.block<3, 3>(kP, kP) = Eigen::Matrix3d::Identity();
-    P_.block(kP, kP, m, m) = fix.cov.topLeftCorner(m, m);
-    counters_.count(Stream::Fix, Reason::ForcedReset);
-    consecutive_fix_rejects_ = 0;
+    rejected_.clear();
+    last_accepted_fix_ns_ = std::max(last_accepted_fix_ns_, fix.stamp_ns);
+  } else {
+    ++consecutive_fix_rejects_;
+    rejected_.push_back({time::to_sec(fix.stamp_ns), fix.p_inW, fix.cov, m});
+    while (rejected_.size() > static_cast<std::size_t>(std::max(cfg_.max_consecutive_fix_rejects, 3)))
+      rejected_.pop_front();
+    if (consecutive_fix_rejects_ >= cfg_.max_consecutive_fix_rejects && rejected_fixes_agree()) {
+      // The fixes agree with each other and not with the filter: the filter
+      // is what is wrong (a jump of the fixes for good, a wrong heading, a
+      // drift). Re-initialise the whole state from the latest fix; the
+      // heading is learnt again from the motion.
+      initialise_from_fix(fix, true);
+      counters_.count(Stream::Fix, Reason::ForcedReset);
+    }
   }
   if (cfg_.two_d_mode) apply_two_d();
 }
@@ -378,7 +491,9 @@ bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen
 
 PoseWithCov Ekf::state() const {
   PoseWithCov out = make_pose(stamp_ns_, x_, P_, last_imu_);
-  out.valid = initialised_;
+  const EkfHealth h = health();
+  out.valid = initialised_ && h != EkfHealth::Diverged;
+  out.coasting = h == EkfHealth::Coasting;
   return out;
 }
 

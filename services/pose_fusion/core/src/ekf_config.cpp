@@ -13,7 +13,15 @@ EkfConfig parse_ekf_config(const config::Node& root) {
   c.gate_probability = s.number("gate_probability", 0.9, 1.0, c.gate_probability);
   c.max_consecutive_fix_rejects = static_cast<int>(
       s.integer("max_consecutive_fix_rejects", 1, 10000, c.max_consecutive_fix_rejects));
-  c.max_fix_latency_s = s.number("max_fix_latency_s", 0.0, 5.0, c.max_fix_latency_s, "s");
+  c.max_fix_latency_s = s.number("max_fix_latency_s", 0.0, 10.0, c.max_fix_latency_s, "s");
+  c.max_fix_extrapolation_s =
+      s.number("max_fix_extrapolation_s", 0.0, 5.0, c.max_fix_extrapolation_s, "s");
+  c.checkpoint_every_imu =
+      static_cast<int>(s.integer("checkpoint_every_imu", 1, 10000, c.checkpoint_every_imu));
+  c.coast_after_s = s.number("coast_after_s", 0.0, 3600.0, c.coast_after_s, "s");
+  c.diverged_sigma_m = s.number("diverged_sigma_m", 1e-3, 1e6, c.diverged_sigma_m, "m");
+  c.diverged_after_rejects =
+      static_cast<int>(s.integer("diverged_after_rejects", 1, 10000, c.diverged_after_rejects));
   c.use_odometry = s.flag("use_odometry", c.use_odometry);
   c.nonholonomic = s.flag("nonholonomic", c.nonholonomic);
   c.nonholonomic_sigma_mps =

@@ -22,7 +22,7 @@ enum class Reason : uint8_t {
   TooFewRanges,    ///< range epoch with fewer usable ranges than needed
   TooOld,          ///< older than the estimator's latency tolerance
   Dynamic,         ///< gravity update skipped: |f| too far from g or rotating
-  ForcedReset,     ///< consecutive gated fixes: the position was reset to the fix
+  ForcedReset,     ///< consecutive gated fixes that agree: the state was re-initialised from them
   kCount
 };
 
@@ -43,6 +43,14 @@ struct Counters {
     return events[static_cast<std::size_t>(s)][static_cast<std::size_t>(r)];
   }
   uint64_t accepted_of(Stream s) const { return accepted[static_cast<std::size_t>(s)]; }
+  /// Adds o's counts to these.
+  void merge(const Counters& o) {
+    for (std::size_t s = 0; s < accepted.size(); ++s) {
+      accepted[s] += o.accepted[s];
+      for (std::size_t r = 0; r < events[s].size(); ++r) events[s][r] += o.events[s][r];
+    }
+  }
+  bool operator==(const Counters& o) const { return accepted == o.accepted && events == o.events; }
   /// "imu: accepted 1000, non_finite 2; fix: ..." (non-zero entries only).
   std::string summary() const;
 };

@@ -2,12 +2,17 @@
 // EKF (sec. 3.2), with IMU bias states. Predict with every IMU sample; update
 // with 5G position fixes (their covariance), wheel-odometry body velocity
 // (non-holonomic option) and the gravity direction of a 6-axis IMU; chi^2
-// gating; heading initialised from the motion; a 2D mode.
+// gating; heading initialised from the motion; a 2D mode; a health state
+// (initialising / ok / coasting / diverged) and a full re-initialisation from
+// the fixes when they are rejected for good. Late inputs: ReplayEkf
+// (replay_ekf.hpp) wraps this filter and applies them at their own stamp.
 // Design and maths: docs/estimation.md ("EKF").
 #pragma once
 
+#include <cstdint>
 #include <deque>
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -25,8 +30,23 @@ struct EkfConfig {
   ImuNoise imu;
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};  ///< UE antenna lever arm in B (m)
   double gate_probability = 0.999;        ///< chi^2 gate; 1 disables gating
-  int max_consecutive_fix_rejects = 10;   ///< then the position is reset to the fix
-  double max_fix_latency_s = 0.2;         ///< older fixes (vs the IMU state) are TooOld
+  /// After this many consecutive gated fixes, if those fixes agree with
+  /// each other (a straight-line track within the chi^2 gate), the whole
+  /// state is re-initialised from the latest one (counted ForcedReset).
+  int max_consecutive_fix_rejects = 10;
+  /// ReplayEkf's replay window: fixes and odometry up to this much older
+  /// than the latest IMU sample are applied at their own stamp (rewind and
+  /// replay); older ones are TooOld. Not used by Ekf itself.
+  double max_fix_latency_s = 1.5;
+  /// Ekf on its own: a fix further than this from the state stamp is TooOld;
+  /// closer ones are predicted back (or forward) to the state stamp.
+  double max_fix_extrapolation_s = 0.2;
+  /// ReplayEkf: one checkpoint (a copy of the filter) every this many IMU samples.
+  int checkpoint_every_imu = 10;
+  // Health (docs/estimation.md, "Health")
+  double coast_after_s = 2.0;           ///< coasting: no fix accepted for longer (scenario time)
+  double diverged_sigma_m = 10.0;       ///< diverged: horizontal position sigma above this
+  int diverged_after_rejects = 5;       ///< diverged: this many consecutive gated fixes
   // Wheel odometry
   bool use_odometry = true;
   bool nonholonomic = true;          ///< measure (v_x, 0, 0) instead of v_B
@@ -70,6 +90,15 @@ struct EkfConfig {
 /// check_unknown on the section). Throws config::ConfigError naming the key.
 EkfConfig parse_ekf_config(const config::Node& scenario_root);
 
+/// What the filter's output is good for (docs/estimation.md, "Health").
+enum class EkfHealth : uint8_t {
+  Initialising,  ///< no fix yet, or the heading not yet known (position valid, yaw not)
+  Ok,
+  Coasting,      ///< no fix accepted for longer than coast_after_s
+  Diverged,      ///< position sigma above diverged_sigma_m, or the fixes gated for good: not valid
+};
+const char* to_string(EkfHealth h);
+
 class Ekf {
  public:
   explicit Ekf(const EkfConfig& cfg);
@@ -81,8 +110,12 @@ class Ekf {
   /// Body-velocity update (and zero-velocity while still before heading init).
   void process_odom(const sim::OdomSample& odom);
 
-  /// The state at the last IMU stamp; valid once a fix initialised it.
+  /// The state at the last IMU stamp; valid once a fix initialised it and
+  /// while not Diverged; coasting while Coasting.
   PoseWithCov state() const;
+  EkfHealth health() const;
+  /// Why the health is what it is ("no fix accepted for 3.1 s", ...).
+  std::string health_reason() const;
   const NavState& nav() const { return x_; }
   const Mat15& covariance() const { return P_; }
   time::Ns stamp_ns() const { return stamp_ns_; }
@@ -104,7 +137,13 @@ class Ekf {
   /// initialised (docs/estimation.md, "Heading initialisation").
   bool update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
               Stream stream, bool gate = true, bool consider_tilt_and_biases = false);
-  void initialise_from_fix(const PositionFix& fix);
+  /// First initialisation (level from the averaged specific force) or, with
+  /// reinit, the re-initialisation after the fixes were gated for good
+  /// (roll/pitch kept, everything else from the prior and the fix).
+  void initialise_from_fix(const PositionFix& fix, bool reinit = false);
+  /// The consecutive gated fixes lie on one straight-line track within the gate.
+  bool rejected_fixes_agree() const;
+  double horizontal_sigma_m() const;
   void try_heading_init(const PositionFix& fix);
   void apply_odom(const sim::OdomSample& odom);
   void apply_pending_odom();  ///< those whose stamp the prediction reached
@@ -125,6 +164,14 @@ class Ekf {
   time::Ns last_odom_update_ns_ = -1;
   time::Ns last_gravity_ns_ = -1;
   int consecutive_fix_rejects_ = 0;
+  time::Ns last_accepted_fix_ns_ = -1;  ///< stamp of the last fix that updated (or initialised) the state
+  struct Rejected {
+    double t;
+    Eigen::Vector3d p;
+    Eigen::Matrix3d cov;
+    int m;
+  };
+  std::deque<Rejected> rejected_;  ///< the current run of consecutive gated fixes
   double odom_vx_ = 0.0;
   double odom_sigma_ = 0.05;
   /// Odometry stamped after the filter's time (it arrived before the IMU
