@@ -5,6 +5,7 @@ add_executable(estimation_tests
   factor_jacobian_test.cpp
   marginalization_test.cpp
   preintegration_test.cpp
+  replay_ekf_test.cpp
   smoother_test.cpp)
 target_link_libraries(estimation_tests PRIVATE
   nr5g::factor_graph_core nr5g::pose_fusion_core nr5g::robot_sim_core nr5g::evaluator_core GTest::gtest_main

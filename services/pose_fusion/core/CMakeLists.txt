@@ -8,7 +8,8 @@ add_library(nr5g_pose_fusion_core
   src/ekf_config.cpp
   src/imu_noise.cpp
   src/measurement_models.cpp
-  src/nav_state.cpp)
+  src/nav_state.cpp
+  src/replay_ekf.cpp)
 add_library(nr5g::pose_fusion_core ALIAS nr5g_pose_fusion_core)
 target_include_directories(nr5g_pose_fusion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # robot_sim_core for the sample structs (ImuSample, OdomSample) only.
