@@ -1,11 +1,14 @@
 // pose_fusion: the UEB's EKF (the paper used robot_localization). Predicts
 // with every IMU sample, updates with 5G fixes (their covariance) and wheel
-// odometry, and publishes nr5g/ue_pose at IMU rate.
+// odometry, and publishes nr5g/ue_pose at IMU rate. Late fixes and odometry
+// (a busy machine) are applied at their own stamp (ReplayEkf); a diverged
+// state is not published, and the process status says degraded while the
+// filter is coasting or diverged.
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
-#include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/pose_fusion/replay_ekf.hpp"
 #include "nr5g/pose_fusion_msg/convert.hpp"
 
 int main(int argc, char** argv) {
@@ -14,7 +17,7 @@ int main(int argc, char** argv) {
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     auto cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
     cfg.p_AinB = scenario.p_AinB;
-    nr5g::pose_fusion::Ekf ekf(cfg);
+    nr5g::pose_fusion::ReplayEkf ekf(cfg);
 
     nr5g::dds::Participant participant("pose_fusion", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
@@ -23,7 +26,24 @@ int main(int argc, char** argv) {
     status.set_state("running");
 
     nr5g::msg::PoseEstimate out;
-    uint64_t published = 0;
+    uint64_t published = 0, withheld = 0;
+    using nr5g::pose_fusion::EkfHealth;
+    EkfHealth health = EkfHealth::Initialising;
+    // Health changes: logged, and the process state (degraded while
+    // coasting or diverged). Called from the IMU callback only.
+    auto track_health = [&] {
+      const EkfHealth h = ekf.health();
+      if (h == health) return;
+      const std::string why = ekf.health_reason();
+      spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}", nr5g::pose_fusion::to_string(health),
+                   nr5g::pose_fusion::to_string(h), nr5g::time::to_sec(ekf.stamp_ns()), why.empty() ? "" : ": ",
+                   why);
+      health = h;
+      if (h == EkfHealth::Coasting || h == EkfHealth::Diverged)
+        status.set_state("degraded", why);
+      else
+        status.set_state("running", h == EkfHealth::Initialising ? why : "");
+    };
     auto fix_r = participant.reader<nr5g::msg::UeFix>(
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::pose_fusion_msg::from_msg(m));
@@ -38,9 +58,13 @@ int main(int argc, char** argv) {
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           ekf.process_imu(nr5g::pose_fusion_msg::from_msg(m));
-          status.set_scenario_time(m.header().stamp_ns());
+          track_health();
           const auto s = ekf.state();
-          if (!s.valid) return;
+          status.set_scenario_time(m.header().stamp_ns());
+          if (!s.valid) {  // initialising, or diverged: not published
+            if (ekf.initialised()) ++withheld;
+            return;
+          }
           nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, out);
           pose_w->add(out);
           ++published;
@@ -53,7 +77,11 @@ int main(int argc, char** argv) {
     fix_r.reset();
     status.set_state("stopping");
     const bool acked = pose_w->flush(5.0);
-    spdlog::info("published {} poses; {}{}", published, ekf.counters().summary(),
+    const auto& rs = ekf.replay_stats();
+    spdlog::info("published {} poses ({} withheld as diverged); {}; {} replays ({} IMU, {} inputs re-run); "
+                 "health {}{}",
+                 published, withheld, ekf.counters().summary(), rs.replays, rs.replayed_imu,
+                 rs.replayed_measurements, nr5g::pose_fusion::to_string(ekf.health()),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });
