@@ -274,3 +274,66 @@ TEST(RemMapper, PaperProfileSolvesAtRssiPoseHzDefaultEveryEpoch) {
     EXPECT_EQ(bem.counters().solves, static_cast<uint64_t>(fixes));
   }
 }
+
+// The paper tracker (GA + EKF) when the solve is behind the IMU (a busy
+// machine): epochs handled 1 s after the IMU and odometry of their time. The
+// EKF applies the GA fixes at their stamp and the tracker reports the state
+// at the epoch, so the RSSI poses equal those of the run in step. Before
+// (Ekf: fixes over 0.2 s late TooOld, the latest state reported) the
+// tracker coasted and reported the pose 1 s later under the epoch's stamp.
+TEST(RemMapper, PaperTrackerWithTheImuOneSecondAheadMatchesInStep) {
+  struct Out {
+    time::Ns t;
+    Eigen::Vector3d p;
+    Eigen::Matrix3d cov;
+  };
+  auto run = [](double imu_lead_s) {
+    Scene s = test::small_setup();
+    s.cfg.profile = Profile::Paper;
+    s.cfg.ga_population = 40;  // speed
+    RemMapper bem(s.cfg, s.radio, s.cells, pose_fusion::EkfConfig{}, {0, 0, 1}, 3);
+    const double v = 1.0;  // straight along x at 1 m/s from x = -40
+    auto x_at = [&](time::Ns t) { return -40.0 + v * time::to_sec(t); };
+    const time::Ns lead = time::from_sec(imu_lead_s);
+    time::Ns next_imu = 0;
+    std::vector<Out> out;
+    for (int k = 0; k <= 500; ++k) {  // 20 s of 25 Hz epochs
+      const time::Ns t = k * 40'000'000LL;
+      for (; next_imu <= t + lead; next_imu += 5'000'000) {
+        sim::ImuSample imu;
+        imu.stamp_ns = next_imu;
+        imu.f_B = Eigen::Vector3d(0, 0, 9.80665);
+        bem.add_imu(imu);
+        if (next_imu % 20'000'000 == 0) {
+          sim::OdomSample o;
+          o.stamp_ns = next_imu;
+          o.v_B = Eigen::Vector3d(v, 0, 0);
+          o.v_sigma_mps = 0.05;
+          bem.add_odom(o);
+        }
+      }
+      bem.add_localization(t, {x_at(t), 0, 0}, Eigen::Quaterniond::Identity());
+      RssiEpoch e;
+      e.stamp_ns = t;
+      for (const auto& c : s.cells) e.rss.push_back({c.gnb_id, test::emulator_rssi_dbm(s, c, x_at(t), 0, 1)});
+      if (const auto f = bem.add_epoch(e)) out.push_back({f->stamp_ns, f->p_BinW, f->cov});
+    }
+    return out;
+  };
+  const auto in_step = run(0.0), ahead = run(1.0);
+  ASSERT_EQ(in_step.size(), ahead.size());
+  ASSERT_GT(in_step.size(), 50u);
+  double worst = 0.0, sum2 = 0.0;
+  for (std::size_t i = 0; i < in_step.size(); ++i) {
+    EXPECT_EQ(in_step[i].t, ahead[i].t);
+    worst = std::max(worst, (in_step[i].p - ahead[i].p).norm());
+    const double err = in_step[i].p.x() - (-40.0 + time::to_sec(in_step[i].t));
+    sum2 += err * err + in_step[i].p.y() * in_step[i].p.y();
+  }
+  std::printf("tracker: %zu RSSI poses, in-step 2D RMSE %.2f m, largest in-step vs 1 s ahead difference %.3g m\n",
+              in_step.size(), std::sqrt(sum2 / static_cast<double>(in_step.size())), worst);
+  EXPECT_LT(worst, 1e-9);
+  // from the EKF, not the raw GA solution (whose z variance is z_variance_m2)
+  EXPECT_NE(ahead.back().cov(2, 2), test::small_setup().cfg.z_variance_m2);
+  EXPECT_LT(std::sqrt(sum2 / static_cast<double>(in_step.size())), 1.5);  // measured 0.99 m
+}

@@ -114,7 +114,9 @@ std::optional<RssiFix> RemMapper::add_epoch(const RssiEpoch& e) {
         pf.planar = true;
         ekf_.process_fix(pf);
         if (ekf_.initialised()) {
-          const pose_fusion::PoseWithCov s = ekf_.state();
+          // The filter at the epoch, not at its latest IMU sample (up to the
+          // replay window later when the solve is behind).
+          const pose_fusion::PoseWithCov s = ekf_.state_at(e.stamp_ns);
           if (s.valid && s.p_BinW.allFinite()) {
             fix.p_BinW = s.p_BinW;
             fix.cov = s.cov_p_theta.topLeftCorner<3, 3>();

@@ -30,6 +30,7 @@
 #include "nr5g/common/config.hpp"
 #include "nr5g/common/time.hpp"
 #include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/pose_fusion/replay_ekf.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/path_loss.hpp"
 #include "nr5g/robot_sim/samples.hpp"
@@ -251,7 +252,9 @@ class RemMapper {
 
   RemConfig cfg_;
   RadioMap map_;
-  pose_fusion::Ekf ekf_;
+  /// The smoothing EKF; GA fixes that come late (the solve is slow, the
+  /// IMU runs ahead) are applied at their stamp (ReplayEkf).
+  pose_fusion::ReplayEkf ekf_;
   Eigen::Vector3d p_AinB_;
   std::mt19937_64 rng_;
   std::deque<Pose> poses_;
