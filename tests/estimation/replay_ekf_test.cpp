@@ -29,6 +29,7 @@ struct Delivery {
   double jump_at_s = -1.0;     ///< fixes from then on shifted by jump_m in x, for good
   double jump_m = 0.0;
   double stop_at_s = -1.0;     ///< no fixes from then on
+  double odom_delay_s = 0.0;   ///< every odometry sample arrives this late
 };
 
 /// One event of the synthetic stream with its arrival time.
@@ -63,7 +64,7 @@ Feed make_stream(uint64_t seed, double duration_s, const Delivery& d) {
     s.events.push_back(e);
   };
   sink.odom = [&](const sim::OdomSample& x) {
-    Event e{x.stamp_ns, order++, 1, {}, x, {}};
+    Event e{x.stamp_ns + time::from_sec(d.odom_delay_s) + (d.odom_delay_s > 0.0 ? 1 : 0), order++, 1, {}, x, {}};
     s.events.push_back(e);
   };
   sink.ranges = [&](const RangeEpoch& ep, const Eigen::Vector3d& pA) {
@@ -198,6 +199,18 @@ TEST(ReplayEkf, LateFixesEndBitIdenticalToOnTime) {
     // measured: 1.28x (0.3 s), 2.31x (1 s): the published pose is predicted over the delay
     EXPECT_LT(ratio, delay < 0.5 ? 1.5 : 2.7);
   }
+}
+
+// Odometry late too (0.3 s), and the fixes 1 s: the same final state.
+TEST(ReplayEkf, LateOdometryAndFixesEndBitIdenticalToOnTime) {
+  const Result on_time = run_replay(make_stream(kSeed, kDuration, {}));
+  Delivery d;
+  d.fix_delay_s = 1.0;
+  d.odom_delay_s = 0.3;
+  const Result late = run_replay(make_stream(kSeed, kDuration, d));
+  std::printf("fixes 1 s, odometry 0.3 s late: 2D RMSE %.4f m (%.2fx on time), %lu replays\n", late.rmse_2d,
+              late.rmse_2d / on_time.rmse_2d, static_cast<unsigned long>(late.stats.replays));
+  expect_same_final_state(on_time, late);
 }
 
 // What issue 13 saw: the plain Ekf drops fixes 0.3 s late as TooOld (its
@@ -388,6 +401,23 @@ TEST(EkfHealth, DivergedThenRecoveredWhenTheFixesJump) {
     const Eigen::Vector3d shifted = s.truth.rbegin()->second + Eigen::Vector3d(50.0, 0, 0);
     EXPECT_LT((ekf.nav().p_BinW - shifted).head<2>().norm(), 0.1);
   }
+}
+
+TEST(EkfConfig, ParsesTheReplayAndHealthKeys) {
+  const auto ok = config::Node::from_string(
+      "pose_fusion:\n  max_fix_latency_s: 1.0\n  checkpoint_every_imu: 20\n  coast_after_s: 3\n"
+      "  diverged_sigma_m: 5\n  diverged_after_rejects: 4\n  max_fix_extrapolation_s: 0.1\n",
+      "t.yaml");
+  const EkfConfig c = parse_ekf_config(ok);
+  EXPECT_EQ(c.max_fix_latency_s, 1.0);
+  EXPECT_EQ(c.checkpoint_every_imu, 20);
+  EXPECT_EQ(c.coast_after_s, 3.0);
+  EXPECT_EQ(c.diverged_sigma_m, 5.0);
+  EXPECT_EQ(c.diverged_after_rejects, 4);
+  EXPECT_EQ(c.max_fix_extrapolation_s, 0.1);
+  EXPECT_EQ(EkfConfig{}.max_fix_latency_s, 1.5);
+  const auto zero = config::Node::from_string("pose_fusion:\n  checkpoint_every_imu: 0\n", "t.yaml");
+  EXPECT_THROW(parse_ekf_config(zero), config::ConfigError);
 }
 
 }  // namespace
