@@ -23,7 +23,7 @@
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
-#include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/pose_fusion/replay_ekf.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
@@ -105,7 +105,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   const bool tdoa = rx_cfg.ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
   auto ekf_cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
   ekf_cfg.p_AinB = scenario.p_AinB;
-  nr5g::pose_fusion::Ekf ekf(ekf_cfg);
+  nr5g::pose_fusion::ReplayEkf ekf(ekf_cfg);  // the same late-input handling as the pose_fusion service
   auto fg_cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
   fg_cfg.p_AinB = scenario.p_AinB;
   const bool loose = fg_cfg.coupling == nr5g::factor_graph::Coupling::Loose;

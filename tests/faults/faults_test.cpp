@@ -1,5 +1,6 @@
 // Surviving faults, each through the whole smoke stack over DDS (the
-// launcher, deploy/stacks/experiment.yaml at rate 2):
+// launcher, deploy/stacks/experiment.yaml at rate 2, lockstep but for the
+// real-time fallback_ue_receiver):
 //   restart_factor_graph  kill -9 mid-run; the launcher restarts it; the
 //                         200 Hz localization resumes (resume time printed)
 //   restart_rem_mapper    kill -9 mid-run; restarted, it reloads its map and
@@ -56,12 +57,16 @@ pid_t child_named(pid_t parent, const std::string& name) {
 struct Stack {
   std::string out;
   std::unique_ptr<nr5g::test::Process> launcher;
-  Stack(const std::string& name, int domain) : out(testing::TempDir() + "/" + name) {
+  /// real_time: wall-clock pacing only (no lockstep, no hold), as on a robot:
+  /// a stalled process then costs data, not time.
+  Stack(const std::string& name, int domain, bool real_time = false) : out(testing::TempDir() + "/" + name) {
     fs::remove_all(out);
-    launcher = std::make_unique<nr5g::test::Process>(std::vector<std::string>{
+    std::vector<std::string> argv{
         nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
         "scenario=smoke", "--set", "rate=2", "--set", "out=" + out, "--set", "domain=" + std::to_string(domain),
-        "--timeout", "120"});
+        "--timeout", "120"};
+    if (real_time) argv.insert(argv.end(), {"--set", "lockstep=", "--set", "hold=0"});
+    launcher = std::make_unique<nr5g::test::Process>(argv);
   }
   int finish() { return launcher->wait(150s); }
   pid_t pid_of(const std::string& name) { return child_named(launcher->pid(), name); }
@@ -139,7 +144,9 @@ TEST(fallback_ue_receiver, StoppedReceiverMakesFactorGraphCoastFlagDegradedAndRe
         std::lock_guard<std::mutex> lock(m);
         if (states.empty() || states.back() != s.state().to_string()) states.push_back(s.state().to_string());
       });
-  Stack stack("fallback_ue_receiver", domain);
+  // Real time: in lockstep the world would wait for the stopped receiver
+  // (and robot_sim would say so), which is not the fault under test.
+  Stack stack("fallback_ue_receiver", domain, true);
   ASSERT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 20'000'000'000; }, 90s))
       << stack.launcher->output();
   const pid_t ue = stack.pid_of("ue_receiver");
