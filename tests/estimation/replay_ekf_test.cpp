@@ -362,8 +362,9 @@ TEST(EkfHealth, CoastingWhenTheFixesStop) {
 }
 
 // Health: the fixes jump by 50 m for good. The filter gates them, says it
-// diverged (not valid), re-initialises from them (ForcedReset), learns the
-// heading again and is ok on the new track.
+// diverged (not valid) after 5, re-anchors its position on them after 10
+// (ForcedReset; the attitude is kept, it was not what was wrong) and is ok on
+// the new track at once, without learning the heading again.
 TEST(EkfHealth, DivergedThenRecoveredWhenTheFixesJump) {
   for (const double delay : {0.0, 1.0}) {
     SCOPED_TRACE(delay);
@@ -390,11 +391,10 @@ TEST(EkfHealth, DivergedThenRecoveredWhenTheFixesJump) {
     const double diverged = at(EkfHealth::Diverged, 20.0);
     ASSERT_GT(diverged, 0.0);
     EXPECT_LT(diverged, 20.3 + delay);
-    const double reinit = at(EkfHealth::Initialising, diverged);
-    ASSERT_GT(reinit, 0.0);
-    const double ok = at(EkfHealth::Ok, reinit);
+    EXPECT_LT(at(EkfHealth::Initialising, diverged), 0.0) << "the heading is kept";
+    const double ok = at(EkfHealth::Ok, diverged);
     ASSERT_GT(ok, 0.0);
-    EXPECT_LT(ok, 32.0);
+    EXPECT_LT(ok, diverged + 0.3) << "five more fixes: re-anchored, then accepted";
     EXPECT_FALSE(valid_while_diverged);
     EXPECT_EQ(ekf.counters().get(Stream::Fix, Reason::ForcedReset), 1u);
     EXPECT_EQ(ekf.health(), EkfHealth::Ok);

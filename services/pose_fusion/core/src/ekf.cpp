@@ -52,6 +52,8 @@ void Ekf::reset(time::Ns stamp_ns, const NavState& x, const Mat15& P, bool headi
   heading_initialised_ = heading_known;
   heading_track_.clear();
   consecutive_fix_rejects_ = 0;
+  rejects_since_accept_ = 0;
+  reanchored_ = false;
   rejected_.clear();
   last_accepted_fix_ns_ = stamp_ns;  // the caller's state counts as fresh
 }
@@ -155,8 +157,22 @@ void Ekf::initialise_from_fix(const PositionFix& fix, bool reinit) {
   initialised_ = true;
   heading_track_.clear();
   consecutive_fix_rejects_ = 0;
+  rejects_since_accept_ = 0;
+  reanchored_ = false;
   rejected_.clear();
   last_accepted_fix_ns_ = fix.stamp_ns;
+}
+
+void Ekf::reanchor_on_fix(const PositionFix& fix, double dt) {
+  const int m = fix.planar ? 2 : 3;
+  const Eigen::Vector3d p_new = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB) - x_.v_BinW * dt;
+  x_.p_BinW.head(m) = p_new.head(m);
+  P_.block<3, 15>(kP, 0).setZero();
+  P_.block<15, 3>(0, kP).setZero();
+  P_.block<3, 3>(kP, kP) = Eigen::Matrix3d::Identity();
+  P_.block(kP, kP, m, m) = fix.cov.topLeftCorner(m, m);
+  consecutive_fix_rejects_ = 0;
+  rejected_.clear();
 }
 
 bool Ekf::rejected_fixes_agree() const {
@@ -211,7 +227,7 @@ const char* to_string(EkfHealth h) {
 EkfHealth Ekf::health() const {
   if (!initialised_) return EkfHealth::Initialising;
   if (!std::isfinite(horizontal_sigma_m()) || horizontal_sigma_m() > cfg_.diverged_sigma_m ||
-      consecutive_fix_rejects_ >= cfg_.diverged_after_rejects || !x_.p_BinW.allFinite())
+      rejects_since_accept_ >= cfg_.diverged_after_rejects || !x_.p_BinW.allFinite())
     return EkfHealth::Diverged;
   if (last_accepted_fix_ns_ < 0 || time::to_sec(stamp_ns_ - last_accepted_fix_ns_) > cfg_.coast_after_s)
     return EkfHealth::Coasting;
@@ -230,8 +246,8 @@ std::string Ekf::health_reason() const {
                     last_accepted_fix_ns_ < 0 ? 0.0 : time::to_sec(stamp_ns_ - last_accepted_fix_ns_));
       return buf;
     case EkfHealth::Diverged:
-      if (consecutive_fix_rejects_ >= cfg_.diverged_after_rejects)
-        std::snprintf(buf, sizeof buf, "diverged: %d consecutive fixes gated", consecutive_fix_rejects_);
+      if (rejects_since_accept_ >= cfg_.diverged_after_rejects)
+        std::snprintf(buf, sizeof buf, "diverged: %d consecutive fixes gated", rejects_since_accept_);
       else
         std::snprintf(buf, sizeof buf, "diverged: horizontal position sigma %.1f m > %.1f m",
                       horizontal_sigma_m(), cfg_.diverged_sigma_m);
@@ -373,19 +389,30 @@ void Ekf::process_fix(const PositionFix& fix_in) {
   const Linearized L = position_model(x_, fix, cfg_.p_AinB, dt, w_B, a_W);
   if (update(L.r, L.H, L.R, Stream::Fix, true, !heading_initialised_)) {
     consecutive_fix_rejects_ = 0;
+    rejects_since_accept_ = 0;
+    reanchored_ = false;
     rejected_.clear();
     last_accepted_fix_ns_ = std::max(last_accepted_fix_ns_, fix.stamp_ns);
   } else {
     ++consecutive_fix_rejects_;
+    ++rejects_since_accept_;
     rejected_.push_back({time::to_sec(fix.stamp_ns), fix.p_inW, fix.cov, m});
     while (rejected_.size() > static_cast<std::size_t>(std::max(cfg_.max_consecutive_fix_rejects, 3)))
       rejected_.pop_front();
     if (consecutive_fix_rejects_ >= cfg_.max_consecutive_fix_rejects && rejected_fixes_agree()) {
       // The fixes agree with each other and not with the filter: the filter
-      // is what is wrong (a jump of the fixes for good, a wrong heading, a
-      // drift). Re-initialise the whole state from the latest fix; the
-      // heading is learnt again from the motion.
-      initialise_from_fix(fix, true);
+      // is what is wrong. First re-anchor the position (and velocity) on the
+      // fixes, keeping the attitude: a burst of biased fixes (multipath, the
+      // paper receiver's whole-sample peaks) or a jump for good needs no
+      // more. Only when the fixes still disagree after that (a wrong heading,
+      // a drift) is the whole state re-initialised from the latest fix, and
+      // the heading learnt again from the motion.
+      if (!reanchored_) {
+        reanchor_on_fix(fix, dt);
+        reanchored_ = true;
+      } else {
+        initialise_from_fix(fix, true);
+      }
       counters_.count(Stream::Fix, Reason::ForcedReset);
     }
   }

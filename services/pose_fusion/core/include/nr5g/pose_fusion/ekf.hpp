@@ -46,7 +46,10 @@ struct EkfConfig {
   // Health (docs/estimation.md, "Health")
   double coast_after_s = 2.0;           ///< coasting: no fix accepted for longer (scenario time)
   double diverged_sigma_m = 10.0;       ///< diverged: horizontal position sigma above this
-  int diverged_after_rejects = 5;       ///< diverged: this many consecutive gated fixes
+  /// diverged (output withheld): this many gated fixes since the last
+  /// accepted one; recovery: re-anchor at max_consecutive_fix_rejects, full
+  /// re-initialisation if that did not help
+  int diverged_after_rejects = 5;
   // Wheel odometry
   bool use_odometry = true;
   bool nonholonomic = true;          ///< measure (v_x, 0, 0) instead of v_B
@@ -143,6 +146,8 @@ class Ekf {
   void initialise_from_fix(const PositionFix& fix, bool reinit = false);
   /// The consecutive gated fixes lie on one straight-line track within the gate.
   bool rejected_fixes_agree() const;
+  /// Position onto the fix, its correlations cut (the first recovery step).
+  void reanchor_on_fix(const PositionFix& fix, double dt);
   double horizontal_sigma_m() const;
   void try_heading_init(const PositionFix& fix);
   void apply_odom(const sim::OdomSample& odom);
@@ -164,6 +169,8 @@ class Ekf {
   time::Ns last_odom_update_ns_ = -1;
   time::Ns last_gravity_ns_ = -1;
   int consecutive_fix_rejects_ = 0;
+  int rejects_since_accept_ = 0;  ///< gated fixes since the last accepted one (re-anchoring does not reset it)
+  bool reanchored_ = false;  ///< re-anchored since the last accepted fix: next time re-initialise
   time::Ns last_accepted_fix_ns_ = -1;  ///< stamp of the last fix that updated (or initialised) the state
   struct Rejected {
     double t;
