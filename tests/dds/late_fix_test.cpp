@@ -77,7 +77,7 @@ std::pair<double, std::size_t> run_case(const Case& c, int domain) {
       });
   nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "0", "--domain", d,
                            "--lockstep", "pose_fusion,evaluator,late_fix_source", "--wait", "nr5g/ground_truth:2",
-                           "--wait", "nr5g/imu:2", "--wait", "nr5g/wheel_odom:2"});
+                           "--wait", "nr5g/imu:2", "--wait", "nr5g/wheel_odom:1"});
   EXPECT_EQ(sim.wait(std::chrono::seconds(120)), 0) << sim.output();
   gt_r.reset();
   fix_w->flush(2.0);
@@ -85,6 +85,10 @@ std::pair<double, std::size_t> run_case(const Case& c, int domain) {
   EXPECT_EQ(pf.wait(std::chrono::seconds(20)), 0) << pf.output();
   eval.signal(SIGINT);
   EXPECT_EQ(eval.wait(std::chrono::seconds(20)), 0) << eval.output();
+  if (!fs::exists(out + "/smoke/default/ue_pose.tum")) {
+    ADD_FAILURE() << "no ue_pose.tum: " << sim.output() << pf.output();
+    return {-1.0, 0};
+  }
   const auto gt = nr5g::eval::read_tum(out + "/smoke/ground_truth.tum");
   const auto est = nr5g::eval::read_tum(out + "/smoke/default/ue_pose.tum");
   const auto e = nr5g::eval::error_2d(gt, est, 20'000'000'000);
@@ -104,7 +108,10 @@ TEST(LateFixesDds, PoseFusionHoldsUpWithLateAndMissingFixes) {
   for (std::size_t n : {n0, n1, n2, n3}) EXPECT_EQ(n, 8001u) << "a pose for every IMU sample of 20..60 s";
   std::printf("ratios to on time: 0.3 s late %.2f, 1 s late %.2f, half dropped %.2f\n", late03 / on_time,
               late1 / on_time, half / on_time);
-  EXPECT_LT(late03 / on_time, 1.5);
-  EXPECT_LT(late1 / on_time, 2.5);
-  EXPECT_LT(half / on_time, 1.6);
+  // Measured over three runs: 1.10-1.13, 1.36-1.39, 1.06-1.08 (the core
+  // alone, tests/estimation: 1.28, 2.31, 1.41 on its own synthetic stream).
+  EXPECT_LT(late03 / on_time, 1.25);
+  EXPECT_LT(late1 / on_time, 1.6);
+  EXPECT_LT(half / on_time, 1.25);
+  EXPECT_LT(on_time, 0.035) << "5 cm fixes, the robot moving: measured 0.025 m";
 }
