@@ -2,6 +2,7 @@
 // consistency (ANEES), outages, input validation, loose mode, RSSI gating.
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -79,6 +80,63 @@ Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double sco
   s.nees_p /= static_cast<double>(std::max<std::size_t>(n_nees, 1));
   s.nees_th /= static_cast<double>(std::max<std::size_t>(n_nees, 1));
   return s;
+}
+
+/// Ranges delivered `delay_s` late (after the IMU of that later time), and
+/// every other epoch dropped when `drop_half`: a busy machine or link.
+Score run_late(double delay_s, bool drop_half, std::size_t* keyframes = nullptr) {
+  test::SynthOptions o;
+  o.seed = 21;
+  o.duration_s = 40.0;
+  SmootherConfig cfg;
+  FixedLagSmoother fg(cfg);
+  std::deque<pose_fusion::RangeEpoch> late;
+  int k = 0;
+  const time::Ns delay = time::from_sec(delay_s);
+  Hooks h;
+  h.ranges = [&](FixedLagSmoother&, pose_fusion::RangeEpoch& e, const Eigen::Vector3d&) {
+    if (drop_half && (k++ % 2)) return false;
+    late.push_back(e);
+    return false;
+  };
+  h.imu = [&](FixedLagSmoother& f, const sim::ImuSample& i) {
+    f.add_imu(i);
+    while (!late.empty() && late.front().stamp_ns + delay <= i.stamp_ns) {
+      f.add_range_epoch(late.front());
+      late.pop_front();
+    }
+  };
+  const Score sc = run_smoother(fg, o, 15.0, h);
+  if (keyframes) *keyframes = fg.history().size();
+  return sc;
+}
+
+// Issue 13: ranges that arrive late (a loaded machine, a 5G link) or only
+// half of them. The smoother makes its keyframe at each epoch's own stamp
+// once the epoch arrives; its start-up filter takes late fixes at their
+// stamp (ReplayEkf). The 200 Hz output is the newest keyframe propagated, so
+// late radio costs accuracy in proportion to the delay, never the start-up.
+TEST(FixedLagSmoother, LateAndMissingRangesStillLocalize) {
+  std::size_t kf0 = 0, kf1 = 0;
+  const Score on = run_late(0.0, false, &kf0);
+  const Score l03 = run_late(0.3, false);
+  const Score l1 = run_late(1.0, false, &kf1);
+  const Score half = run_late(0.0, true);
+  std::printf("FG late ranges: on time %.4f m (%zu samples, %zu keyframes), 0.3 s late %.4f m (%.2fx), 1 s late "
+              "%.4f m (%.2fx, %zu keyframes), half dropped %.4f m (%.2fx)\n",
+              on.rmse_2d, on.n, kf0, l03.rmse_2d, l03.rmse_2d / on.rmse_2d, l1.rmse_2d, l1.rmse_2d / on.rmse_2d, kf1,
+              half.rmse_2d, half.rmse_2d / on.rmse_2d);
+  ASSERT_GT(on.n, 4000u);
+  EXPECT_EQ(l1.n, on.n) << "a 200 Hz output over the whole scored span, however late the radio";
+  // Every late epoch still gets its keyframe, but for the last second's
+  // 24-25, still on their way when the data ends.
+  EXPECT_LE(kf1, kf0);
+  EXPECT_GE(kf1 + 25, kf0);
+  // Measured: 1.39x, 2.38x, 1.37x (on time 0.011 m). Before (plain start-up
+  // EKF, coasting counted from the radio's stamp) 0.3 s late never started.
+  EXPECT_LT(l03.rmse_2d / on.rmse_2d, 1.6);
+  EXPECT_LT(l1.rmse_2d / on.rmse_2d, 2.8);
+  EXPECT_LT(half.rmse_2d / on.rmse_2d, 1.6);
 }
 
 TEST(FixedLagSmoother, ConvergesOnSyntheticRangesFromFiveGnbs) {

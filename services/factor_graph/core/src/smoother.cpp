@@ -120,9 +120,13 @@ void FixedLagSmoother::add_imu(const sim::ImuSample& imu) {
     out_imu_ = imu;
   }
   process_pending();
-  // Coasting: no radio for coast_after_s -> keyframes on IMU and odometry alone.
+  // Coasting: no radio has arrived for coast_after_s of IMU time ->
+  // keyframes on IMU and odometry alone. Counted from the last radio epoch's
+  // arrival, not its stamp: radio that comes late but comes (a busy machine,
+  // a 5G link) must find its keyframe slot free, not taken by a coast
+  // keyframe stamped after it.
   if (initialised_ && !window_.empty() &&
-      time::to_sec(imu.stamp_ns - last_radio_ns_) > cfg_.coast_after_s &&
+      time::to_sec(imu.stamp_ns - last_radio_arrival_ns_) > cfg_.coast_after_s &&
       time::to_sec(imu.stamp_ns - window_.back()->stamp_ns) >= cfg_.coast_keyframe_period_s) {
     add_keyframe(imu.stamp_ns, nullptr);
   }
@@ -275,6 +279,7 @@ std::optional<PositionFix> FixedLagSmoother::multilaterate(const RangeEpoch& e) 
 
 void FixedLagSmoother::process_radio(const Radio& r) {
   last_radio_ns_ = r.stamp_ns;
+  last_radio_arrival_ns_ = std::max(r.stamp_ns, last_imu_ns_);
   if (!initialised_) {
     // Start-up: the EKF (pose_fusion) levels the IMU, initialises the heading
     // from the motion and settles; its state and covariance become the prior.
@@ -303,8 +308,11 @@ void FixedLagSmoother::process_radio(const Radio& r) {
 void FixedLagSmoother::start(const Radio& r) {
   auto kf = std::make_unique<Keyframe>();
   kf->stamp_ns = r.stamp_ns;
-  NavState x = ekf_.nav();
-  x.p_BinW -= x.v_BinW * time::to_sec(ekf_.stamp_ns() - r.stamp_ns);
+  // The start-up filter at the epoch's own stamp (the radio may arrive late,
+  // after the IMU has moved on): re-run from its checkpoint before it.
+  const pose_fusion::Ekf at = ekf_.filter_at(r.stamp_ns).value_or(ekf_.filter());
+  NavState x = at.nav();
+  x.p_BinW -= x.v_BinW * time::to_sec(at.stamp_ns() - r.stamp_ns);
   {
     Eigen::Map<Eigen::Quaterniond> out_(kf->q);
     out_ = Eigen::Quaterniond(x.R_BtoW).normalized();
@@ -332,7 +340,7 @@ void FixedLagSmoother::start(const Radio& r) {
   problem_->AddParameterBlock(k.v, 3);
   problem_->AddParameterBlock(k.b, 6);
   const double s2 = cfg_.prior_sigma_scale * cfg_.prior_sigma_scale;
-  const Mat15 P0 = ekf_.covariance() * s2 + Mat15::Identity() * 1e-10;
+  const Mat15 P0 = at.covariance() * s2 + Mat15::Identity() * 1e-10;
   std::vector<PriorBlock> pb{{k.q, true, 4}, {k.p, false, 3}, {k.v, false, 3}, {k.b, false, 6}};
   auto prior = prior_from_covariance(pb, P0);
   LinearPrior* raw = prior.release();

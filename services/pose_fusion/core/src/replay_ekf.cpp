@@ -156,19 +156,14 @@ std::size_t ReplayEkf::checkpoint_before(time::Ns t) const {
   return i - 1;
 }
 
-PoseWithCov ReplayEkf::state_at(time::Ns t) const {
+std::optional<Ekf> ReplayEkf::filter_at(time::Ns t) const {
   replay();
-  if (head_ns_ == kNone || t >= head_ns_) return ekf_.state();
-  if (t <= oldest_replayable_ns()) {
-    PoseWithCov out;
-    out.stamp_ns = t;
-    out.valid = false;
-    return out;
-  }
+  if (head_ns_ == kNone || t >= head_ns_) return ekf_;
+  if (t <= oldest_replayable_ns()) return std::nullopt;
   const Checkpoint& c = checkpoints_[checkpoint_before(t)];
   Ekf e = c.ekf;
   apply_inputs(e, c.lo, c.hi);
-  if (c.hi >= t) return e.state();
+  if (c.hi >= t) return e;
   time::Ns prev = c.hi;
   for (int64_t k = c.imu_index + 1; k < imu_base_ + static_cast<int64_t>(imu_.size()); ++k) {
     const sim::ImuSample& s = imu_[static_cast<std::size_t>(k - imu_base_)];
@@ -177,7 +172,16 @@ PoseWithCov ReplayEkf::state_at(time::Ns t) const {
     if (s.stamp_ns >= t) break;
     prev = s.stamp_ns;
   }
-  return e.state();
+  return e;
+}
+
+PoseWithCov ReplayEkf::state_at(time::Ns t) const {
+  const std::optional<Ekf> e = filter_at(t);
+  if (e) return e->state();
+  PoseWithCov out;
+  out.stamp_ns = t;
+  out.valid = false;
+  return out;
 }
 
 void ReplayEkf::replay() const {

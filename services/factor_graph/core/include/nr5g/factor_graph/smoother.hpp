@@ -23,6 +23,7 @@
 #include "nr5g/factor_graph/so3_manifold.hpp"
 #include "nr5g/pose_fusion/counters.hpp"
 #include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/pose_fusion/replay_ekf.hpp"
 #include "nr5g/pose_fusion/measurements.hpp"
 #include "nr5g/pose_fusion/nav_state.hpp"
 #include "nr5g/robot_sim/samples.hpp"
@@ -146,7 +147,7 @@ class FixedLagSmoother {
   std::unique_ptr<ceres::Problem> problem_;
   std::deque<std::unique_ptr<Keyframe>> window_;
   std::vector<KeyframeState> history_;
-  pose_fusion::Ekf ekf_;
+  pose_fusion::ReplayEkf ekf_;  ///< the start-up filter: late fixes at their stamp
   bool initialised_ = false;
   time::Ns heading_since_ns_ = -1;
   std::deque<sim::ImuSample> imu_buf_;
@@ -157,6 +158,7 @@ class FixedLagSmoother {
   time::Ns last_imu_ns_ = -1, last_odom_ns_ = -1, last_range_ns_ = -1, last_fix_ns_ = -1,
            last_rssi_ns_ = -1;
   time::Ns last_radio_ns_ = -1;
+  time::Ns last_radio_arrival_ns_ = -1;  ///< IMU time at which the last radio epoch was used
   std::optional<PositionFix> last_mlat_;
   // 200 Hz output
   pose_fusion::NavState out_x_;

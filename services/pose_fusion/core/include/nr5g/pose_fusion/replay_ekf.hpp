@@ -11,6 +11,8 @@
 // Design: docs/estimation.md ("Late inputs: rewind and replay").
 #pragma once
 
+#include <optional>
+
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -48,6 +50,8 @@ class ReplayEkf {
   /// re-run on a copy from the checkpoint before t. t at or after the latest
   /// IMU sample: state(). Not valid if t is older than the replay window.
   PoseWithCov state_at(time::Ns t) const;
+  /// The whole filter at that sample (as state_at); none if t is older than the window.
+  std::optional<Ekf> filter_at(time::Ns t) const;
   EkfHealth health() const { return filter().health(); }
   std::string health_reason() const { return filter().health_reason(); }
   const NavState& nav() const { return filter().nav(); }
