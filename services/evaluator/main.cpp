@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
         });
     status.set_state("running");
     spdlog::info("recording {} / {} into {}", scenario.name, scenario.profile, layout.scenario_dir());
+    status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     // Stop the callbacks before closing files.

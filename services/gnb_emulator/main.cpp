@@ -4,11 +4,6 @@
 // at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
 // the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv
 // and, at shutdown, the radio-inertial PCRB of the run to pcrb.csv.
-#include <sys/resource.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
@@ -68,6 +63,7 @@ int main(int argc, char** argv) {
             ++epochs;
           }
         });
+    status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     gt_r.reset();
@@ -77,9 +73,9 @@ int main(int argc, char** argv) {
     const bool acked = prs_w->flush(5.0);
     spdlog::info("emulated {} PRS epochs{}", epochs, acked ? "" : " (some readers did not acknowledge everything)");
     if (bound && epochs > 0) {
-      // About a second of CPU after the run: at the lowest priority, so a
-      // stack still running beside this one (./nr5g run --jobs 2) keeps the cores.
-      if (setpriority(PRIO_PROCESS, 0, 19) != 0) spdlog::debug("setpriority: {}", std::strerror(errno));
+      // A few seconds of CPU after the run, at normal priority: in lockstep
+      // a stack beside this one loses nothing by it, and at nice 19 beside
+      // busy processes it took minutes (a loaded ./nr5g run).
       try {  // the radio-inertial bound next to bound.csv (docs/evaluation.md, "PCRB")
         spdlog::info("pcrb.csv: {} samples", nr5g::eval::write_pcrb(out, scenario));
       } catch (const std::exception& e) {

@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
           status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
         },
         release);
+    status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     imu_r.reset();

@@ -232,6 +232,7 @@ int main(int argc, char** argv) {
     }
 
     const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
+    status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) publish();
     meas_r.reset();
     loc_r.reset();

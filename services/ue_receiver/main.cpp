@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
           }
           for (const auto& e : out.epochs) process(e);
         });
+    status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
     {

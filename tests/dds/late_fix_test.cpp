@@ -75,6 +75,7 @@ std::pair<double, std::size_t> run_case(const Case& c, int domain) {
         }
         status.set_scenario_time(t);
       });
+  status.ready();
   nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "0", "--domain", d,
                            "--lockstep", "pose_fusion,evaluator,late_fix_source", "--wait", "nr5g/ground_truth:2",
                            "--wait", "nr5g/imu:2", "--wait", "nr5g/wheel_odom:1"});

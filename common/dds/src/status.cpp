@@ -34,8 +34,6 @@ StatusPublisher::StatusPublisher(Participant& participant, double period_s, doub
   progress_msg_.process_key(process_key(participant_.process_name()));
   progress_msg_.process(participant_.process_name().substr(0, 64));
   progress_msg_.pid(static_cast<uint32_t>(getpid()));
-  progress_msg_.header().stamp_ns(-1);  // nothing handled yet: a lockstep source sees the process
-  progress_writer_->write(progress_msg_);
   thread_ = std::thread([this] { run(); });
 }
 
@@ -56,6 +54,8 @@ void StatusPublisher::set_scenario_time(time::Ns t) {
   }
   cv_.notify_all();
 }
+
+void StatusPublisher::ready() { write_progress(-1); }
 
 void StatusPublisher::write_progress(time::Ns t) {
   // No lock of ours is held while DDS writes: the sample may be delivered

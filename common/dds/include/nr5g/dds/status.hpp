@@ -35,6 +35,10 @@ class StatusPublisher {
   StatusPublisher& operator=(const StatusPublisher&) = delete;
 
   void set_state(const std::string& state, const std::string& note = "");
+  /// Every input reader is created: the first nr5g/progress sample (stamp
+  /// -1, nothing handled yet). A lockstep robot_sim starts only once every
+  /// process it paces by has said this, so none misses the first samples.
+  void ready();
   /// The latest scenario time the process has handled (header stamp of
   /// status); publishes nr5g/progress when it moved on by >= progress_step.
   /// Call it once a sample is handled (its outputs written), from any thread.
