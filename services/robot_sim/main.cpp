@@ -215,8 +215,9 @@ int main(int argc, char** argv) {
     spdlog::info("published {} samples up to t = {:.2f} s{}", published, nr5g::time::to_sec(last_ns),
                  acked ? "" : " (some readers did not acknowledge everything)");
     if (gate.enabled())
-      spdlog::info("lockstep: {:.1f} s waiting for the slowest process; idle processes not waited for: {}",
-                   nr5g::time::to_sec(gate_wait_ns), gate.stall_summary());
+      spdlog::info("lockstep: {:.1f} s waiting for the slowest process; idle processes not waited for: {}; "
+                   "restarted processes rejoined: {}",
+                   nr5g::time::to_sec(gate_wait_ns), gate.stall_summary(), gate.rejoins());
     return 0;
   });
 }

@@ -75,6 +75,27 @@ TEST(ProgressGate, AStalledProcessIsTakenAsIdleUntilItReportsAgain) {
   EXPECT_TRUE(g.open(from_sec(3.0), t0 + from_sec(2.2)));
 }
 
+TEST(ProgressGate, ARestartedProcessIsPacedAgainOnceItHasCaughtUp) {
+  ProgressGate g({"fg", "rx"}, kLead, kStall);
+  g.report("fg", from_sec(10.0), 0);
+  g.report("rx", from_sec(10.0), 0);
+  EXPECT_TRUE(g.open(from_sec(10.2), 0));
+  // fg restarts: ready again (-1). It missed the data since, and the source
+  // must not wait for it (it would wait for nothing: fg has no input).
+  g.report("fg", -1, from_sec(0.1));
+  EXPECT_EQ(g.rejoins(), 1u);
+  EXPECT_TRUE(g.open(from_sec(10.2), from_sec(0.2)));
+  g.report("rx", from_sec(11.0), from_sec(0.5));
+  EXPECT_TRUE(g.open(from_sec(11.2), from_sec(0.5)));
+  // It takes in live data: 11.1 is within the lead of 11.2, so it is paced again.
+  g.report("fg", from_sec(11.1), from_sec(0.6));
+  g.report("rx", from_sec(11.3), from_sec(0.6));
+  EXPECT_TRUE(g.open(from_sec(11.2), from_sec(0.6)));
+  EXPECT_FALSE(g.open(from_sec(11.4), from_sec(0.7)));
+  EXPECT_EQ(g.holder(from_sec(11.4)), "fg");
+  EXPECT_EQ(g.stalls(), 0u);
+}
+
 TEST(ProgressGate, AMovingProcessIsNeverTakenAsIdle) {
   // A slow process that keeps moving holds the gate however long it takes.
   ProgressGate g({"slow"}, kLead, kStall);

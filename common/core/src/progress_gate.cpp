@@ -19,6 +19,10 @@ bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now) {
   auto it = procs_.find(process);
   if (it == procs_.end()) return false;
   Proc& p = it->second;
+  if (t < 0 && p.reported && p.t >= 0) {  // ready again after real progress: a restart
+    p.rejoining = true;
+    ++rejoins_;
+  }
   if (!p.reported || t != p.t) {
     // A restarted process reports from where its new input starts; an older
     // stamp than before is taken as it comes (it is that process's truth).
@@ -33,6 +37,7 @@ bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now) {
 bool ProgressGate::open(Ns t, Ns wall_now) {
   bool ok = true;
   for (auto& [name, p] : procs_) {
+    if (p.rejoining && p.t >= t - lead_) p.rejoining = false;  // caught up: paced again
     if (!holds(p, t)) continue;
     if (p.reported && wall_now - p.moved_wall > stall_) {
       p.idle = true;

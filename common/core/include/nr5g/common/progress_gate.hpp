@@ -10,7 +10,10 @@
 // A process whose progress has not moved for `stall_s` of wall time while it
 // holds the gate is taken as idle (it has no input: a radio outage starves
 // ue_receiver and rem_mapper of PRS) and is not waited for until it reports
-// again; the stall is counted and reported. Pure logic, no DDS, no threads:
+// again; the stall is counted and reported. A process that reports "ready"
+// (stamp -1) after it had got further (a restart) has missed the data in
+// between anyway: it is not waited for until it has caught up to within the
+// lead of the source. Pure logic, no DDS, no threads:
 // the caller feeds reports and asks, with the wall time of its choice.
 #pragma once
 
@@ -46,6 +49,7 @@ class ProgressGate {
   /// The slowest reported progress (INT64_MAX if none are listed).
   Ns slowest() const;
   uint64_t stalls() const { return stalls_; }
+  uint64_t rejoins() const { return rejoins_; }
   /// Per process: how many times it was taken as idle.
   std::string stall_summary() const;
   Ns lead() const { return lead_; }
@@ -57,13 +61,15 @@ class ProgressGate {
     Ns t = -1;            ///< latest reported scenario time
     Ns moved_wall = 0;    ///< wall time of the last change of t
     bool idle = false;    ///< stalled: not waited for until it reports again
+    bool rejoining = false;  ///< restarted: not waited for until it has caught up
     uint64_t stalls = 0;
   };
-  bool holds(const Proc& p, Ns t) const { return !p.idle && p.t < t - lead_; }
+  bool holds(const Proc& p, Ns t) const { return !p.idle && !p.rejoining && p.t < t - lead_; }
   std::map<std::string, Proc> procs_;
   Ns lead_;
   Ns stall_;
   uint64_t stalls_ = 0;
+  uint64_t rejoins_ = 0;
 };
 
 }  // namespace nr5g::time
