@@ -216,9 +216,10 @@ TEST_F(E2e, LoadedMachineGivesTheSameEstimatesAndLosesNothing) {
   }
 }
 
-// Issue 13: a real-time run far beyond what the machine can do (smoke at
-// 100x, wall-clock pacing, no lockstep) loses data; the report must say so
-// by name and exit 3, and no estimator may publish a diverged state.
+// Issue 13: a real-time run far beyond what any machine can do (smoke at
+// 1000x, 60 s in 60 ms, wall-clock pacing, no lockstep) loses data; the
+// report must say so by name and exit 3, and no estimator may publish a
+// diverged state (measured: ue_pose at most 2.7-3.2 m off, coasting).
 class Overload : public testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -226,7 +227,7 @@ class Overload : public testing::Test {
     fs::remove_all(out_);
     auto [code, log] = nr5g::test::run(
         {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-         "scenario=smoke", "--set", "rate=100", "--set", "lockstep=", "--set", "hold=0", "--set", "out=" + out_,
+         "scenario=smoke", "--set", "rate=1000", "--set", "lockstep=", "--set", "hold=0", "--set", "out=" + out_,
          "--set", "domain=136", "--timeout", "150"},
         {}, std::chrono::seconds(180));
     code_ = code;
@@ -254,7 +255,7 @@ TEST_F(Overload, NoEstimatorPublishesADivergedState) {
   // Starved of fixes an estimator may coast (flagged no_radio, the
   // covariance growing) or stop publishing; a state whose sigma passed the
   // divergence bound (10 m) is withheld, so nothing published is that far
-  // off (measured: the EKF coasts to 3.2 m before it stops publishing).
+  // off (measured: the EKF coasts to 2.7-3.2 m before it stops publishing).
   for (const char* est : {"ue_pose", "localization"}) {
     const std::string path = out_ + "/smoke/default/" + std::string(est) + ".tum";
     if (!fs::exists(path)) continue;  // publishing nothing is allowed
