@@ -15,8 +15,9 @@ vars:
   lockstep: gnb_emulator,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
   lead: "0.2"                 # robot_sim --lead: scenario s the world may run ahead of the slowest
   # pose_fusion / factor_graph / rem_mapper --hold: IMU (epochs) held until
-  # the radio input (the localization) has got there, so arrival order does
-  # not matter; at most this much scenario time; 0 with --rate.
+  # the radio input (factor_graph's progress; for factor_graph also
+  # rem_mapper's) has got there, so arrival order does not matter; at most
+  # this much scenario time; 0 with --rate.
   hold: "0.5"
   burst_ms: "5"               # robot_sim --burst-ms: at most 5 ms late, none at 1x (docs/running.md)
   out: results/manual
@@ -42,8 +43,10 @@ processes:
   - name: pose_fusion
     command: [pose_fusion, --scenario, "${scenario}", --profile, "${profile}", --hold, "${hold}", --wait, "nr5g/ue_pose:1"]
   - name: factor_graph
+    # --hold-rssi: each RSSI pose meets the same keyframe on any machine
+    # (rem_mapper answers an epoch once the localization is there).
     command: [factor_graph, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}", --hold, "${hold}",
-              --wait, "nr5g/localization:2"]
+              --hold-rssi, --wait, "nr5g/localization:2"]
     restart: on-failure         # a crash costs the localization seconds, not the run (tests/faults)
   # rem_mapper waits only for the evaluator's rssi_pose reader: factor_graph
   # subscribes to rssi_pose after its own wait (for rem_mapper's localization

@@ -6,6 +6,7 @@
 // smoother), in the order the DDS services see the data.
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <variant>
 
@@ -128,6 +129,39 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   LazyTum rssi_tum{layout.estimate_tum("rssi_pose"), nullptr};
   Counts n;
   nr5g::time::Ns next_fix_ns = 0;
+  // The BEB answers an epoch once the FEB has taken its IMU up to the
+  // epoch's stamp (rem_mapper holds it for factor_graph's progress), so its
+  // RSSI pose reaches the smoother after the epoch's keyframe and before
+  // the next one: the order of the lockstep DDS run.
+  struct RssEpoch {
+    nr5g::rem_mapper::RssiEpoch rss;
+    Eigen::Vector2d p_AinW_true;
+  };
+  std::deque<RssEpoch> rss_held;
+  nr5g::time::Ns feb_ns = INT64_MIN;  // the smoother's latest IMU stamp
+  auto answer = [&](const RssEpoch& h) {
+    if (compare_rssi) {
+      const auto l = smoother.latest();
+      if (l.valid)
+        cmp.add(rem.map(), h.rss.rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), h.p_AinW_true, rem_cfg);
+    }
+    if (const auto rf = rem.add_epoch(h.rss); rf && rf->ok) {
+      rssi_tum.write(rf->stamp_ns, rf->p_BinW, Eigen::Quaterniond::Identity());
+      ++n.rssi_poses;
+      nr5g::pose_fusion::PositionFix f;
+      f.stamp_ns = rf->stamp_ns;
+      f.p_inW = rf->p_BinW;
+      f.cov = rf->cov;
+      f.point = nr5g::pose_fusion::FixPoint::Base;
+      smoother.add_rssi_pose(f);
+    }
+  };
+  auto answer_up_to = [&](nr5g::time::Ns t) {
+    while (!rss_held.empty() && rss_held.front().rss.stamp_ns <= t) {
+      answer(rss_held.front());
+      rss_held.pop_front();
+    }
+  };
   while (auto ev = source.next()) {
     if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev)) {
       ++n.truth;
@@ -150,26 +184,13 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
                 if (c.gnb_id == m.gnb_id) re.ranges.push_back({m.gnb_id, c.p_GinW, m.range_m, m.sigma_m});
           if (!re.ranges.empty()) smoother.add_range_epoch(re);
         }
-        // The BEB: this epoch's RSSI vector, positioned around the FEB's pose.
-        nr5g::rem_mapper::RssiEpoch rss{e.stamp_ns, {}};
+        // The BEB: this epoch's RSSI vector, positioned around the FEB's
+        // pose at its stamp (answered once the FEB has got there).
+        RssEpoch h{{e.stamp_ns, {}}, e.p_AinW.head<2>()};
         for (const auto& m : r.ranges)
-          if (std::isfinite(m.rssi_dbm)) rss.rss.push_back({m.gnb_id, m.rssi_dbm});
-        if (compare_rssi) {
-          const auto l = smoother.latest();
-          if (l.valid)
-            cmp.add(rem.map(), rss.rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), e.p_AinW.head<2>(),
-                    rem_cfg);
-        }
-        if (const auto rf = rem.add_epoch(rss); rf && rf->ok) {
-          rssi_tum.write(rf->stamp_ns, rf->p_BinW, Eigen::Quaterniond::Identity());
-          ++n.rssi_poses;
-          nr5g::pose_fusion::PositionFix f;
-          f.stamp_ns = rf->stamp_ns;
-          f.p_inW = rf->p_BinW;
-          f.cov = rf->cov;
-          f.point = nr5g::pose_fusion::FixPoint::Base;
-          smoother.add_rssi_pose(f);
-        }
+          if (std::isfinite(m.rssi_dbm)) h.rss.rss.push_back({m.gnb_id, m.rssi_dbm});
+        rss_held.push_back(std::move(h));
+        answer_up_to(feb_ns);
         if (r.reason != nr5g::ue_receiver::RejectReason::None) continue;
         fix_tum.write(e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity());
         ++n.fixes;
@@ -206,6 +227,8 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         loc_tum.write(l.stamp_ns, l.p_BinW, l.q_BtoW);
         ++n.localizations;
       }
+      feb_ns = imu->stamp_ns;
+      answer_up_to(feb_ns);
     } else if (const auto* odom = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
       ++n.odom;
       ekf.process_odom(*odom);
@@ -213,6 +236,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
       rem.add_odom(*odom);
     }
   }
+  answer_up_to(INT64_MAX);  // end of input
   gt.close();
   gt_antenna.close();
   bound.close();

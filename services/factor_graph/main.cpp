@@ -5,6 +5,7 @@
 // latest optimised state propagated with every IMU sample is
 // nr5g/localization at 200 Hz, the product's main output. At the end the
 // smoothed trajectory is written to <out>/<scenario>/<profile>/.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -32,6 +33,11 @@ int main(int argc, char** argv) {
                    "(real time; docs/running.md)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
+  bool hold_rssi = false;
+  service.cli().add_flag(
+      "--hold-rssi", hold_rssi,
+      "lockstep (with --hold): also hold IMU and odometry until rem_mapper has answered every 5G epoch up to half "
+      "an epoch before (its nr5g/progress), so each RSSI pose meets the same keyframe on any machine");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     auto cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
@@ -44,7 +50,9 @@ int main(int argc, char** argv) {
     nr5g::factor_graph::FixedLagSmoother smoother(cfg);
 
     nr5g::dds::Participant participant("factor_graph", service.args().dds);
-    nr5g::dds::StatusPublisher status(participant);
+    // Held: the progress is what the smoother has taken, reported at every
+    // change (rem_mapper holds its epochs for it, and this for rem_mapper).
+    nr5g::dds::StatusPublisher status(participant, 1.0, hold_s > 0 ? 0.0 : 0.05);
     auto loc_w = participant.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization);
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
@@ -77,16 +85,32 @@ int main(int argc, char** argv) {
       ++published;
       if (loc_w->pending() + 1 >= nr5g::msg::MAX_BATCH) loc_w->publish();
     };
-    // IMU and odometry in arrival order through the hold (lockstep: until the
+    // IMU and odometry in stamp order through the hold (lockstep: until the
     // radio input has got there, so the smoother sees both in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
     nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
+    hold.set_stall(nr5g::time::from_sec(3.0));  // a gone producer: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
         if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
         else smoother.add_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       loc_w->publish();
+      // Its localization is written: the lockstep progress (what has come
+      // in and gone through the hold; never the watermark alone: IMU may
+      // still be on its way).
+      if (const auto f = hold.released_through(); f != INT64_MIN) status.set_scenario_time(f);
+    };
+    // The watermark: the radio input's progress and, with --hold-rssi,
+    // rem_mapper's plus half an epoch. The RSSI pose of epoch e needs the
+    // localization at e, so it comes after e's keyframe; the hold makes it
+    // arrive before the next keyframe's, always.
+    nr5g::time::Ns radio_mark = INT64_MIN, rssi_mark = INT64_MIN;
+    auto set_marks = [&] {
+      nr5g::time::Ns w = radio_mark;
+      if (hold_rssi) w = std::min(w, rssi_mark == INT64_MIN ? INT64_MIN : rssi_mark + epoch_ns / 2);
+      hold.set_watermark(w);
+      release();
     };
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
         nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
@@ -104,8 +128,8 @@ int main(int argc, char** argv) {
               smoother.add_position_fix(nr5g::pose_fusion_msg::position_of(m));
             }
             if (hold.enabled()) {  // lockstep: the EKF has got here
-              hold.set_watermark(m.header().stamp_ns());
-              release();
+              radio_mark = std::max(radio_mark, m.header().stamp_ns());
+              set_marks();
             }
           });
     } else {
@@ -125,41 +149,55 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::pose_fusion_msg::from_msg(m));
         });
-    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r, rem_progress_r;
     if (hold.enabled()) {
-      if (loose)
-        spdlog::info("lockstep: IMU held until nr5g/ue_pose got there (at most {} s)", hold_s);
-      else
+      spdlog::info("lockstep: IMU held until {}{} got there (at most {} s)",
+                   loose ? "nr5g/ue_pose" : "ue_receiver's progress",
+                   hold_rssi ? " and rem_mapper's (RSSI poses)" : "", hold_s);
+      if (!loose)
         progress_r = nr5g::dds::progress_reader(participant, "ue_receiver", [&](nr5g::time::Ns t) {
-          hold.set_watermark(t);
-          release();
+          radio_mark = std::max(radio_mark, t);
+          set_marks();
+        });
+      if (hold_rssi)
+        rem_progress_r = nr5g::dds::progress_reader(participant, "rem_mapper", [&](nr5g::time::Ns t) {
+          rssi_mark = std::max(rssi_mark, t);
+          set_marks();
         });
     }
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m);
+          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
         });
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           hold.push(m.header().stamp_ns(), m);
-          status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
         },
         release);
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+      if (!hold.enabled()) continue;
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      if (hold.tick(nr5g::time::steady_now_ns()))
+        spdlog::warn("lockstep: no progress from {} for 3 s at t = {:.2f} s: IMU no longer held until it moves",
+                     hold_rssi ? "ue_receiver or rem_mapper" : (loose ? "nr5g/ue_pose" : "ue_receiver"),
+                     nr5g::time::to_sec(hold.watermark()));
+      release();
     }
     imu_r.reset();
     odom_r.reset();
     progress_r.reset();
+    rem_progress_r.reset();
     {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       hold.set_watermark(INT64_MAX);  // end of input: what is held goes in
       release();
-      if (hold.released_by_horizon())
+      if (hold.released_by_horizon() || hold.released_by_stall())
         spdlog::info("lockstep: {} IMU/odometry samples released before the radio input got there (quiet for "
-                     "{} s)", hold.released_by_horizon(), hold_s);
+                     "{} s), {} while it was gone ({} stalls)",
+                     hold.released_by_horizon(), hold_s, hold.released_by_stall(), hold.stalls());
     }
     rssi_r.reset();
     meas_r.reset();

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       ++published;
       if (pose_w->pending() + 1 >= nr5g::msg::MAX_BATCH) pose_w->publish();
     };
-    // IMU and odometry in arrival order through the hold (lockstep: until
+    // IMU and odometry in stamp order through the hold (lockstep: until
     // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
     nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       });
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m);
+          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
         });
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,

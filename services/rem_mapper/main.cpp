@@ -8,6 +8,7 @@
 // publication cycle and reloaded at start, so a restarted mapper loses
 // nothing it had mapped. At the end the REMs are exported as CSV.
 // Design: docs/rem_mapper.md; the core is DDS-free (core/).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -58,8 +59,9 @@ int main(int argc, char** argv) {
   double hold_s = 0.0;
   service.cli()
       .add_option("--hold", hold_s,
-                  "lockstep: hold each 5G epoch until nr5g/localization has got to its stamp (so the FEB pose is "
-                  "interpolated, never missing or stale), at most this much scenario time; 0 = at once (real time)")
+                  "lockstep: hold each 5G epoch until factor_graph's progress has got to its stamp (its "
+                  "localization is there: the FEB pose is interpolated, never missing or stale), at most this much "
+                  "scenario time; 0 = at once (real time)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
   service.cli().add_option("--out,-o", out, "run directory: export the REMs to <out>/<scenario>/<profile>/rem/ at the end");
@@ -78,7 +80,9 @@ int main(int argc, char** argv) {
     const bool paper = cfg.profile == rm::Profile::Paper;
 
     nr5g::dds::Participant participant("rem_mapper", service.args().dds);
-    nr5g::dds::StatusPublisher status(participant);
+    // Held: the progress is the epochs answered (RSSI pose written),
+    // reported at every change: a factor_graph with --hold-rssi waits for it.
+    nr5g::dds::StatusPublisher status(participant, 1.0, hold_s > 0 ? 0.0 : 0.05);
     auto pose_w = participant.writer<nr5g::msg::RssiPose>(nr5g::dds::topic::kRssiPose);
     auto map_w = participant.writer<nr5g::msg::RadioMapTile>(nr5g::dds::topic::kRadioMap);
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
@@ -197,23 +201,44 @@ int main(int argc, char** argv) {
       pose_msg.n_gnbs(fix->n_gnbs);
       if (pose_w->write(pose_msg)) ++poses;
     };
-    // Lockstep: an epoch waits until the localization has got to its stamp.
+    // Lockstep: an epoch waits until factor_graph has taken its IMU up to
+    // the epoch's stamp (its progress comes after its localization). The
+    // progress reported is the epochs answered: all up to just before the
+    // oldest held one, or, none held, up to ue_receiver's progress (it has
+    // sent every epoch up to there).
     nr5g::time::HoldQueue<nr5g::msg::UeMeasurements> hold(nr5g::time::from_sec(hold_s));
-    auto release = [&] { hold.release([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); }); };
+    hold.set_stall(nr5g::time::from_sec(3.0));  // factor_graph gone: as robot_sim's --stall
+    nr5g::time::Ns receiver_ns = INT64_MIN;
+    auto release = [&] {
+      hold.release([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });
+      status.set_scenario_time(hold.released_through(receiver_ns));
+    };
     auto loc_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           mapper.add_localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
-          hold.set_watermark(m.header().stamp_ns());
-        },
-        release);
+        });
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> feb_progress_r, rx_progress_r;
+    if (hold.enabled()) {
+      feb_progress_r = nr5g::dds::progress_reader(participant, "factor_graph", [&](nr5g::time::Ns t) {
+        hold.set_watermark(t);
+        release();
+      });
+      rx_progress_r = nr5g::dds::progress_reader(participant, "ue_receiver", [&](nr5g::time::Ns t) {
+        receiver_ns = std::max(receiver_ns, t);
+        release();
+      });
+    }
     auto meas_r = participant.reader<nr5g::msg::UeMeasurements>(
         nr5g::dds::topic::kUeMeasurements,
         [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
           if (m.robot_id() != scenario.robot_id) return;
           meas_counters = info.counters;
-          status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
-          if (!hold.enabled()) return on_epoch(m, &info);
+          if (!hold.enabled()) {
+            on_epoch(m, &info);
+            status.set_scenario_time(m.header().stamp_ns());  // answered: lockstep progress
+            return;
+          }
           hold.push(m.header().stamp_ns(), m);
           release();
         });
@@ -233,17 +258,29 @@ int main(int argc, char** argv) {
 
     const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
     status.ready();  // every reader is up: a lockstep robot_sim may start
-    while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) publish();
+    while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) {
+      if (hold.enabled()) {
+        std::lock_guard<std::mutex> lock(participant.callback_mutex());
+        if (hold.tick(nr5g::time::steady_now_ns()))
+          spdlog::warn("lockstep: no progress from factor_graph for 3 s at t = {:.2f} s: epochs no longer held "
+                       "until it moves", nr5g::time::to_sec(hold.watermark()));
+        release();
+      }
+      publish();
+    }
     meas_r.reset();
     loc_r.reset();
+    feb_progress_r.reset();
+    rx_progress_r.reset();
     imu_r.reset();
     odom_r.reset();
     {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       hold.drain([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });  // end of input
-      if (hold.released_by_horizon())
-        spdlog::info("lockstep: {} epochs used before the localization got there (quiet for {} s)",
-                     hold.released_by_horizon(), hold_s);
+      if (hold.released_by_horizon() || hold.released_by_stall())
+        spdlog::info("lockstep: {} epochs used before the localization got there (quiet for {} s), {} while "
+                     "factor_graph was gone ({} stalls)",
+                     hold.released_by_horizon(), hold_s, hold.released_by_stall(), hold.stalls());
     }
     status.set_state("stopping");
     publish();

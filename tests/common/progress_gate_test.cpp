@@ -117,6 +117,8 @@ TEST(ProgressGate, RejectsNonsenseSettings) {
 }  // namespace
 
 // HoldQueue: the clock stream held until the upstream producer got there.
+#include <string>
+
 #include "nr5g/common/hold_queue.hpp"
 
 namespace {
@@ -157,6 +159,90 @@ TEST(HoldQueue, AQuietProducerHoldsAtMostTheHorizon) {
   EXPECT_EQ(q.size(), 50u);
   q.drain(take);
   EXPECT_EQ(out.size(), 100u);
+}
+
+TEST(HoldQueue, ReleasedThroughIsJustBeforeTheOldestHeldSample) {
+  HoldQueue<int> q(from_sec(0.5));
+  auto ignore = [](int) {};
+  EXPECT_EQ(q.released_through(), INT64_MIN);
+  EXPECT_EQ(q.released_through(from_sec(0.3)), from_sec(0.3));  // nothing pushed: the producer's word
+  for (int i = 1; i <= 4; ++i) q.push(from_sec(0.1 * i), i);
+  q.set_watermark(from_sec(0.25));
+  q.release(ignore);
+  EXPECT_EQ(q.released_through(), from_sec(0.3) - 1);  // 0.3 s is held
+  EXPECT_EQ(q.released_through(from_sec(1.0)), from_sec(0.3) - 1) << "held samples win over the producer";
+  q.set_watermark(from_sec(0.4));
+  q.release(ignore);
+  EXPECT_EQ(q.released_through(), from_sec(0.4));
+  EXPECT_EQ(q.released_through(from_sec(0.7)), from_sec(0.7)) << "nothing held: up to the producer's progress";
+  EXPECT_EQ(q.released_through(from_sec(0.2)), from_sec(0.4));
+}
+
+TEST(HoldQueue, AGoneProducerOpensTheQueueAfterTheStallUntilItMovesAgain) {
+  HoldQueue<int> q(from_sec(0.5));
+  q.set_stall(from_sec(3.0));
+  std::vector<int> out;
+  auto take = [&](int v) { out.push_back(v); };
+  q.set_watermark(from_sec(0.0));
+  EXPECT_FALSE(q.tick(from_sec(100.0)));  // nothing held: no stall
+  q.push(from_sec(0.1), 1);
+  q.push(from_sec(0.2), 2);
+  EXPECT_FALSE(q.tick(from_sec(101.0)));
+  EXPECT_FALSE(q.tick(from_sec(103.0)));  // 3 s since the last tick with nothing held: not yet
+  q.release(take);
+  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(q.tick(from_sec(103.5)));
+  EXPECT_FALSE(q.tick(from_sec(104.0))) << "opens once per stall";
+  EXPECT_TRUE(q.open());
+  q.release(take);
+  EXPECT_EQ(out, (std::vector<int>{1, 2}));
+  q.push(from_sec(0.3), 3);  // open: goes at once
+  q.release(take);
+  EXPECT_EQ(out.size(), 3u);
+  EXPECT_EQ(q.released_by_stall(), 3u);
+  EXPECT_EQ(q.released_by_horizon(), 0u);
+  q.set_watermark(from_sec(0.35));  // the producer is back: held again
+  EXPECT_FALSE(q.open());
+  q.push(from_sec(0.4), 4);
+  q.release(take);
+  EXPECT_EQ(out.size(), 3u);
+  EXPECT_EQ(q.stalls(), 1u);
+}
+
+TEST(HoldQueue, AMovingWatermarkNeverStalls) {
+  HoldQueue<int> q(from_sec(0.5));
+  q.set_stall(from_sec(3.0));
+  for (int i = 1; i <= 100; ++i) {  // 100 s of wall time, one held sample, the producer slow but moving
+    q.push(from_sec(1.0 * i), i);
+    q.set_watermark(from_sec(1.0 * i - 0.5));
+    EXPECT_FALSE(q.tick(from_sec(1.0 * i)));
+  }
+  EXPECT_EQ(q.stalls(), 0u);
+}
+
+TEST(HoldQueue, TwoStreamsComeOutInStampOrderWhateverTheirArrival) {
+  // IMU (rank 0) at 100 Hz and odometry (rank 1) at 50 Hz, the odometry
+  // batch arriving after the IMU batch that covers it, or before.
+  for (bool odom_first : {false, true}) {
+    HoldQueue<std::string> q(from_sec(0.5));
+    std::vector<std::string> out;
+    auto imu = [&] {
+      for (int i = 1; i <= 4; ++i) q.push(from_sec(0.01 * i), "i" + std::to_string(i), 0);
+    };
+    auto odom = [&] {
+      for (int i = 1; i <= 2; ++i) q.push(from_sec(0.02 * i), "o" + std::to_string(2 * i), 1);
+    };
+    if (odom_first) {
+      odom();
+      imu();
+    } else {
+      imu();
+      odom();
+    }
+    q.set_watermark(from_sec(1.0));
+    q.release([&](const std::string& v) { out.push_back(v); });
+    EXPECT_EQ(out, (std::vector<std::string>{"i1", "i2", "o2", "i3", "i4", "o4"})) << "odometry first: " << odom_first;
+  }
 }
 
 TEST(HoldQueue, DisabledReleasesAtOnce) {

@@ -41,7 +41,8 @@ void StatusPublisher::set_scenario_time(time::Ns t) {
   scenario_ns_.store(t, std::memory_order_relaxed);
   {
     std::lock_guard<std::mutex> lock(progress_mutex_);
-    if (progress_sent_ns_ != INT64_MIN && t < progress_sent_ns_ + progress_step_ns_ && t >= progress_sent_ns_)
+    if (progress_sent_ns_ != INT64_MIN && t >= progress_sent_ns_ &&
+        (t == progress_sent_ns_ || t < progress_sent_ns_ + progress_step_ns_))
       return;
     progress_sent_ns_ = t;
   }

@@ -9,12 +9,20 @@
 // it: a producer that has gone quiet (an outage: no PRS, no fixes) holds
 // the estimator back by at most `horizon` of scenario time, never for good.
 // horizon <= 0 disables holding (real-time use: every sample at once).
-// Pure logic, no DDS, no threads.
+//
+// The horizon is scenario time, so it only ends a hold while newer input
+// comes. When the consumer's own progress paces its input (robot_sim's gate
+// waits for it), a producer that is gone (killed, or starved by a radio
+// outage) would stop both: the stall rule (set_stall, tick) then opens the
+// queue after `stall` of wall time without a watermark move while samples
+// are held, until the watermark moves again, as robot_sim's gate does.
+// Pure logic, no DDS, no threads: the caller passes the wall time.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 #include <deque>
+#include <iterator>
 #include <utility>
 
 #include "nr5g/common/time.hpp"
@@ -27,26 +35,58 @@ class HoldQueue {
   explicit HoldQueue(Ns horizon) : horizon_(horizon) {}
 
   bool enabled() const { return horizon_ > 0; }
-  /// Queues a sample (stamps in arrival order; they need not increase).
-  void push(Ns stamp, T item) {
+  /// Queues a sample in stamp order, then `rank` order (two streams with
+  /// the same stamps, e.g. IMU 0 and odometry 1, come out in one order
+  /// whatever order their batches arrived in), after equal keys.
+  void push(Ns stamp, T item, int rank = 0) {
     newest_ = std::max(newest_, stamp);
-    q_.emplace_back(stamp, std::move(item));
+    auto it = q_.end();
+    while (it != q_.begin()) {
+      const auto& p = *std::prev(it);
+      if (p.stamp < stamp || (p.stamp == stamp && p.rank <= rank)) break;
+      --it;
+    }
+    q_.insert(it, Held{stamp, rank, std::move(item)});
   }
   /// The upstream producer has handled its input up to `t` (never goes back).
   void set_watermark(Ns t) {
-    if (t > watermark_) watermark_ = t;
+    if (t > watermark_) {
+      watermark_ = t;
+      moved_ = true;
+      open_ = false;  // the producer is back
+    }
   }
+  /// Wall time without a watermark move, while samples are held, after
+  /// which the queue opens (0: never).
+  void set_stall(Ns stall) { stall_ = stall; }
+  /// The wall clock, now and then (every few hundred ms); true when the
+  /// queue has just opened for a stall.
+  bool tick(Ns wall_now) {
+    if (stall_ <= 0 || !enabled()) return false;
+    if (moved_ || q_.empty() || last_move_wall_ == kNone) {
+      moved_ = false;
+      last_move_wall_ = wall_now;
+      return false;
+    }
+    if (open_ || wall_now - last_move_wall_ <= stall_) return false;
+    open_ = true;
+    ++stalls_;
+    return true;
+  }
+  /// Open for a stall: everything goes at once until the watermark moves.
+  bool open() const { return open_; }
+  uint64_t stalls() const { return stalls_; }
   Ns watermark() const { return watermark_; }
-  /// Calls f(item) for every releasable sample, in arrival order.
+  /// Calls f(item) for every releasable sample, in stamp order.
   template <class F>
   void release(F&& f) {
     while (!q_.empty()) {
-      const Ns s = q_.front().first;
+      const Ns s = q_.front().stamp;
       const bool by_watermark = s <= watermark_;
       const bool by_horizon = newest_ - s >= horizon_;
-      if (enabled() && !by_watermark && !by_horizon) break;
-      if (enabled() && !by_watermark) ++by_horizon_;
-      auto item = std::move(q_.front().second);
+      if (enabled() && !by_watermark && !by_horizon && !open_) break;
+      if (enabled() && !by_watermark) ++(by_horizon ? by_horizon_ : by_stall_);
+      auto item = std::move(q_.front().item);
       q_.pop_front();
       f(item);
     }
@@ -55,14 +95,25 @@ class HoldQueue {
   template <class F>
   void drain(F&& f) {
     while (!q_.empty()) {
-      auto item = std::move(q_.front().second);
+      auto item = std::move(q_.front().item);
       q_.pop_front();
       f(item);
     }
   }
   std::size_t size() const { return q_.size(); }
+  /// Everything with a stamp <= this has been released: just before the
+  /// oldest held sample, or when nothing is held the newest stamp pushed
+  /// (or `upstream`, the producer's own progress, if later: it has handed
+  /// over everything up to there). Stamps must be pushed in order. The
+  /// consumer's progress, to report once the released samples' outputs are
+  /// written. INT64_MIN before anything is known.
+  Ns released_through(Ns upstream = kNone) const {
+    return q_.empty() ? std::max(newest_, upstream) : q_.front().stamp - 1;
+  }
   /// Samples released because the producer was quiet for `horizon`, not by its watermark.
   uint64_t released_by_horizon() const { return by_horizon_; }
+  /// Samples released while open for a stall.
+  uint64_t released_by_stall() const { return by_stall_; }
 
  private:
   static constexpr Ns kNone = INT64_MIN;
@@ -70,7 +121,18 @@ class HoldQueue {
   Ns watermark_ = kNone;
   Ns newest_ = kNone;
   uint64_t by_horizon_ = 0;
-  std::deque<std::pair<Ns, T>> q_;
+  uint64_t by_stall_ = 0;
+  Ns stall_ = 0;
+  Ns last_move_wall_ = kNone;
+  bool moved_ = false;
+  bool open_ = false;
+  uint64_t stalls_ = 0;
+  struct Held {
+    Ns stamp;
+    int rank;
+    T item;
+  };
+  std::deque<Held> q_;
 };
 
 }  // namespace nr5g::time

@@ -28,7 +28,8 @@ std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant,
 
 class StatusPublisher {
  public:
-  /// progress_step_s: scenario time between two nr5g/progress samples.
+  /// progress_step_s: scenario time between two nr5g/progress samples; 0:
+  /// every change (a process another one holds for, sample by sample).
   explicit StatusPublisher(Participant& participant, double period_s = 1.0, double progress_step_s = 0.05);
   ~StatusPublisher();
   StatusPublisher(const StatusPublisher&) = delete;
