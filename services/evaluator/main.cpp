@@ -129,6 +129,8 @@ int main(int argc, char** argv) {
         topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
           count(fix_stats, m.header(), ri);
+          if (!imu_sent.empty())
+            fix_stats.add_behind_imu(nr5g::time::to_sec(imu_sent.back().first - m.header().stamp_ns()));
           track("ue_fix", layout.estimate_tum("ue_fix"))
               .add({m.header().stamp_ns(), to_eigen(m.p_AinW()), Eigen::Quaterniond::Identity()});
         });

@@ -174,15 +174,14 @@ TEST_F(E2e, NoImuSampleIsLostWhileTheRadioMapIsPublished) {
 }
 
 // In lockstep the services see their inputs in stamp order, as the batch
-// runner does: the fixes and the EKF agree to rounding; the smoother differs
-// by where the RSSI pose lands (it arrives from rem_mapper, a cycle the hold
-// does not close). Measured: ue_fix and ue_pose +0.0 %, localization +1.4 %,
-// smoothed -0.7 %.
+// runner does, and the RSSI pose of each epoch meets the same keyframe
+// (rem_mapper and factor_graph hold for each other): every estimate agrees
+// with the batch run. Measured: +0.000 % on all four, three runs.
 TEST_F(E2e, DdsRunAndBatchRunAgree) {
   ASSERT_EQ(dds_code_, 0) << dds_log_;
   ASSERT_EQ(batch_code_, 0) << batch_log_;
   const std::pair<const char*, double> tolerance[] = {
-      {"ue_fix", 1e-9}, {"ue_pose", 1e-4}, {"localization", 0.03}, {"localization_smoothed", 0.02}};
+      {"ue_fix", 1e-9}, {"ue_pose", 1e-6}, {"localization", 1e-6}, {"localization_smoothed", 1e-6}};
   for (const auto& [est, tol] : tolerance) {
     const double d = rmse(dds_, est), b = rmse(batch_, est);
     std::printf("%-22s DDS %.5f mm, batch %.5f mm (%+.3f %%)\n", est, 1e3 * d, 1e3 * b, 100.0 * (d - b) / b);
@@ -204,11 +203,10 @@ TEST_F(E2e, LoadedMachineGivesTheSameEstimatesAndLosesNothing) {
         << topic << ": not as many samples as on the quiet machine";
   }
   EXPECT_EQ(loaded_log_.find("sample(s) lost"), std::string::npos) << "DDS reported lost samples under load";
-  // Measured over three pairs: ue_fix, ue_pose +0.000 %; localization +0.13
-  // to +0.58 %, smoothed -0.05 to +0.004 % (the RSSI pose's arrival in the
-  // smoother, see above).
+  // Measured: +0.000 % on all four (before the RSSI cycle was closed,
+  // localization moved by up to 0.74 % and the smoothed track by 1.1 %).
   const std::pair<const char*, double> tolerance[] = {
-      {"ue_fix", 1e-9}, {"ue_pose", 1e-6}, {"localization", 0.02}, {"localization_smoothed", 0.005}};
+      {"ue_fix", 1e-9}, {"ue_pose", 1e-6}, {"localization", 1e-6}, {"localization_smoothed", 1e-6}};
   for (const auto& [est, tol] : tolerance) {
     const double q = rmse(dds_, est), l = rmse(loaded_, est);
     std::printf("%-22s quiet %.5f mm, loaded %.5f mm (%+.3f %%)\n", est, 1e3 * q, 1e3 * l, 100.0 * (l - q) / q);

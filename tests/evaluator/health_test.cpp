@@ -246,6 +246,29 @@ TEST(Health, StreamLossesFail) {
   EXPECT_EQ(rep.exit_code(), kExitRunFailed);
 }
 
+TEST(Health, FixesFarBehindTheImuAreAnOverload) {
+  // A real-time run beyond the machine: the estimators may publish nothing
+  // at all, and the lag of the fixes behind the IMU is what says why.
+  for (const double p50 : {0.3, 1.4, 30.8}) {
+    test::TempDir tmp("health_behind");
+    test::make_synthetic_run(tmp.path);
+    edit_streams(tmp, [&](auto& j) {
+      j["topics"]["nr5g/ue_fix"]["behind_imu_s"] = {{"samples", 554}, {"p50", p50}, {"max", 55.9}};
+    });
+    const auto rep = evaluate_run(tmp.path.string());
+    const auto& h = profile(rep, "default").health;
+    if (p50 <= 1.5) {  // lockstep: up to the lead and an epoch
+      EXPECT_TRUE(h.causes.empty()) << p50 << ": " << ::testing::PrintToString(cause_texts(h));
+      continue;
+    }
+    ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+    EXPECT_EQ(h.causes[0].check, "radio_behind");
+    EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Overload);
+    EXPECT_NE(h.causes[0].text.find("median 30.8 s"), std::string::npos) << h.causes[0].text;
+    EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+  }
+}
+
 TEST(Health, DegradedPoseFlagsFailOverAMaterialPartOfTheRun) {
   test::TempDir tmp("health_flags");
   test::make_synthetic_run(tmp.path);

@@ -145,6 +145,20 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
         h.notes.push_back(name + ": " + std::to_string(ooo) +
                           " samples out of header.seq order (a writer restarted, or reordering)");
     }
+    if (topics->contains("nr5g/ue_fix") && (*topics)["nr5g/ue_fix"].is_object()) {
+      const auto& fx = (*topics)["nr5g/ue_fix"];
+      if (fx.contains("behind_imu_s") && fx["behind_imu_s"].is_object()) {
+        const double p50 = fx["behind_imu_s"].value("p50", 0.0);
+        if (p50 > t.max_fix_behind_imu_s) {
+          char b[200];
+          std::snprintf(b, sizeof b,
+                        "the radio fell behind: fixes reached the evaluator a median %.1f s of scenario time after "
+                        "the IMU (over %.1f s the estimators drop them as too old)",
+                        p50, t.max_fix_behind_imu_s);
+          cause(K::Overload, "radio_behind", "nr5g/ue_fix", b);
+        }
+      }
+    }
     if (lost > t.max_lost_samples)
       cause(K::Overload, "stream_loss", "streams",
             "DDS lost " + std::to_string(lost) + " samples on the way to the evaluator (header.seq gaps: " + which +

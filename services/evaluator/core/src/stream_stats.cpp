@@ -39,6 +39,19 @@ void StreamStats::add_flags(uint32_t flags) {
     if (flags & (1u << k)) ++flag_counts_[k];
 }
 
+void StreamStats::add_behind_imu(double s) { behind_s_.push_back(static_cast<float>(s)); }
+
+StreamStats::Behind StreamStats::behind_imu() const {
+  Behind b;
+  b.samples = behind_s_.size();
+  if (behind_s_.empty()) return b;
+  std::vector<float> v = behind_s_;
+  std::sort(v.begin(), v.end());
+  b.p50_s = static_cast<double>(v[(v.size() - 1) / 2]);
+  b.max_s = static_cast<double>(v.back());
+  return b;
+}
+
 double StreamStats::rate_hz() const {
   const double span = time::to_sec(max_ns_ - min_ns_);
   return samples_ >= 2 && span > 0 ? static_cast<double>(samples_ - 1) / span : 0.0;
@@ -90,6 +103,8 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
       o["latency_ms"] = {{"samples", l.samples}, {"p50", l.p50_ms}, {"p99", l.p99_ms}, {"max", l.max_ms},
                          {"mean", l.mean_ms}};
     }
+    if (const auto b = s.behind_imu(); b.samples > 0)
+      o["behind_imu_s"] = {{"samples", b.samples}, {"p50", b.p50_s}, {"max", b.max_s}};
     if (s.counts_flags()) {
       nlohmann::ordered_json f;
       f["any"] = s.flagged();

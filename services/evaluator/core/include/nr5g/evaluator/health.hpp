@@ -25,6 +25,10 @@ struct HealthThresholds {
   std::size_t max_lost_samples = 0;
   /// ue_fix: PRS epochs with a finite HEB (bound.csv) that have no fix.
   double max_missing_fix_fraction = 0.10;
+  /// ue_fix: the median lag of a fix behind the IMU at the evaluator
+  /// (streams.json behind_imu_s); beyond it the estimators drop fixes as
+  /// too old (pose_fusion max_fix_latency_s).
+  double max_fix_behind_imu_s = 1.5;
   /// ue_pose / localization: from their first sample on, samples over the ground truth's
   /// samples (both at the IMU rate) ...
   double min_pose_coverage = 0.90;

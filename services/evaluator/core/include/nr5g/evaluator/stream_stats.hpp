@@ -36,6 +36,17 @@ class StreamStats {
   void add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns);
   /// One sample's PoseEstimate.flags (call once per add() on pose topics).
   void add_flags(uint32_t flags);
+  /// How far (scenario time) the sample's stamp was behind the newest IMU
+  /// stamp received when it arrived: the radio pipeline's lag. In lockstep
+  /// at most the lead (0.2 s) plus an epoch; a real-time run the machine
+  /// cannot keep up with drifts to seconds, and the estimators then drop
+  /// the fixes as too old (1.5 s).
+  void add_behind_imu(double s);
+  struct Behind {
+    std::size_t samples = 0;
+    double p50_s = 0, max_s = 0;
+  };
+  Behind behind_imu() const;
 
   uint64_t samples() const { return samples_; }
   /// Samples missing between consecutive seqs (seq jumps forward by > 1).
@@ -72,6 +83,7 @@ class StreamStats {
   uint64_t last_seq_ = 0;
   time::Ns first_ns_ = 0, last_ns_ = 0, min_ns_ = 0, max_ns_ = 0;
   std::vector<float> latency_ms_;
+  std::vector<float> behind_s_;
 };
 
 struct StreamsContext {
