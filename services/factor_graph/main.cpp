@@ -127,10 +127,6 @@ int main(int argc, char** argv) {
               next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
               smoother.add_position_fix(nr5g::pose_fusion_msg::position_of(m));
             }
-            if (hold.enabled()) {  // lockstep: the EKF has got here
-              radio_mark = std::max(radio_mark, m.header().stamp_ns());
-              set_marks();
-            }
           });
     } else {
       meas_r = participant.reader<nr5g::msg::UeMeasurements>(
@@ -151,11 +147,13 @@ int main(int argc, char** argv) {
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r, rem_progress_r;
     if (hold.enabled()) {
-      spdlog::info("lockstep: IMU held until {}{} got there (at most {} s)",
-                   loose ? "nr5g/ue_pose" : "ue_receiver's progress",
-                   hold_rssi ? " and rem_mapper's (RSSI poses)" : "", hold_s);
-      if (!loose)
-        progress_r = nr5g::dds::progress_reader(participant, "ue_receiver", [&](nr5g::time::Ns t) {
+      // Loose: pose_fusion's progress, not the ue_pose stamps (it withholds
+      // poses while initialising or diverged, and its progress goes on).
+      spdlog::info("lockstep: IMU held until {}'s progress{} got there (at most {} s)",
+                   loose ? "pose_fusion" : "ue_receiver", hold_rssi ? " and rem_mapper's (RSSI poses)" : "",
+                   hold_s);
+      progress_r =
+          nr5g::dds::progress_reader(participant, loose ? "pose_fusion" : "ue_receiver", [&](nr5g::time::Ns t) {
           radio_mark = std::max(radio_mark, t);
           set_marks();
         });
@@ -182,7 +180,7 @@ int main(int argc, char** argv) {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       if (hold.tick(nr5g::time::steady_now_ns()))
         spdlog::warn("lockstep: no progress from {} for 3 s at t = {:.2f} s: IMU no longer held until it moves",
-                     hold_rssi ? "ue_receiver or rem_mapper" : (loose ? "nr5g/ue_pose" : "ue_receiver"),
+                     std::string(loose ? "pose_fusion" : "ue_receiver") + (hold_rssi ? " or rem_mapper" : ""),
                      nr5g::time::to_sec(hold.watermark()));
       release();
     }

@@ -76,12 +76,16 @@ int main(int argc, char** argv) {
     // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
     nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
+    hold.set_stall(nr5g::time::from_sec(3.0));  // ue_receiver gone or starved: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
         if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
         else ekf.process_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       pose_w->publish();
+      // Its poses are written: the lockstep progress (factor_graph, loose,
+      // holds its IMU for it; a withheld pose still counts as handled).
+      if (const auto f = hold.released_through(); f != INT64_MIN) status.set_scenario_time(f);
     };
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
     if (hold.enabled())
@@ -98,11 +102,16 @@ int main(int argc, char** argv) {
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
           hold.push(m.header().stamp_ns(), m);
-          status.set_scenario_time(m.header().stamp_ns());  // taken off the queue: lockstep progress
         },
         release);
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+      if (!hold.enabled()) continue;
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      if (hold.tick(nr5g::time::steady_now_ns()))
+        spdlog::warn("lockstep: no progress from ue_receiver for 3 s at t = {:.2f} s: IMU no longer held until it "
+                     "moves", nr5g::time::to_sec(hold.watermark()));
+      release();
     }
     imu_r.reset();
     odom_r.reset();
@@ -111,9 +120,10 @@ int main(int argc, char** argv) {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       hold.set_watermark(INT64_MAX);  // end of input: what is held goes in
       release();
-      if (hold.released_by_horizon())
-        spdlog::info("lockstep: {} IMU/odometry samples released before ue_receiver got there (quiet for {} s)",
-                     hold.released_by_horizon(), hold_s);
+      if (hold.released_by_horizon() || hold.released_by_stall())
+        spdlog::info("lockstep: {} IMU/odometry samples released before ue_receiver got there (quiet for {} s), "
+                     "{} while it was gone ({} stalls)",
+                     hold.released_by_horizon(), hold_s, hold.released_by_stall(), hold.stalls());
     }
     fix_r.reset();
     status.set_state("stopping");
