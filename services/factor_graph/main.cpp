@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   service.cli()
       .add_option("--hold", hold_s,
                    "lockstep: hold IMU and odometry until the radio input has got there (ue_receiver's progress; "
-                   "loose: the ue_pose stream), at most this much scenario time; 0 = use each sample at once "
+                   "loose: pose_fusion's), at most this much scenario time; 0 = use each sample at once "
                    "(real time; docs/running.md)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
