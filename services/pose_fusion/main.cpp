@@ -6,7 +6,7 @@
 // filter is coasting or diverged.
 #include <variant>
 
-#include "nr5g/common/hold_queue.hpp"
+#include "nr5g/common/hold_service.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
     nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
-    hold.set_stall(nr5g::time::from_sec(3.0));  // ue_receiver gone or starved: as robot_sim's --stall
+    hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // ue_receiver gone or starved: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
         if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
@@ -105,14 +105,8 @@ int main(int argc, char** argv) {
         },
         release);
     status.ready();  // every reader is up: a lockstep robot_sim may start
-    while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
-      if (!hold.enabled()) continue;
-      std::lock_guard<std::mutex> lock(participant.callback_mutex());
-      if (hold.tick(nr5g::time::steady_now_ns()))
-        spdlog::warn("lockstep: no progress from ue_receiver for 3 s at t = {:.2f} s: IMU no longer held until it "
-                     "moves", nr5g::time::to_sec(hold.watermark()));
-      release();
-    }
+    while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500)))
+      nr5g::time::tick_hold(hold, participant.callback_mutex(), "ue_receiver", release);
     imu_r.reset();
     odom_r.reset();
     progress_r.reset();
@@ -120,10 +114,7 @@ int main(int argc, char** argv) {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       hold.set_watermark(INT64_MAX);  // end of input: what is held goes in
       release();
-      if (hold.released_by_horizon() || hold.released_by_stall())
-        spdlog::info("lockstep: {} IMU/odometry samples released before ue_receiver got there (quiet for {} s), "
-                     "{} while it was gone ({} stalls)",
-                     hold.released_by_horizon(), hold_s, hold.released_by_stall(), hold.stalls());
+      nr5g::time::log_hold_account(hold, "IMU/odometry samples", "ue_receiver");
     }
     fix_r.reset();
     status.set_state("stopping");

@@ -15,7 +15,7 @@
 #include <map>
 #include <thread>
 
-#include "nr5g/common/hold_queue.hpp"
+#include "nr5g/common/hold_service.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
     // oldest held one, or, none held, up to ue_receiver's progress (it has
     // sent every epoch up to there).
     nr5g::time::HoldQueue<nr5g::msg::UeMeasurements> hold(nr5g::time::from_sec(hold_s));
-    hold.set_stall(nr5g::time::from_sec(3.0));  // factor_graph gone: as robot_sim's --stall
+    hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // factor_graph gone: as robot_sim's --stall
     nr5g::time::Ns receiver_ns = INT64_MIN;
     auto release = [&] {
       hold.release([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });
@@ -259,13 +259,7 @@ int main(int argc, char** argv) {
     const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) {
-      if (hold.enabled()) {
-        std::lock_guard<std::mutex> lock(participant.callback_mutex());
-        if (hold.tick(nr5g::time::steady_now_ns()))
-          spdlog::warn("lockstep: no progress from factor_graph for 3 s at t = {:.2f} s: epochs no longer held "
-                       "until it moves", nr5g::time::to_sec(hold.watermark()));
-        release();
-      }
+      nr5g::time::tick_hold(hold, participant.callback_mutex(), "factor_graph", release);
       publish();
     }
     meas_r.reset();
@@ -277,10 +271,7 @@ int main(int argc, char** argv) {
     {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       hold.drain([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });  // end of input
-      if (hold.released_by_horizon() || hold.released_by_stall())
-        spdlog::info("lockstep: {} epochs used before the localization got there (quiet for {} s), {} while "
-                     "factor_graph was gone ({} stalls)",
-                     hold.released_by_horizon(), hold_s, hold.released_by_stall(), hold.stalls());
+      nr5g::time::log_hold_account(hold, "epochs", "factor_graph");
     }
     status.set_state("stopping");
     publish();

@@ -39,15 +39,29 @@ void StreamStats::add_flags(uint32_t flags) {
     if (flags & (1u << k)) ++flag_counts_[k];
 }
 
+namespace {
+
+std::vector<float> sorted(std::vector<float> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+/// Nearest rank: the smallest value with at least p of the samples at or below it (v sorted, not empty).
+double nearest_rank(const std::vector<float>& v, double p) {
+  const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+  return static_cast<double>(v[std::min(v.size() - 1, k > 0 ? k - 1 : 0)]);
+}
+
+}  // namespace
+
 void StreamStats::add_behind_imu(double s) { behind_s_.push_back(static_cast<float>(s)); }
 
 StreamStats::Behind StreamStats::behind_imu() const {
   Behind b;
   b.samples = behind_s_.size();
   if (behind_s_.empty()) return b;
-  std::vector<float> v = behind_s_;
-  std::sort(v.begin(), v.end());
-  b.p50_s = static_cast<double>(v[(v.size() - 1) / 2]);
+  const std::vector<float> v = sorted(behind_s_);
+  b.p50_s = nearest_rank(v, 0.50);
   b.max_s = static_cast<double>(v.back());
   return b;
 }
@@ -61,15 +75,9 @@ StreamStats::Latency StreamStats::latency() const {
   Latency l;
   l.samples = latency_ms_.size();
   if (latency_ms_.empty()) return l;
-  std::vector<float> v = latency_ms_;
-  std::sort(v.begin(), v.end());
-  // Nearest rank: the smallest value with at least p of the samples at or below it.
-  auto rank = [&](double p) {
-    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
-    return static_cast<double>(v[std::min(v.size() - 1, k > 0 ? k - 1 : 0)]);
-  };
-  l.p50_ms = rank(0.50);
-  l.p99_ms = rank(0.99);
+  const std::vector<float> v = sorted(latency_ms_);
+  l.p50_ms = nearest_rank(v, 0.50);
+  l.p99_ms = nearest_rank(v, 0.99);
   l.max_ms = static_cast<double>(v.back());
   double sum = 0.0;
   for (float x : v) sum += static_cast<double>(x);

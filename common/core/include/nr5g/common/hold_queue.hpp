@@ -59,6 +59,8 @@ class HoldQueue {
   /// Wall time without a watermark move, while samples are held, after
   /// which the queue opens (0: never).
   void set_stall(Ns stall) { stall_ = stall; }
+  Ns stall() const { return stall_; }
+  Ns horizon() const { return horizon_; }
   /// The wall clock, now and then (every few hundred ms); true when the
   /// queue has just opened for a stall.
   bool tick(Ns wall_now) {
