@@ -132,7 +132,9 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   // The BEB answers an epoch once the FEB has taken its IMU up to the
   // epoch's stamp (rem_mapper holds it for factor_graph's progress), so its
   // RSSI pose reaches the smoother after the epoch's keyframe and before
-  // the next one: the order of the lockstep DDS run.
+  // the next one, and after every sample of the epoch's stamp (rem_mapper's
+  // tracker has its IMU and odometry up to there): the order of the
+  // lockstep DDS run.
   struct RssEpoch {
     nr5g::rem_mapper::RssiEpoch rss;
     Eigen::Vector2d p_AinW_true;
@@ -163,6 +165,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
     }
   };
   while (auto ev = source.next()) {
+    answer_up_to(std::min(feb_ns, nr5g::sim::stamp_of(*ev) - 1));
     if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev)) {
       ++n.truth;
       gt.write({s->stamp_ns, s->p_BinW, s->q_BtoW});
@@ -190,7 +193,6 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         for (const auto& m : r.ranges)
           if (std::isfinite(m.rssi_dbm)) h.rss.rss.push_back({m.gnb_id, m.rssi_dbm});
         rss_held.push_back(std::move(h));
-        answer_up_to(feb_ns);
         if (r.reason != nr5g::ue_receiver::RejectReason::None) continue;
         fix_tum.write(e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity());
         ++n.fixes;
@@ -228,7 +230,6 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         ++n.localizations;
       }
       feb_ns = imu->stamp_ns;
-      answer_up_to(feb_ns);
     } else if (const auto* odom = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
       ++n.odom;
       ekf.process_odom(*odom);

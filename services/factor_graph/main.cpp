@@ -96,10 +96,11 @@ int main(int argc, char** argv) {
         else smoother.add_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       loc_w->publish();
-      // Its localization is written: the lockstep progress (what has come
-      // in and gone through the hold; never the watermark alone: IMU may
-      // still be on its way).
-      if (const auto f = hold.released_through(); f != INT64_MIN) status.set_scenario_time(f);
+      // Its localization is written: the lockstep progress, the newest IMU
+      // that has gone through (not "everything before the held one"):
+      // rem_mapper interpolates the localization at an epoch between the
+      // samples around it, so the one after the epoch must exist.
+      if (const auto f = hold.last_released(); f != INT64_MIN) status.set_scenario_time(f);
     };
     // The watermark: the radio input's progress and, with --hold-rssi,
     // rem_mapper's plus half an epoch. The RSSI pose of epoch e needs the

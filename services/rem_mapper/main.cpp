@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <thread>
+#include <variant>
 
 #include "nr5g/common/hold_service.hpp"
 #include "nr5g/common/log.hpp"
@@ -208,9 +209,25 @@ int main(int argc, char** argv) {
     // sent every epoch up to there).
     nr5g::time::HoldQueue<nr5g::msg::UeMeasurements> hold(nr5g::time::from_sec(hold_s));
     hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // factor_graph gone: as robot_sim's --stall
+    // The paper's tracker: its IMU and odometry in stamp order and up to
+    // each epoch's stamp before the epoch (so its fix never needs a replay).
+    using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
+    nr5g::time::HoldQueue<Clock> clocks(nr5g::time::from_sec(hold_s));
+    auto feed = [&](const Clock& c) {
+      if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) mapper.add_imu(nr5g::pose_fusion_msg::from_msg(*i));
+      else mapper.add_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+    };
+    auto feed_clocks = [&](nr5g::time::Ns up_to) {
+      clocks.set_watermark(up_to);
+      clocks.release(feed);
+    };
+    auto epoch_in_order = [&](const nr5g::msg::UeMeasurements& m) {
+      feed_clocks(m.header().stamp_ns());
+      on_epoch(m, nullptr);
+    };
     nr5g::time::Ns receiver_ns = INT64_MIN;
     auto release = [&] {
-      hold.release([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });
+      hold.release(epoch_in_order);
       status.set_scenario_time(hold.released_through(receiver_ns));
     };
     auto loc_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
@@ -242,17 +259,22 @@ int main(int argc, char** argv) {
           hold.push(m.header().stamp_ns(), m);
           release();
         });
+    // With no hold, the tracker's samples go in as they come.
+    auto push_clock = [&](nr5g::time::Ns stamp, Clock c, int rank) {
+      clocks.push(stamp, std::move(c), rank);
+      if (!clocks.enabled()) feed_clocks(stamp);
+    };
     // The paper's BEB smooths the GA fixes with the UEB's EKF (IMU + odometry).
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::ImuBatch>> imu_r;
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::WheelOdomBatch>> odom_r;
     if (paper) {
       imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
           nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) mapper.add_imu(nr5g::pose_fusion_msg::from_msg(m));
+            if (m.robot_id() == scenario.robot_id) push_clock(m.header().stamp_ns(), m, 0);
           });
       odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
           nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) mapper.add_odom(nr5g::pose_fusion_msg::from_msg(m));
+            if (m.robot_id() == scenario.robot_id) push_clock(m.header().stamp_ns(), m, 1);  // after IMU
           });
     }
 
@@ -270,7 +292,8 @@ int main(int argc, char** argv) {
     odom_r.reset();
     {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
-      hold.drain([&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); });  // end of input
+      hold.drain(epoch_in_order);  // end of input
+      clocks.drain(feed);
       nr5g::time::log_hold_account(hold, "epochs", "factor_graph");
     }
     status.set_state("stopping");

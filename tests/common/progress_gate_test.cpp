@@ -170,6 +170,7 @@ TEST(HoldQueue, ReleasedThroughIsJustBeforeTheOldestHeldSample) {
   q.set_watermark(from_sec(0.25));
   q.release(ignore);
   EXPECT_EQ(q.released_through(), from_sec(0.3) - 1);  // 0.3 s is held
+  EXPECT_EQ(q.last_released(), from_sec(0.2));        // what has really gone out
   EXPECT_EQ(q.released_through(from_sec(1.0)), from_sec(0.3) - 1) << "held samples win over the producer";
   q.set_watermark(from_sec(0.4));
   q.release(ignore);

@@ -248,6 +248,16 @@ TEST(RemMapper, UsesThePoseAtTheEpochAndCountsEpochsWithoutOne) {
   // Slightly later (matching localization not yet in): the latest pose.
   e.stamp_ns = 1'050'000'000;
   EXPECT_TRUE(bem.add_epoch(e).has_value());
+  // Before the first localization, however close: none (a lockstep run
+  // answers an epoch once the localization has reached it, and whether a
+  // later first sample is in by then depends on timing).
+  RemMapper early(s.cfg, s.radio, s.cells, ekf, {0, 0, 1}, 1);
+  early.add_localization(1'005'000'000, {20, 0, 0}, q);
+  e.stamp_ns = 1'000'000'000;
+  EXPECT_FALSE(early.add_epoch(e).has_value());
+  EXPECT_EQ(early.counters().no_pose, 1u);
+  e.stamp_ns = 1'005'000'000;
+  EXPECT_TRUE(early.add_epoch(e).has_value()) << "at the first localization's own stamp";
 }
 
 TEST(RemMapper, PaperProfileSolvesAtRssiPoseHzDefaultEveryEpoch) {

@@ -30,8 +30,8 @@ void RemMapper::add_odom(const sim::OdomSample& odom) {
 bool RemMapper::pose_at(time::Ns t, Pose* out) const {
   if (poses_.empty()) return false;
   const time::Ns gap = time::from_sec(cfg_.max_pose_gap_s);
-  if (t <= poses_.front().stamp_ns) {
-    if (poses_.front().stamp_ns - t > gap) return false;
+  if (t < poses_.front().stamp_ns) return false;  // before the first: a later one may or may not be in yet
+  if (t == poses_.front().stamp_ns) {
     *out = poses_.front();
     return true;
   }

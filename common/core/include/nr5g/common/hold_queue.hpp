@@ -89,6 +89,7 @@ class HoldQueue {
       if (enabled() && !by_watermark && !by_horizon && !open_) break;
       if (enabled() && !by_watermark) ++(by_horizon ? by_horizon_ : by_stall_);
       auto item = std::move(q_.front().item);
+      last_released_ = std::max(last_released_, q_.front().stamp);
       q_.pop_front();
       f(item);
     }
@@ -98,6 +99,7 @@ class HoldQueue {
   void drain(F&& f) {
     while (!q_.empty()) {
       auto item = std::move(q_.front().item);
+      last_released_ = std::max(last_released_, q_.front().stamp);
       q_.pop_front();
       f(item);
     }
@@ -112,6 +114,10 @@ class HoldQueue {
   Ns released_through(Ns upstream = kNone) const {
     return q_.empty() ? std::max(newest_, upstream) : q_.front().stamp - 1;
   }
+  /// The newest stamp released so far (INT64_MIN before): unlike
+  /// released_through, a stamp whose sample has really gone out, so its
+  /// outputs exist.
+  Ns last_released() const { return last_released_; }
   /// Samples released because the producer was quiet for `horizon`, not by its watermark.
   uint64_t released_by_horizon() const { return by_horizon_; }
   /// Samples released while open for a stall.
@@ -122,6 +128,7 @@ class HoldQueue {
   Ns horizon_;
   Ns watermark_ = kNone;
   Ns newest_ = kNone;
+  Ns last_released_ = kNone;
   uint64_t by_horizon_ = 0;
   uint64_t by_stall_ = 0;
   Ns stall_ = 0;
