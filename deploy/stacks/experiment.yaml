@@ -13,16 +13,12 @@ vars:
   # robot_sim --lockstep: the processes it paces by (nr5g/progress); empty:
   # wall-clock pacing only (./nr5g run --rate R sets it empty).
   lockstep: gnb_emulator,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
-  # robot_sim --lead: scenario s the world may run ahead of the slowest. It
-  # must cover the progress chain ue_receiver -> pose_fusion -> factor_graph
-  # (50 ms report steps, epochs, batches), which 0.2 s did not always under
-  # load: a start-up stall of 3 s and a run that differed.
-  lead: "0.4"
+  lead: "0.2"                 # robot_sim --lead: scenario s the world may run ahead of the slowest
   # pose_fusion / factor_graph / rem_mapper --hold: IMU (epochs) held until
   # the radio input (factor_graph's progress; for factor_graph also
   # rem_mapper's) has got there, so arrival order does not matter; at most
   # this much scenario time; 0 with --rate.
-  hold: "1.0"                 # > lead: within the lead a hold never ends by its horizon
+  hold: "0.5"
   burst_ms: "5"               # robot_sim --burst-ms: at most 5 ms late, none at 1x (docs/running.md)
   out: results/manual
   domain: "0"
