@@ -48,7 +48,6 @@ int main(int argc, char** argv) {
     auto gt_r = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
         nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo&) {
           if (g.robot_id() != scenario.robot_id) return;
-          status.set_scenario_time(g.header().stamp_ns());
           nr5g::gnb_emulator::BasePose pose;
           pose.stamp_ns = g.header().stamp_ns();
           pose.p_BinW = nr5g::dds::to_eigen(g.p_BinW());
@@ -62,6 +61,8 @@ int main(int argc, char** argv) {
             if (bound) bound->write(nr5g::gnb_emulator::epoch_bound(e, observations, cells));
             ++epochs;
           }
+          // Every epoch up to this stamp is written (ue_receiver closes them on it).
+          status.set_scenario_time(g.header().stamp_ns());
         });
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {

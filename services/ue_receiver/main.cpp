@@ -6,6 +6,7 @@
 // gNBs) gives no fix, a counted reject in nr5g/status and a rate-limited log
 // line - never a crash.
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <thread>
@@ -60,6 +61,15 @@ int main(int argc, char** argv) {
         spdlog::warn("rejected {}: {} ({} similar suppressed)", what, nr5g::ue_receiver::to_string(why), suppressed);
     };
 
+    // Lockstep progress: the newest epoch handled, or gnb_emulator's progress
+    // once every epoch up to it is handled (an outage or the end of input
+    // then holds no consumer). Never goes back.
+    int64_t progress_ns = INT64_MIN;
+    std::function<void(int64_t)> report_progress = [&](int64_t t) {
+      if (t <= progress_ns) return;
+      progress_ns = t;
+      status.set_scenario_time(t);
+    };
     auto process = [&](const std::vector<nr5g::radio::PrsObservation>& obs) {
       const int64_t epoch_stamp = obs.front().epoch_index * period_ns;
       // The receiver's clock is network time as the PRS stream tells it: an
@@ -77,10 +87,10 @@ int main(int argc, char** argv) {
       // Lockstep progress once this epoch's outputs are written (a consumer
       // holding its IMU for them may go on to this stamp).
       struct Progress {
-        nr5g::dds::StatusPublisher& s;
+        std::function<void(int64_t)> report;
         int64_t t;
-        ~Progress() { s.set_scenario_time(t); }
-      } progress{status, epoch_stamp};
+        ~Progress() { report(t); }
+      } progress{report_progress, epoch_stamp};
       nr5g::msg::UeMeasurements mm;
       mm.robot_id(scenario.robot_id);
       mm.header().stamp_ns(epoch_stamp);
@@ -172,6 +182,15 @@ int main(int argc, char** argv) {
           }
           for (const auto& e : out.epochs) process(e);
         });
+    // gnb_emulator reports a stamp once every epoch up to it is written: the
+    // epochs it closes are handed out now, complete or not. This assumes its
+    // progress does not overtake its PRS samples (one host, one receive
+    // thread; docs/running.md, "Known gaps").
+    auto gnb_progress_r = nr5g::dds::progress_reader(participant, "gnb_emulator", [&](nr5g::time::Ns t) {
+      if (t < 0) return;
+      for (const auto& e : assembler.close_through(t / period_ns).epochs) process(e);
+      report_progress(t);
+    });
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }
@@ -179,6 +198,7 @@ int main(int argc, char** argv) {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       for (const auto& e : assembler.flush().epochs) process(e);
     }
+    gnb_progress_r.reset();
     prs_r.reset();
     cell_r.reset();
     status.set_state("stopping");

@@ -129,3 +129,24 @@ TEST(EpochAssembler, LateObservationsAreSetAside) {
   EXPECT_EQ(late.late.size(), 1u);
   EXPECT_EQ(a.add(obs(1, 2)).late.size(), 1u);
 }
+
+// The source's progress closes an epoch a gNB in outage never completes,
+// without waiting for newer epochs; what comes for it afterwards is late.
+TEST(EpochAssembler, TheSourcesProgressClosesPartialEpochs) {
+  EpochAssembler a(3, 4);
+  a.add(obs(1, 10));
+  a.add(obs(2, 10));
+  a.add(obs(1, 11));
+  EXPECT_FALSE(a.close_through(9).epochs.size()) << "nothing at or before 9";
+  const auto out = a.close_through(10);
+  ASSERT_EQ(out.epochs.size(), 1u);
+  EXPECT_EQ(out.epochs[0].size(), 2u);
+  EXPECT_EQ(out.epochs[0][0].epoch_index, 10);
+  EXPECT_TRUE(a.pending()) << "epoch 11 still being assembled";
+  EXPECT_EQ(a.add(obs(3, 10)).late.size(), 1u);
+  // An epoch the source closed with nothing heard at all: its observations are late too.
+  a.close_through(13);
+  EXPECT_FALSE(a.pending());
+  EXPECT_EQ(a.add(obs(1, 12)).late.size(), 1u);
+  EXPECT_TRUE(a.add(obs(1, 14)).late.empty());
+}

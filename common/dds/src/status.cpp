@@ -91,9 +91,22 @@ void StatusPublisher::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   auto next = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                       std::chrono::duration<double>(period_s_));
+  // The trailing edge: a newer scenario time that stayed within one
+  // progress step of the last report (the end of input, an outage) is
+  // reported after kTrailing of wall time, so no one waits on it for a stall.
+  constexpr auto kTrailing = std::chrono::milliseconds(100);
   while (!stop_) {
-    cv_.wait_until(lock, next, [this] { return stop_ || progress_due_; });
+    const auto wake = std::min(next, std::chrono::steady_clock::now() + kTrailing);
+    cv_.wait_until(lock, wake, [this] { return stop_ || progress_due_; });
     if (stop_) break;
+    if (!progress_due_) {
+      std::lock_guard<std::mutex> p(progress_mutex_);
+      const time::Ns t = scenario_ns_.load(std::memory_order_relaxed);
+      if (progress_sent_ns_ != INT64_MIN && t > progress_sent_ns_) {
+        progress_sent_ns_ = t;
+        progress_due_ = true;
+      }
+    }
     if (progress_due_) {
       progress_due_ = false;
       lock.unlock();

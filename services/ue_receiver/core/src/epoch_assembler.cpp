@@ -27,6 +27,13 @@ EpochAssembler::Output EpochAssembler::add(radio::PrsObservation obs) {
   return out;
 }
 
+EpochAssembler::Output EpochAssembler::close_through(int64_t epoch_index) {
+  Output out;
+  emit_upto(epoch_index, out);
+  if (epoch_index > last_emitted_) last_emitted_ = epoch_index;
+  return out;
+}
+
 EpochAssembler::Output EpochAssembler::flush() {
   Output out;
   if (!pending_.empty()) emit_upto(pending_.rbegin()->first, out);

@@ -33,8 +33,14 @@ class EpochAssembler {
   void set_expected(std::size_t expected) { expected_ = expected; }
 
   Output add(radio::PrsObservation obs);
+  /// The source says every observation of epochs <= `epoch_index` has been
+  /// sent (gnb_emulator's progress): hands them out now, partial or not,
+  /// instead of waiting for newer epochs; later observations of them are late.
+  Output close_through(int64_t epoch_index);
   /// Hands out every epoch being assembled (end of stream).
   Output flush();
+  /// Some epoch is waiting for observations.
+  bool pending() const { return !pending_.empty(); }
 
  private:
   /// Moves pending epochs with index <= `upto` to `out`, in order.
