@@ -154,6 +154,19 @@ int main(int argc, char** argv) {
           if (it != imu_sent.end() && it->first == m.header().stamp_ns())
             e2e_stats.add(m.header().seq(), m.header().stamp_ns(), it->second, ri.receive_wall_ns);
         });
+    // Samples DDS lost at the other processes' readers (their nr5g/status;
+    // the stop order, upstream first, lets their last report reach here).
+    std::map<std::string, std::map<std::string, std::uint64_t>> dds_lost;
+    auto status_r = participant.reader<nr5g::msg::ProcessStatus>(
+        topic::kStatus, [&](const nr5g::msg::ProcessStatus& m, const nr5g::dds::ReceiveInfo&) {
+          const std::string process = m.process().to_string();
+          if (process == participant.process_name()) return;  // its own losses are the seq gaps above
+          for (const auto& t : m.topics())
+            if (!t.is_writer() && t.lost() > 0) {
+              auto& n = dds_lost[process][t.topic().to_string()];
+              n = std::max<std::uint64_t>(n, t.lost());  // cumulative; max across a restart
+            }
+        });
     status.set_state("running");
     spdlog::info("recording {} / {} into {}", scenario.name, scenario.profile, layout.scenario_dir());
     status.ready();  // every reader is up: a lockstep robot_sim may start
@@ -166,6 +179,7 @@ int main(int argc, char** argv) {
     rssi.reset();
     ue_pose.reset();
     loc.reset();
+    status_r.reset();
     std::lock_guard<std::mutex> lock(participant.callback_mutex());
     for (auto& [name, t] : tracks) {
       t.tum->close();
@@ -182,7 +196,10 @@ int main(int argc, char** argv) {
     try {
       const std::string path = layout.profile_dir() + "/streams.json";
       nr5g::eval::write_streams_json(
-          path, streams, {scenario.name, scenario.profile, nr5g::time::to_sec(wall_last_ns - wall_first_ns)});
+          path, streams,
+          {scenario.name, scenario.profile, nr5g::time::to_sec(wall_last_ns - wall_first_ns), dds_lost});
+      for (const auto& [process, topics] : dds_lost)
+        for (const auto& [t, n] : topics) spdlog::warn("{} lost {} samples of {} (its nr5g/status)", process, n, t);
       spdlog::info("stream statistics -> {}", path);
     } catch (const std::exception& e) {
       spdlog::error("streams.json: {}", e.what());

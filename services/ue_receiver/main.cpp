@@ -183,13 +183,16 @@ int main(int argc, char** argv) {
           for (const auto& e : out.epochs) process(e);
         });
     // gnb_emulator reports a stamp once every epoch up to it is written: the
-    // epochs it closes are handed out now, complete or not. This assumes its
-    // progress does not overtake its PRS samples (one host, one receive
-    // thread; docs/running.md, "Known gaps").
+    // epochs it closes are handed out now, complete or not, and the progress
+    // goes to the newest of them. Epoch stamps only: a consumer releases IMU
+    // between two epochs only once the later one is out, as without this,
+    // so the order its inputs meet in does not change. This assumes the
+    // progress does not overtake the PRS samples (docs/running.md).
     auto gnb_progress_r = nr5g::dds::progress_reader(participant, "gnb_emulator", [&](nr5g::time::Ns t) {
       if (t < 0) return;
-      for (const auto& e : assembler.close_through(t / period_ns).epochs) process(e);
-      report_progress(t);
+      const int64_t k = t / period_ns;
+      for (const auto& e : assembler.close_through(k).epochs) process(e);
+      report_progress(k * period_ns);
     });
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {

@@ -246,6 +246,25 @@ TEST(Health, StreamLossesFail) {
   EXPECT_EQ(rep.exit_code(), kExitRunFailed);
 }
 
+// Losses inside the stack (a reader of ue_receiver, say) never reach the
+// evaluator's own streams: nr5g/status carries them into streams.json.
+TEST(Health, LossesInsideTheStackFail) {
+  test::TempDir tmp("health_dds_lost");
+  test::make_synthetic_run(tmp.path);
+  edit_streams(tmp, [](auto& j) {
+    j["dds_lost"] = {{"ue_receiver", {{"nr5g/prs", 843}}}, {"pose_fusion", {{"nr5g/ue_fix", 0}}}};
+  });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].check, "dds_loss");
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Overload);
+  EXPECT_NE(h.causes[0].text.find("DDS lost 843 samples inside the stack (ue_receiver nr5g/prs 843)"),
+            std::string::npos)
+      << h.causes[0].text;
+  EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+}
+
 TEST(Health, FixesFarBehindTheImuAreAnOverload) {
   // A real-time run beyond the machine: the estimators may publish nothing
   // at all, and the lag of the fixes behind the IMU is what says why.

@@ -63,6 +63,7 @@ inline nlohmann::ordered_json clean_streams_json() {
     return t;
   };
   nlohmann::ordered_json j{{"schema", "nr5g-sam/streams/1"}, {"scenario", "paper_fr1"}, {"profile", "default"}};
+  j["dds_lost"] = nlohmann::ordered_json::object();
   auto& t = j["topics"];
   t["nr5g/ground_truth"] = topic(kGtSamples, 200.0, "ground_truth.tum");
   t["nr5g/imu"] = topic(kGtSamples, 200.0, nullptr);

@@ -165,6 +165,26 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
                 ")");
   }
 
+  // (a') samples DDS lost inside the stack (nr5g/status of the other
+  // processes: PRS, ue_measurements, ... that the evaluator never sees).
+  if (streams.is_object() && streams.contains("dds_lost") && streams["dds_lost"].is_object()) {
+    std::uint64_t lost = 0;
+    std::string which;
+    for (const auto& [process, topics_lost] : streams["dds_lost"].items()) {
+      if (!topics_lost.is_object()) continue;
+      for (const auto& [topic, n] : topics_lost.items()) {
+        const auto k = n.is_number_unsigned() ? n.get<std::uint64_t>() : std::uint64_t{0};
+        if (k == 0) continue;
+        lost += k;
+        which += (which.empty() ? "" : ", ") + process + " " + topic + " " + std::to_string(k);
+      }
+    }
+    if (lost > t.max_lost_samples)
+      cause(K::Overload, "dds_loss", "processes",
+            "DDS lost " + std::to_string(lost) + " samples inside the stack (" + which +
+                "): a reader's queue overflowed while its process was busy");
+  }
+
   // The outage fraction: PRS epochs without a HEB (no gNB transmitted).
   const double outage_fraction =
       run.have_bound && run.prs_epochs > 0

@@ -89,11 +89,15 @@ class StreamStats {
 struct StreamsContext {
   std::string scenario, profile;
   double wall_duration_s = 0.0;  // from the first to the last recorded sample
+  /// Samples DDS reported lost at the readers of the other processes
+  /// (nr5g/status, latest report): process -> topic -> count, counts > 0 only.
+  std::map<std::string, std::map<std::string, std::uint64_t>> dds_lost;
 };
 
 /// streams.json: {"schema", "scenario", "profile", "wall_duration_s",
 /// "topics": {TOPIC: {...}}}; pose topics have "flags": {"any", NAME: count
-/// per kPoseFlagBits row, "bit<k>" for other bits that occurred}. Written through NAME.part; throws std::runtime_error.
+/// per kPoseFlagBits row, "bit<k>" for other bits that occurred},
+/// "dds_lost": {PROCESS: {TOPIC: count}}. Written through NAME.part; throws std::runtime_error.
 std::string streams_json(const std::map<std::string, StreamStats>& topics, const StreamsContext& ctx);
 void write_streams_json(const std::string& path, const std::map<std::string, StreamStats>& topics,
                         const StreamsContext& ctx);
