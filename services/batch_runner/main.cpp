@@ -24,7 +24,7 @@
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
-#include "nr5g/pose_fusion/replay_ekf.hpp"
+#include "nr5g/nav/replay_ekf.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
@@ -104,9 +104,9 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   const auto rx_cfg = nr5g::ue_receiver::parse_ue_receiver(scenario.root);
   nr5g::ue_receiver::UeReceiver receiver(radio, cells, rx_cfg);
   const bool tdoa = rx_cfg.ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
-  auto ekf_cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
+  auto ekf_cfg = nr5g::nav::parse_ekf_config(scenario.root);
   ekf_cfg.p_AinB = scenario.p_AinB;
-  nr5g::pose_fusion::ReplayEkf ekf(ekf_cfg);  // the same late-input handling as the pose_fusion service
+  nr5g::nav::ReplayEkf ekf(ekf_cfg);  // the same late-input handling as the pose_fusion service
   auto fg_cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
   fg_cfg.p_AinB = scenario.p_AinB;
   const bool loose = fg_cfg.coupling == nr5g::factor_graph::Coupling::Loose;
@@ -150,11 +150,11 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
     if (const auto rf = rem.add_epoch(h.rss); rf && rf->ok) {
       rssi_tum.write(rf->stamp_ns, rf->p_BinW, Eigen::Quaterniond::Identity());
       ++n.rssi_poses;
-      nr5g::pose_fusion::PositionFix f;
+      nr5g::nav::PositionFix f;
       f.stamp_ns = rf->stamp_ns;
       f.p_inW = rf->p_BinW;
       f.cov = rf->cov;
-      f.point = nr5g::pose_fusion::FixPoint::Base;
+      f.point = nr5g::nav::FixPoint::Base;
       smoother.add_rssi_pose(f);
     }
   };
@@ -178,7 +178,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         const auto r = receiver.process_epoch(obs, e.stamp_ns, e.stamp_ns);
         if (!loose) {
           // Tight coupling: the usable ranges straight into the graph (ue_measurements).
-          nr5g::pose_fusion::RangeEpoch re;
+          nr5g::nav::RangeEpoch re;
           re.stamp_ns = e.stamp_ns;
           re.tdoa = tdoa;
           for (const auto& m : r.ranges)
@@ -196,14 +196,14 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         if (r.reason != nr5g::ue_receiver::RejectReason::None) continue;
         fix_tum.write(e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity());
         ++n.fixes;
-        nr5g::pose_fusion::PositionFix f;
+        nr5g::nav::PositionFix f;
         f.stamp_ns = e.stamp_ns;
         f.p_inW = r.fix.p_UinW;
         f.cov = r.fix.cov_p_m2;
-        f.point = nr5g::pose_fusion::FixPoint::Antenna;
+        f.point = nr5g::nav::FixPoint::Antenna;
         ekf.process_fix(f);
       }
-    } else if (const auto* imu = std::get_if<nr5g::sim::ImuSample>(&*ev)) {
+    } else if (const auto* imu = std::get_if<nr5g::nav::ImuSample>(&*ev)) {
       ++n.imu;
       ekf.process_imu(*imu);
       smoother.add_imu(*imu);
@@ -215,11 +215,11 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         // Loose coupling (the paper's NR5G factor): the EKF pose once per 5G epoch.
         if (loose && p.stamp_ns >= next_fix_ns) {
           next_fix_ns = (p.stamp_ns / emulator.epoch_period_ns() + 1) * emulator.epoch_period_ns();
-          nr5g::pose_fusion::PositionFix f;
+          nr5g::nav::PositionFix f;
           f.stamp_ns = p.stamp_ns;
           f.p_inW = p.p_BinW;
           f.cov = p.cov_p_theta.topLeftCorner<3, 3>();
-          f.point = nr5g::pose_fusion::FixPoint::Base;
+          f.point = nr5g::nav::FixPoint::Base;
           smoother.add_position_fix(f);
         }
       }
@@ -230,7 +230,7 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
         ++n.localizations;
       }
       feb_ns = imu->stamp_ns;
-    } else if (const auto* odom = std::get_if<nr5g::sim::OdomSample>(&*ev)) {
+    } else if (const auto* odom = std::get_if<nr5g::nav::OdomSample>(&*ev)) {
       ++n.odom;
       ekf.process_odom(*odom);
       smoother.add_odom(*odom);

@@ -17,7 +17,7 @@
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
-#include "nr5g/pose_fusion_msg/convert.hpp"
+#include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     bool coasting = false;
     // One localization sample per IMU sample.
     auto on_imu = [&](const nr5g::msg::Imu& m) {
-      smoother.add_imu(nr5g::pose_fusion_msg::from_msg(m));
+      smoother.add_imu(nr5g::nav_msg::from_msg(m));
       const auto s = smoother.latest();
       if (!s.valid) return;
       if (s.coasting != coasting) {
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
           status.set_state("running");
         }
       }
-      nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, msg_out);
+      nr5g::nav_msg::to_msg(s, scenario.robot_id, msg_out);
       loc_w->add(msg_out);
       ++published;
       if (loc_w->pending() + 1 >= nr5g::msg::MAX_BATCH) loc_w->publish();
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     auto release = [&] {
       hold.release([&](const Clock& c) {
         if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
-        else smoother.add_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+        else smoother.add_odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       loc_w->publish();
       // Its localization is written: the lockstep progress, the newest IMU
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
             if (m.robot_id() != scenario.robot_id) return;
             if (m.header().stamp_ns() >= next_fix_ns) {
               next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
-              smoother.add_position_fix(nr5g::pose_fusion_msg::position_of(m));
+              smoother.add_position_fix(nr5g::nav_msg::position_of(m));
             }
           });
     } else {
@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
           nr5g::dds::topic::kUeMeasurements,
           [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
             if (m.robot_id() != scenario.robot_id) return;
-            const auto e = nr5g::pose_fusion_msg::from_msg(m, gnbs, tdoa);
+            const auto e = nr5g::nav_msg::from_msg(m, gnbs, tdoa);
             if (e.ranges.empty()) {
               info.reject();  // nothing usable (unknown gNBs or no valid range)
               return;
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     }
     auto rssi_r = participant.reader<nr5g::msg::RssiPose>(
         nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::pose_fusion_msg::from_msg(m));
+          if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::nav_msg::from_msg(m));
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r, rem_progress_r;
     if (hold.enabled()) {

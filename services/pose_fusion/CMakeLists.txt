@@ -1,5 +1,3 @@
-add_subdirectory(core)
-add_subdirectory(msg)
 add_subdirectory(bench)
 add_executable(pose_fusion main.cpp)
-target_link_libraries(pose_fusion PRIVATE nr5g::pose_fusion_core nr5g::pose_fusion_msg nr5g::dds nr5g_warnings)
+target_link_libraries(pose_fusion PRIVATE nr5g::nav nr5g::nav_msg nr5g::dds nr5g_warnings)

@@ -11,8 +11,8 @@
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
-#include "nr5g/pose_fusion/replay_ekf.hpp"
-#include "nr5g/pose_fusion_msg/convert.hpp"
+#include "nr5g/nav/replay_ekf.hpp"
+#include "nr5g/nav_msg/convert.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("pose_fusion", "nr5g-sam pose_fusion: EKF of IMU, wheel odometry and 5G fixes (UEB)");
@@ -25,9 +25,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    auto cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
+    auto cfg = nr5g::nav::parse_ekf_config(scenario.root);
     cfg.p_AinB = scenario.p_AinB;
-    nr5g::pose_fusion::ReplayEkf ekf(cfg);
+    nr5g::nav::ReplayEkf ekf(cfg);
 
     nr5g::dds::Participant participant("pose_fusion", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
 
     nr5g::msg::PoseEstimate out;
     uint64_t published = 0, withheld = 0;
-    using nr5g::pose_fusion::EkfHealth;
+    using nr5g::nav::EkfHealth;
     EkfHealth health = EkfHealth::Initialising;
     // Health changes: logged, and the process state (degraded while
     // coasting or diverged). Called from the IMU callback only.
@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
       const EkfHealth h = ekf.health();
       if (h == health) return;
       const std::string why = ekf.health_reason();
-      spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}", nr5g::pose_fusion::to_string(health),
-                   nr5g::pose_fusion::to_string(h), nr5g::time::to_sec(ekf.stamp_ns()), why.empty() ? "" : ": ",
+      spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}", nr5g::nav::to_string(health),
+                   nr5g::nav::to_string(h), nr5g::time::to_sec(ekf.stamp_ns()), why.empty() ? "" : ": ",
                    why);
       health = h;
       if (h == EkfHealth::Coasting || h == EkfHealth::Diverged)
@@ -56,18 +56,18 @@ int main(int argc, char** argv) {
     };
     auto fix_r = participant.reader<nr5g::msg::UeFix>(
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::pose_fusion_msg::from_msg(m));
+          if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::nav_msg::from_msg(m));
         });
     // One pose per IMU sample.
     auto on_imu = [&](const nr5g::msg::Imu& m) {
-      ekf.process_imu(nr5g::pose_fusion_msg::from_msg(m));
+      ekf.process_imu(nr5g::nav_msg::from_msg(m));
       track_health();
       const auto s = ekf.state();
       if (!s.valid) {  // initialising, or diverged: not published
         if (ekf.initialised()) ++withheld;
         return;
       }
-      nr5g::pose_fusion_msg::to_msg(s, scenario.robot_id, out);
+      nr5g::nav_msg::to_msg(s, scenario.robot_id, out);
       pose_w->add(out);
       ++published;
       if (pose_w->pending() + 1 >= nr5g::msg::MAX_BATCH) pose_w->publish();
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
     auto release = [&] {
       hold.release([&](const Clock& c) {
         if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
-        else ekf.process_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+        else ekf.process_odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       pose_w->publish();
       // Its poses are written: the lockstep progress (factor_graph, loose,
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     spdlog::info("published {} poses ({} withheld as diverged); {}; {} replays ({} IMU, {} inputs re-run); "
                  "health {}{}",
                  published, withheld, ekf.counters().summary(), rs.replays, rs.replayed_imu,
-                 rs.replayed_measurements, nr5g::pose_fusion::to_string(ekf.health()),
+                 rs.replayed_measurements, nr5g::nav::to_string(ekf.health()),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

@@ -22,7 +22,7 @@
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
-#include "nr5g/pose_fusion_msg/convert.hpp"
+#include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
 
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     const auto radio = nr5g::radio::parse_radio(scenario.root);
     const rm::RemConfig cfg = rm::parse_rem_config(scenario.root);
-    auto ekf_cfg = nr5g::pose_fusion::parse_ekf_config(scenario.root);
+    auto ekf_cfg = nr5g::nav::parse_ekf_config(scenario.root);
     ekf_cfg.p_AinB = scenario.p_AinB;
     const std::string rem_dir = out.empty() ? "" : out + "/" + scenario.name + "/" + scenario.profile + "/rem";
     if (map_path.empty() && !rem_dir.empty()) map_path = rem_dir + "/radio_map.rem";
@@ -214,8 +214,8 @@ int main(int argc, char** argv) {
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
     nr5g::time::HoldQueue<Clock> clocks(nr5g::time::from_sec(hold_s));
     auto feed = [&](const Clock& c) {
-      if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) mapper.add_imu(nr5g::pose_fusion_msg::from_msg(*i));
-      else mapper.add_odom(nr5g::pose_fusion_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+      if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) mapper.add_imu(nr5g::nav_msg::from_msg(*i));
+      else mapper.add_odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
     };
     auto feed_clocks = [&](nr5g::time::Ns up_to) {
       clocks.set_watermark(up_to);

@@ -17,14 +17,14 @@ struct Received {
   Eigen::Vector3d f_B, w_B;
 };
 
-std::vector<nr5g::sim::ImuSample> expected_imu(const std::string& scenario_name) {
+std::vector<nr5g::nav::ImuSample> expected_imu(const std::string& scenario_name) {
   const auto scenario = nr5g::load_scenario(scenario_name, "default");
   auto src = nr5g::sim::make_sim_source(nr5g::sim::parse_robot_sim_config(scenario.root));
   const auto end_ns = nr5g::time::from_sec(scenario.duration_s);
-  std::vector<nr5g::sim::ImuSample> out;
+  std::vector<nr5g::nav::ImuSample> out;
   while (auto ev = src->next()) {
     if (nr5g::sim::stamp_of(*ev) > end_ns) break;
-    if (const auto* i = std::get_if<nr5g::sim::ImuSample>(&*ev)) out.push_back(*i);
+    if (const auto* i = std::get_if<nr5g::nav::ImuSample>(&*ev)) out.push_back(*i);
   }
   return out;
 }

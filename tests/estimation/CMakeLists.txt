@@ -8,6 +8,6 @@ add_executable(estimation_tests
   replay_ekf_test.cpp
   smoother_test.cpp)
 target_link_libraries(estimation_tests PRIVATE
-  nr5g::factor_graph_core nr5g::pose_fusion_core nr5g::robot_sim_core nr5g::evaluator_core GTest::gtest_main
+  nr5g::factor_graph_core nr5g::nav nr5g::robot_sim_core nr5g::evaluator_core GTest::gtest_main
   nr5g_warnings)
 gtest_discover_tests(estimation_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -6,16 +6,16 @@
 
 #include <gtest/gtest.h>
 
-#include "nr5g/pose_fusion/chi2.hpp"
-#include "nr5g/pose_fusion/ekf.hpp"
-#include "nr5g/pose_fusion/measurement_models.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/chi2.hpp"
+#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/measurement_models.hpp"
+#include "nr5g/nav/so3.hpp"
 #include "synthetic.hpp"
 
 namespace nr5g {
 namespace {
 
-using namespace pose_fusion;
+using namespace nav;
 
 NavState some_state() {
   NavState x;
@@ -100,8 +100,8 @@ EkfRun run_ekf(uint64_t seed, double duration_s, double outlier_at_s = -1.0,
   sim::TruthSample truth;
   test::SynthSink sink;
   sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-  sink.imu = [&](const sim::ImuSample& s) { ekf.process_imu(s); };
-  sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
+  sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
+  sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
   sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
     PositionFix f;
     f.stamp_ns = e.stamp_ns;
@@ -148,16 +148,16 @@ TEST(Ekf, GatesAnOutlierFix) {
 // when the same samples arrive in time order.
 TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   Ekf ekf(EkfConfig{});
-  std::vector<sim::ImuSample> imu;
+  std::vector<nav::ImuSample> imu;
   test::SynthOptions o;
   o.duration_s = 21.0;
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n01(0.0, 1.0);
   test::SynthSink sink;
-  sink.imu = [&](const sim::ImuSample& s) {
+  sink.imu = [&](const nav::ImuSample& s) {
     if (time::to_sec(s.stamp_ns) < 20.0) ekf.process_imu(s); else imu.push_back(s);
   };
-  sink.odom = [&](const sim::OdomSample& s) {
+  sink.odom = [&](const nav::OdomSample& s) {
     if (time::to_sec(s.stamp_ns) < 20.0) ekf.process_odom(s);
   };
   sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
@@ -169,7 +169,7 @@ TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   ASSERT_GE(imu.size(), 40u);
   // A velocity 0.15 s ahead (past the odometry update period), 0.08 m/s off
   // the motion, so it matters.
-  sim::OdomSample odom;
+  nav::OdomSample odom;
   odom.stamp_ns = imu[30].stamp_ns;
   odom.v_B = ekf.nav().R_BtoW.transpose() * ekf.nav().v_BinW + Eigen::Vector3d(0.08, 0.0, 0.0);
   odom.v_sigma_mps = 0.05;
@@ -187,7 +187,7 @@ TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   EXPECT_EQ(early.counters().accepted_of(Stream::Odom), in_order.counters().accepted_of(Stream::Odom));
   // Applied on arrival instead (the old behaviour), the same velocity lands
   // 20 ms early and the state differs.
-  sim::OdomSample now = odom;
+  nav::OdomSample now = odom;
   now.stamp_ns = imu[26].stamp_ns;
   for (int k = 0; k < 40; ++k) {
     at_filter_time.process_imu(imu[static_cast<std::size_t>(k)]);
@@ -230,7 +230,7 @@ TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
     double nees = -1.0;
     test::SynthSink sink;
     sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-    sink.imu = [&](const sim::ImuSample& s) {
+    sink.imu = [&](const nav::ImuSample& s) {
       ekf.process_imu(s);
       if (nees >= 0.0 || heading_ns < 0 || truth.stamp_ns != s.stamp_ns ||
           time::to_sec(s.stamp_ns - heading_ns) < 0.5)
@@ -239,7 +239,7 @@ TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
       const Eigen::Matrix2d P = ekf.covariance().block<2, 2>(kTh, kTh);
       nees = d.head<2>().dot(P.ldlt().solve(d.head<2>())) / 2.0;
     };
-    sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
+    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
     sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
       ekf.process_fix(test::noisy_fix(e.stamp_ns, pA, rng, n01));
       if (heading_ns < 0 && ekf.heading_initialised()) heading_ns = e.stamp_ns;
@@ -258,7 +258,7 @@ TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
 
 TEST(Ekf, RejectsNaNOutOfOrderAndHandlesGaps) {
   Ekf ekf(EkfConfig{});
-  sim::ImuSample s;
+  nav::ImuSample s;
   s.f_B = Eigen::Vector3d(0, 0, 9.80665);
   for (int k = 0; k < 100; ++k) {
     s.stamp_ns = k * 5'000'000;
@@ -270,7 +270,7 @@ TEST(Ekf, RejectsNaNOutOfOrderAndHandlesGaps) {
   f.cov = Eigen::Matrix3d::Identity() * 0.01;
   ekf.process_fix(f);
   ASSERT_TRUE(ekf.initialised());
-  sim::ImuSample bad = s;
+  nav::ImuSample bad = s;
   bad.stamp_ns += 5'000'000;
   bad.f_B.x() = std::nan("");
   ekf.process_imu(bad);                 // NaN
@@ -285,7 +285,7 @@ TEST(Ekf, RejectsNaNOutOfOrderAndHandlesGaps) {
   badcov.stamp_ns = s.stamp_ns;
   badcov.cov(0, 0) = -1.0;
   ekf.process_fix(badcov);
-  sim::OdomSample o;
+  nav::OdomSample o;
   o.stamp_ns = s.stamp_ns;
   o.v_sigma_mps = 0.0;
   ekf.process_odom(o);
@@ -365,8 +365,8 @@ TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
     };
     test::SynthSink sink;
     sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-    sink.imu = [&](const sim::ImuSample& s) { ekf.process_imu(s); };
-    sink.odom = [&](const sim::OdomSample& s) { ekf.process_odom(s); };
+    sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
+    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
     sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
       PositionFix f;
       f.stamp_ns = e.stamp_ns;

@@ -9,13 +9,13 @@
 #include "nr5g/factor_graph/odom_factor.hpp"
 #include "nr5g/factor_graph/position_factor.hpp"
 #include "nr5g/factor_graph/range_factor.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g {
 namespace {
 
 using factor_graph::Preintegration;
-namespace so3 = pose_fusion::so3;
+namespace so3 = nav::so3;
 
 struct State {
   double q[4], p[3], v[3], b[6];
@@ -33,7 +33,7 @@ struct State {
 };
 
 std::shared_ptr<Preintegration> some_preintegration() {
-  pose_fusion::ImuNoise n;
+  nav::ImuNoise n;
   auto pre = std::make_shared<Preintegration>(n, Eigen::Vector3d(0.01, -0.02, 0.005),
                                               Eigen::Vector3d(0.1, 0.05, -0.1));
   for (int k = 0; k < 40; ++k) {
@@ -50,7 +50,7 @@ TEST(ImuFactor, JacobianMatchesNumeric) {
   const factor_graph::ImuFactor f(pre);
   State a(1), b(2);
   // bring j near the prediction so the residual is small but not zero
-  const pose_fusion::NavState xi{Eigen::Map<Eigen::Quaterniond>(a.q).toRotationMatrix(),
+  const nav::NavState xi{Eigen::Map<Eigen::Quaterniond>(a.q).toRotationMatrix(),
                                  Eigen::Map<Eigen::Vector3d>(a.p), Eigen::Map<Eigen::Vector3d>(a.v),
                                  Eigen::Map<Eigen::Vector3d>(a.b), Eigen::Map<Eigen::Vector3d>(a.b + 3)};
   const auto xj = pre->predict(xi);
@@ -66,7 +66,7 @@ TEST(ImuFactor, JacobianMatchesNumeric) {
 
 TEST(RangeFactor, JacobianMatchesNumericToaAndTdoa) {
   State s(3);
-  pose_fusion::RangeMeasurement m{2, Eigen::Vector3d(800, -800, 25), 1130.0, 0.05};
+  nav::RangeMeasurement m{2, Eigen::Vector3d(800, -800, 25), 1130.0, 0.05};
   const factor_graph::RangeFactor toa(m, Eigen::Vector3d(0.1, -0.2, 1.0), false);
   EXPECT_LT(test::jacobian_error(toa, {s.q, s.p}, {true, false}), 1e-5);
   double c[1] = {3.0};
@@ -76,11 +76,11 @@ TEST(RangeFactor, JacobianMatchesNumericToaAndTdoa) {
 
 TEST(PositionFactor, JacobianMatchesNumericAntennaPlanarAndBase) {
   State s(4);
-  pose_fusion::PositionFix fix;
+  nav::PositionFix fix;
   fix.p_inW = Eigen::Vector3d(1, 2, 3);
   fix.cov << 0.01, 0.002, 0, 0.002, 0.02, 0.001, 0, 0.001, 0.5;
   for (const bool planar : {false, true})
-    for (const auto pt : {pose_fusion::FixPoint::Antenna, pose_fusion::FixPoint::Base}) {
+    for (const auto pt : {nav::FixPoint::Antenna, nav::FixPoint::Base}) {
       fix.planar = planar;
       fix.point = pt;
       std::unique_ptr<ceres::CostFunction> f(

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "nr5g/factor_graph/preintegration.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 #include "nr5g/robot_sim/imu_model.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
 
@@ -11,17 +11,17 @@ namespace nr5g {
 namespace {
 
 using factor_graph::Preintegration;
-namespace so3 = pose_fusion::so3;
+namespace so3 = nav::so3;
 const Eigen::Vector3d kZ = Eigen::Vector3d::Zero();
 
 Preintegration integrate_truth(const sim::Trajectory& traj, time::Ns t0, time::Ns t1,
                                time::Ns step, const Eigen::Vector3d& bg,
                                const Eigen::Vector3d& ba, const Eigen::Vector3d& true_bg,
                                const Eigen::Vector3d& true_ba) {
-  Preintegration pre(pose_fusion::ImuNoise{}, bg, ba);
-  sim::ImuSample prev = sim::ideal_imu(traj.at(t0));
+  Preintegration pre(nav::ImuNoise{}, bg, ba);
+  nav::ImuSample prev = sim::ideal_imu(traj.at(t0));
   for (time::Ns t = t0 + step; t <= t1; t += step) {
-    const sim::ImuSample s = sim::ideal_imu(traj.at(t));
+    const nav::ImuSample s = sim::ideal_imu(traj.at(t));
     pre.integrate(time::to_sec(step), prev.f_B + true_ba, prev.w_B + true_bg, s.f_B + true_ba,
                   s.w_B + true_bg);
     prev = s;
@@ -29,8 +29,8 @@ Preintegration integrate_truth(const sim::Trajectory& traj, time::Ns t0, time::N
   return pre;
 }
 
-pose_fusion::NavState nav(const sim::TruthSample& t) {
-  pose_fusion::NavState x;
+nav::NavState nav(const sim::TruthSample& t) {
+  nav::NavState x;
   x.R_BtoW = t.q_BtoW.toRotationMatrix();
   x.p_BinW = t.p_BinW;
   x.v_BinW = t.v_BinW;
@@ -81,7 +81,7 @@ TEST(Preintegration, BiasJacobiansMatchReintegration) {
 TEST(Preintegration, CovarianceMatchesMonteCarlo) {
   // Zero-mean white noise on a constant reading: the preintegrated position
   // and velocity spread must match the propagated covariance within 15 %.
-  pose_fusion::ImuNoise n;
+  nav::ImuNoise n;
   n.accelerometer_noise_density = 0.01;
   n.gyroscope_noise_density = 1e-3;
   const double dt = 0.005, sa = n.accelerometer_noise_density / std::sqrt(dt),

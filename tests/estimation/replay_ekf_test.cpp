@@ -12,15 +12,15 @@
 
 #include <gtest/gtest.h>
 
-#include "nr5g/pose_fusion/ekf.hpp"
-#include "nr5g/pose_fusion/replay_ekf.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/replay_ekf.hpp"
+#include "nr5g/nav/so3.hpp"
 #include "synthetic.hpp"
 
 namespace nr5g {
 namespace {
 
-using namespace pose_fusion;
+using namespace nav;
 
 struct Delivery {
   double fix_delay_s = 0.0;    ///< every fix arrives this late
@@ -37,8 +37,8 @@ struct Event {
   time::Ns arrive;
   uint64_t order;
   int kind;  // 0 imu, 1 odom, 2 fix
-  sim::ImuSample imu;
-  sim::OdomSample odom;
+  nav::ImuSample imu;
+  nav::OdomSample odom;
   PositionFix fix;
 };
 
@@ -59,11 +59,11 @@ Feed make_stream(uint64_t seed, double duration_s, const Delivery& d) {
   std::vector<std::size_t> group;  // fixes of the current burst
   test::SynthSink sink;
   sink.truth = [&](const sim::TruthSample& t) { s.truth[t.stamp_ns] = t.p_BinW; };
-  sink.imu = [&](const sim::ImuSample& x) {
+  sink.imu = [&](const nav::ImuSample& x) {
     Event e{x.stamp_ns, order++, 0, x, {}, {}};
     s.events.push_back(e);
   };
-  sink.odom = [&](const sim::OdomSample& x) {
+  sink.odom = [&](const nav::OdomSample& x) {
     Event e{x.stamp_ns + time::from_sec(d.odom_delay_s) + (d.odom_delay_s > 0.0 ? 1 : 0), order++, 1, {}, x, {}};
     s.events.push_back(e);
   };

@@ -9,8 +9,8 @@
 
 #include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
-#include "nr5g/pose_fusion/chi2.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/chi2.hpp"
+#include "nr5g/nav/so3.hpp"
 #include "synthetic.hpp"
 
 namespace nr5g {
@@ -18,8 +18,8 @@ namespace {
 
 using factor_graph::FixedLagSmoother;
 using factor_graph::SmootherConfig;
-using pose_fusion::Reason;
-using pose_fusion::Stream;
+using nav::Reason;
+using nav::Stream;
 
 struct Score {
   double rmse_2d = 0.0, max_2d = 0.0;
@@ -31,8 +31,8 @@ struct Score {
 };
 
 struct Hooks {
-  std::function<void(FixedLagSmoother&, const sim::ImuSample&)> imu;
-  std::function<bool(FixedLagSmoother&, pose_fusion::RangeEpoch&, const Eigen::Vector3d&)> ranges;
+  std::function<void(FixedLagSmoother&, const nav::ImuSample&)> imu;
+  std::function<bool(FixedLagSmoother&, nav::RangeEpoch&, const Eigen::Vector3d&)> ranges;
 };
 
 Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double score_after_s,
@@ -43,7 +43,7 @@ Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double sco
   sim::TruthSample truth;
   test::SynthSink sink;
   sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-  sink.imu = [&](const sim::ImuSample& i) {
+  sink.imu = [&](const nav::ImuSample& i) {
     if (h.imu) h.imu(fg, i); else fg.add_imu(i);
     if (!fg.initialised() || truth.stamp_ns != i.stamp_ns) return;
     const auto out = fg.latest();
@@ -58,7 +58,7 @@ Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double sco
     if (s.n % 40 == 0) {  // every 0.2 s
       Eigen::Matrix<double, 6, 1> d;
       d.head<3>() = e;
-      d.tail<3>() = pose_fusion::so3::log_q(out.q_BtoW.conjugate() * truth.q_BtoW);
+      d.tail<3>() = nav::so3::log_q(out.q_BtoW.conjugate() * truth.q_BtoW);
       nees += d.dot(out.cov_p_theta.ldlt().solve(d)) / 6.0;
       s.nees_p += d.head<3>().dot(out.cov_p_theta.topLeftCorner<3, 3>().ldlt().solve(d.head<3>())) / 3.0;
       s.nees_th += d.tail<3>().dot(out.cov_p_theta.bottomRightCorner<3, 3>().ldlt().solve(d.tail<3>())) / 3.0;
@@ -68,9 +68,9 @@ Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double sco
                     std::sqrt(out.cov_p_theta(3, 3)), std::sqrt(out.cov_p_theta(4, 4)), std::sqrt(out.cov_p_theta(5, 5)));
     }
   };
-  sink.odom = [&](const sim::OdomSample& d) { fg.add_odom(d); };
-  sink.ranges = [&](const pose_fusion::RangeEpoch& e, const Eigen::Vector3d& pA) {
-    pose_fusion::RangeEpoch ee = e;
+  sink.odom = [&](const nav::OdomSample& d) { fg.add_odom(d); };
+  sink.ranges = [&](const nav::RangeEpoch& e, const Eigen::Vector3d& pA) {
+    nav::RangeEpoch ee = e;
     if (h.ranges && !h.ranges(fg, ee, pA)) return;
     fg.add_range_epoch(ee);
   };
@@ -90,16 +90,16 @@ Score run_late(double delay_s, bool drop_half, std::size_t* keyframes = nullptr)
   o.duration_s = 40.0;
   SmootherConfig cfg;
   FixedLagSmoother fg(cfg);
-  std::deque<pose_fusion::RangeEpoch> late;
+  std::deque<nav::RangeEpoch> late;
   int k = 0;
   const time::Ns delay = time::from_sec(delay_s);
   Hooks h;
-  h.ranges = [&](FixedLagSmoother&, pose_fusion::RangeEpoch& e, const Eigen::Vector3d&) {
+  h.ranges = [&](FixedLagSmoother&, nav::RangeEpoch& e, const Eigen::Vector3d&) {
     if (drop_half && (k++ % 2)) return false;
     late.push_back(e);
     return false;
   };
-  h.imu = [&](FixedLagSmoother& f, const sim::ImuSample& i) {
+  h.imu = [&](FixedLagSmoother& f, const nav::ImuSample& i) {
     f.add_imu(i);
     while (!late.empty() && late.front().stamp_ns + delay <= i.stamp_ns) {
       f.add_range_epoch(late.front());
@@ -171,7 +171,7 @@ TEST(FixedLagSmoother, AneesInsideChiSquareBandOverMonteCarloRuns) {
     sum += sc.anees;
   }
   const double anees = sum / runs;
-  const auto [lo, hi] = pose_fusion::anees_band_95(6.0 * runs);
+  const auto [lo, hi] = nav::anees_band_95(6.0 * runs);
   std::printf("FG ANEES [p, theta] %.3f, 95%% band [%.3f, %.3f]\n", anees, lo, hi);
   RecordProperty("anees", std::to_string(anees));
   EXPECT_GT(anees, lo);
@@ -275,10 +275,10 @@ TEST(FixedLagSmoother, CountsNaNOutOfOrderAndGapsWithoutCrashing) {
   o.duration_s = 30.0;
   Hooks h;
   int k = 0;
-  h.imu = [&](FixedLagSmoother& f, const sim::ImuSample& i) {
+  h.imu = [&](FixedLagSmoother& f, const nav::ImuSample& i) {
     ++k;
     if (k % 997 == 0) {
-      sim::ImuSample bad = i;
+      nav::ImuSample bad = i;
       bad.w_B.y() = std::numeric_limits<double>::quiet_NaN();
       f.add_imu(bad);
       return;
@@ -289,11 +289,11 @@ TEST(FixedLagSmoother, CountsNaNOutOfOrderAndGapsWithoutCrashing) {
     if (k % 501 == 0) f.add_imu(i);  // duplicate stamp
   };
   int e = 0;
-  h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d&) {
+  h.ranges = [&](FixedLagSmoother& f, nav::RangeEpoch& ep, const Eigen::Vector3d&) {
     ++e;
     if (e % 50 == 0) ep.ranges[1].range_m = std::numeric_limits<double>::quiet_NaN();
     if (e % 77 == 0) {
-      pose_fusion::RangeEpoch old = ep;
+      nav::RangeEpoch old = ep;
       old.stamp_ns -= 200'000'000;
       f.add_range_epoch(old);  // out of order once the current one is in
     }
@@ -320,7 +320,7 @@ TEST(FixedLagSmoother, LooseModeFusesPositionFixes) {
   test::SynthOptions o;
   o.duration_s = 40.0;
   Hooks h;
-  h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d& pA) {
+  h.ranges = [&](FixedLagSmoother& f, nav::RangeEpoch& ep, const Eigen::Vector3d& pA) {
     f.add_position_fix(test::noisy_fix(ep.stamp_ns, pA, rng, n01));
     return false;
   };
@@ -336,11 +336,11 @@ TEST(FixedLagSmoother, WeightedRssiPoseGatesAnOutlier) {
   o.duration_s = 25.0;
   Hooks h;
   int e = 0;
-  h.ranges = [&](FixedLagSmoother& f, pose_fusion::RangeEpoch& ep, const Eigen::Vector3d& pA) {
+  h.ranges = [&](FixedLagSmoother& f, nav::RangeEpoch& ep, const Eigen::Vector3d& pA) {
     if (++e % 25 == 0 && f.initialised()) {
-      pose_fusion::PositionFix rssi;
+      nav::PositionFix rssi;
       rssi.stamp_ns = ep.stamp_ns;
-      rssi.point = pose_fusion::FixPoint::Base;
+      rssi.point = nav::FixPoint::Base;
       rssi.planar = true;
       rssi.p_inW = pA - Eigen::Vector3d(0, 0, 1) + Eigen::Vector3d(e % 50 == 0 ? 8.0 : 0.0, 0, 0);
       rssi.cov = Eigen::Matrix3d::Identity() * 0.25;

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "nr5g/pose_fusion/measurements.hpp"
+#include "nr5g/nav/measurements.hpp"
 #include "nr5g/robot_sim/config.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
@@ -35,17 +35,17 @@ struct SynthOptions {
 
 struct SynthSink {
   std::function<void(const sim::TruthSample&)> truth;
-  std::function<void(const sim::ImuSample&)> imu;
-  std::function<void(const sim::OdomSample&)> odom;
+  std::function<void(const nav::ImuSample&)> imu;
+  std::function<void(const nav::OdomSample&)> odom;
   /// The epoch and the truth antenna position.
-  std::function<void(const pose_fusion::RangeEpoch&, const Eigen::Vector3d& p_AinW)> ranges;
+  std::function<void(const nav::RangeEpoch&, const Eigen::Vector3d& p_AinW)> ranges;
 };
 
 /// A 5G fix of the antenna at `p_AinW`: white noise of 5 cm per horizontal
 /// axis and 0.5 m vertically (the 5G geometry's poor z), honest covariance.
-inline pose_fusion::PositionFix noisy_fix(time::Ns stamp_ns, const Eigen::Vector3d& p_AinW, std::mt19937_64& rng,
+inline nav::PositionFix noisy_fix(time::Ns stamp_ns, const Eigen::Vector3d& p_AinW, std::mt19937_64& rng,
                                           std::normal_distribution<double>& n01) {
-  pose_fusion::PositionFix f;
+  nav::PositionFix f;
   f.stamp_ns = stamp_ns;
   f.p_inW = p_AinW + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
   f.cov = Eigen::Vector3d(0.0025, 0.0025, 0.25).asDiagonal();
@@ -74,10 +74,10 @@ inline void run_synthetic(const SynthOptions& o, const SynthSink& sink) {
       const sim::TruthSample t = traj.at(next_radio);
       const Eigen::Vector3d pA = t.p_BinW + t.q_BtoW * o.p_AinB;
       if (!out && sink.ranges) {
-        pose_fusion::RangeEpoch e;
+        nav::RangeEpoch e;
         e.stamp_ns = next_radio;
         for (std::size_t g = 0; g < gnbs.size(); ++g) {
-          pose_fusion::RangeMeasurement m;
+          nav::RangeMeasurement m;
           m.gnb_id = static_cast<uint32_t>(g);
           m.p_GinW = gnbs[g];
           m.sigma_m = o.range_sigma_m;
@@ -94,10 +94,10 @@ inline void run_synthetic(const SynthOptions& o, const SynthSink& sink) {
     if (t > end) break;
     if (const auto* s = std::get_if<sim::TruthSample>(&*ev)) {
       if (sink.truth) sink.truth(*s);
-    } else if (const auto* i = std::get_if<sim::ImuSample>(&*ev)) {
+    } else if (const auto* i = std::get_if<nav::ImuSample>(&*ev)) {
       if (sink.imu) sink.imu(*i);
       emit_radio(t);
-    } else if (const auto* d = std::get_if<sim::OdomSample>(&*ev)) {
+    } else if (const auto* d = std::get_if<nav::OdomSample>(&*ev)) {
       if (sink.odom) sink.odom(*d);
     }
   }

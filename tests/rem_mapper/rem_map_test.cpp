@@ -217,7 +217,7 @@ TEST(RemExports, WritesPerGnbAndGlobalCsv) {
 TEST(RemMapper, UsesThePoseAtTheEpochAndCountsEpochsWithoutOne) {
   Scene s = test::small_setup();
   s.cfg.interpolator = Interpolator::Idw;
-  pose_fusion::EkfConfig ekf;
+  nav::EkfConfig ekf;
   RemMapper bem(s.cfg, s.radio, s.cells, ekf, {0, 0, 1}, 1);
   RssiEpoch e;
   e.stamp_ns = 1'000'000'000;
@@ -265,7 +265,7 @@ TEST(RemMapper, PaperProfileSolvesAtRssiPoseHzDefaultEveryEpoch) {
     Scene s = test::small_setup();
     s.cfg.profile = prof;
     s.cfg.ga_population = 40;  // speed
-    RemMapper bem(s.cfg, s.radio, s.cells, pose_fusion::EkfConfig{}, {0, 0, 1}, 3);
+    RemMapper bem(s.cfg, s.radio, s.cells, nav::EkfConfig{}, {0, 0, 1}, 3);
     int fixes = 0;
     for (int k = 0; k <= 250; ++k) {  // 10 s at 25 Hz
       const time::Ns t = k * 40'000'000LL;
@@ -301,7 +301,7 @@ TEST(RemMapper, PaperTrackerWithTheImuOneSecondAheadMatchesInStep) {
     Scene s = test::small_setup();
     s.cfg.profile = Profile::Paper;
     s.cfg.ga_population = 40;  // speed
-    RemMapper bem(s.cfg, s.radio, s.cells, pose_fusion::EkfConfig{}, {0, 0, 1}, 3);
+    RemMapper bem(s.cfg, s.radio, s.cells, nav::EkfConfig{}, {0, 0, 1}, 3);
     const double v = 1.0;  // straight along x at 1 m/s from x = -40
     auto x_at = [&](time::Ns t) { return -40.0 + v * time::to_sec(t); };
     const time::Ns lead = time::from_sec(imu_lead_s);
@@ -310,12 +310,12 @@ TEST(RemMapper, PaperTrackerWithTheImuOneSecondAheadMatchesInStep) {
     for (int k = 0; k <= 500; ++k) {  // 20 s of 25 Hz epochs
       const time::Ns t = k * 40'000'000LL;
       for (; next_imu <= t + lead; next_imu += 5'000'000) {
-        sim::ImuSample imu;
+        nav::ImuSample imu;
         imu.stamp_ns = next_imu;
         imu.f_B = Eigen::Vector3d(0, 0, 9.80665);
         bem.add_imu(imu);
         if (next_imu % 20'000'000 == 0) {
-          sim::OdomSample o;
+          nav::OdomSample o;
           o.stamp_ns = next_imu;
           o.v_B = Eigen::Vector3d(v, 0, 0);
           o.v_sigma_mps = 0.05;

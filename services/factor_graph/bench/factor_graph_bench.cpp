@@ -22,9 +22,9 @@ void BM_KeyframeUpdate(benchmark::State& state) {
     test::SynthOptions o;
     o.duration_s = 40.0;
     test::SynthSink sink;
-    sink.imu = [&](const sim::ImuSample& i) { fg.add_imu(i); };
-    sink.odom = [&](const sim::OdomSample& d) { fg.add_odom(d); };
-    sink.ranges = [&](const pose_fusion::RangeEpoch& e, const Eigen::Vector3d&) {
+    sink.imu = [&](const nav::ImuSample& i) { fg.add_imu(i); };
+    sink.odom = [&](const nav::OdomSample& d) { fg.add_odom(d); };
+    sink.ranges = [&](const nav::RangeEpoch& e, const Eigen::Vector3d&) {
       const uint64_t before = fg.last_update().keyframes;
       fg.add_range_epoch(e);
       if (fg.last_update().keyframes != before && fg.window_size() >= static_cast<std::size_t>(cfg.window_size))
@@ -44,15 +44,15 @@ BENCHMARK(BM_KeyframeUpdate)->Arg(5)->Arg(10)->Arg(15)->Arg(20)->Arg(30)->Unit(b
 void BM_OutputPathPerImuSample(benchmark::State& state) {
   // Initialise on 15 s of data, then time add_imu alone between radio epochs.
   factor_graph::FixedLagSmoother fg(factor_graph::SmootherConfig{});
-  std::vector<sim::ImuSample> imu;
+  std::vector<nav::ImuSample> imu;
   test::SynthOptions o;
   o.duration_s = 16.0;
   test::SynthSink sink;
-  sink.imu = [&](const sim::ImuSample& i) {
+  sink.imu = [&](const nav::ImuSample& i) {
     if (i.stamp_ns < 15'000'000'000) fg.add_imu(i); else imu.push_back(i);
   };
-  sink.odom = [&](const sim::OdomSample& d) { if (d.stamp_ns < 15'000'000'000) fg.add_odom(d); };
-  sink.ranges = [&](const pose_fusion::RangeEpoch& e, const Eigen::Vector3d&) {
+  sink.odom = [&](const nav::OdomSample& d) { if (d.stamp_ns < 15'000'000'000) fg.add_odom(d); };
+  sink.ranges = [&](const nav::RangeEpoch& e, const Eigen::Vector3d&) {
     if (e.stamp_ns < 15'000'000'000) fg.add_range_epoch(e);
   };
   test::run_synthetic(o, sink);

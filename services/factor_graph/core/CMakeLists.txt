@@ -13,5 +13,5 @@ add_library(nr5g_factor_graph_core
 add_library(nr5g::factor_graph_core ALIAS nr5g_factor_graph_core)
 target_include_directories(nr5g_factor_graph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_factor_graph_core
-  PUBLIC nr5g::common nr5g::pose_fusion_core Ceres::ceres
+  PUBLIC nr5g::common nr5g::nav Ceres::ceres
   PRIVATE nr5g_warnings)

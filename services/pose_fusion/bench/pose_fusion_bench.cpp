@@ -1,18 +1,18 @@
 // EKF predict (one IMU sample) and the fix / odometry updates.
 #include <benchmark/benchmark.h>
 
-#include "nr5g/pose_fusion/ekf.hpp"
+#include "nr5g/nav/ekf.hpp"
 
 namespace {
 
 using namespace nr5g;
-using namespace nr5g::pose_fusion;
+using namespace nr5g::nav;
 
 Ekf make_running() {
   EkfConfig cfg;
   cfg.initial_yaw_rad = 0.0;
   Ekf ekf(cfg);
-  sim::ImuSample s;
+  nav::ImuSample s;
   s.f_B = Eigen::Vector3d(0.0, 0.0, 9.80665);
   for (int k = 0; k < 30; ++k) {
     s.stamp_ns = k * 5'000'000;
@@ -28,7 +28,7 @@ Ekf make_running() {
 
 void BM_EkfPredict(benchmark::State& state) {
   Ekf ekf = make_running();
-  sim::ImuSample s;
+  nav::ImuSample s;
   s.stamp_ns = ekf.stamp_ns();
   s.f_B = Eigen::Vector3d(0.1, 0.0, 9.80665);
   s.w_B = Eigen::Vector3d(0.0, 0.0, 0.1);
@@ -56,7 +56,7 @@ void BM_EkfOdomUpdate(benchmark::State& state) {
   EkfConfig cfg;
   cfg.odom_period_s = 0.0;
   Ekf ekf = make_running();
-  sim::OdomSample o;
+  nav::OdomSample o;
   o.v_B = Eigen::Vector3d(0.5, 0.0, 0.0);
   o.v_sigma_mps = 0.05;
   o.stamp_ns = ekf.stamp_ns();

@@ -84,7 +84,7 @@ BENCHMARK(BM_Add)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_Epoch(benchmark::State& st) {
   Scene s = load(static_cast<Interpolator>(st.range(0)));
-  RemMapper bem(s.cfg, s.radio, s.cells, pose_fusion::EkfConfig{}, {0, 0, 1}, 1);
+  RemMapper bem(s.cfg, s.radio, s.cells, nav::EkfConfig{}, {0, 0, 1}, 1);
   std::mt19937_64 rng(1);
   std::normal_distribution<double> n01(0.0, 2.0);
   time::Ns t = 0;

@@ -10,5 +10,5 @@ add_library(nr5g_rem_mapper_core
 add_library(nr5g::rem_mapper_core ALIAS nr5g_rem_mapper_core)
 target_include_directories(nr5g_rem_mapper_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_rem_mapper_core
-  PUBLIC nr5g::common nr5g::radio nr5g::pose_fusion_core Eigen3::Eigen
+  PUBLIC nr5g::common nr5g::radio nr5g::nav Eigen3::Eigen
   PRIVATE nr5g_warnings)

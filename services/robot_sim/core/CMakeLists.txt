@@ -14,5 +14,5 @@ add_library(nr5g_robot_sim_core
 add_library(nr5g::robot_sim_core ALIAS nr5g_robot_sim_core)
 target_include_directories(nr5g_robot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_robot_sim_core
-  PUBLIC nr5g::common
+  PUBLIC nr5g::common nr5g::nav
   PRIVATE nr5g_warnings)

@@ -9,9 +9,9 @@
 #include <Eigen/Dense>
 
 #include "nr5g/gnb_emulator/channel_config.hpp"
-#include "nr5g/pose_fusion/measurement_models.hpp"
-#include "nr5g/pose_fusion/nav_state.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/measurement_models.hpp"
+#include "nr5g/nav/nav_state.hpp"
+#include "nr5g/nav/so3.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
 #include "numeric_csv.hpp"
@@ -19,7 +19,7 @@
 
 namespace nr5g::eval {
 
-namespace pf = pose_fusion;
+namespace pf = nav;
 
 std::vector<RangeBoundEpoch> read_range_bounds(const std::string& bound_csv) {
   const auto csv = detail::read_numeric_csv(bound_csv);

@@ -95,8 +95,8 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
       "rates in scenario time from header.stamp_ns; seq_gaps = samples lost between consecutive "
       "header.seq of the topic's writer; latency = receive wall time - writer's DDS source timestamp";
   j["dds_lost"] = nlohmann::ordered_json::object();
-  for (const auto& [process, topics] : ctx.dds_lost)
-    for (const auto& [topic, n] : topics) j["dds_lost"][process][topic] = n;
+  for (const auto& [process, lost] : ctx.dds_lost)
+    for (const auto& [topic, n] : lost) j["dds_lost"][process][topic] = n;
   auto& t = j["topics"];
   t = nlohmann::ordered_json::object();
   for (const auto& [name, s] : topics) {

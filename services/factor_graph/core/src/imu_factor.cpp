@@ -1,15 +1,15 @@
-#include "nr5g/pose_fusion/nav_state.hpp"
+#include "nr5g/nav/nav_state.hpp"
 #include "nr5g/factor_graph/imu_factor.hpp"
 
 #include <Eigen/Cholesky>
 
 #include "nr5g/factor_graph/so3_manifold.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
 
-namespace so3 = pose_fusion::so3;
-using namespace pose_fusion;  // kTh, kP, kV, kBg, kBa
+namespace so3 = nav::so3;
+using namespace nav;  // kTh, kP, kV, kBg, kBa
 
 namespace {
 using Mat15x3 = Eigen::Matrix<double, 15, 3>;
@@ -38,8 +38,8 @@ bool ImuFactor::Evaluate(double const* const* par, double* residuals, double** j
   const Eigen::Matrix3d dRc = pre_->dR_corrected(bgi);
   const Eigen::Vector3d dpc = pre_->dp_corrected(bgi, bai);
   const Eigen::Vector3d dvc = pre_->dv_corrected(bgi, bai);
-  const Eigen::Vector3d dp_W = pj - pi - vi * T - 0.5 * pose_fusion::gravity_W() * T * T;
-  const Eigen::Vector3d dv_W = vj - vi - pose_fusion::gravity_W() * T;
+  const Eigen::Vector3d dp_W = pj - pi - vi * T - 0.5 * nav::gravity_W() * T * T;
+  const Eigen::Vector3d dv_W = vj - vi - nav::gravity_W() * T;
 
   Eigen::Matrix<double, 15, 1> r;
   const Eigen::Vector3d r_th = so3::log_R(dRc.transpose() * RiT * Rj);

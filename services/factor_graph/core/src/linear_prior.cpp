@@ -3,11 +3,11 @@
 #include <Eigen/Geometry>
 
 #include "nr5g/factor_graph/so3_manifold.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
 
-namespace so3 = pose_fusion::so3;
+namespace so3 = nav::so3;
 
 LinearPrior::LinearPrior(std::vector<PriorBlock> blocks, Eigen::MatrixXd J, Eigen::VectorXd r0)
     : blocks_(std::move(blocks)), J_(std::move(J)), r0_(std::move(r0)) {

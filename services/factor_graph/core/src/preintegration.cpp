@@ -1,12 +1,12 @@
-#include "nr5g/pose_fusion/nav_state.hpp"
+#include "nr5g/nav/nav_state.hpp"
 #include "nr5g/factor_graph/preintegration.hpp"
 
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
 
-namespace so3 = pose_fusion::so3;
-using namespace pose_fusion;  // kTh, kP, ... offsets
+namespace so3 = nav::so3;
+using namespace nav;  // kTh, kP, ... offsets
 
 Preintegration::Preintegration(const ImuNoise& noise, const Eigen::Vector3d& b_g,
                                const Eigen::Vector3d& b_a)
@@ -73,8 +73,8 @@ Eigen::Vector3d Preintegration::dv_corrected(const Eigen::Vector3d& b_g,
 NavState Preintegration::predict(const NavState& x) const {
   NavState y = x;
   y.R_BtoW = x.R_BtoW * dR_corrected(x.b_g);
-  y.v_BinW = x.v_BinW + pose_fusion::gravity_W() * dt_ + x.R_BtoW * dv_corrected(x.b_g, x.b_a);
-  y.p_BinW = x.p_BinW + x.v_BinW * dt_ + 0.5 * pose_fusion::gravity_W() * dt_ * dt_ +
+  y.v_BinW = x.v_BinW + nav::gravity_W() * dt_ + x.R_BtoW * dv_corrected(x.b_g, x.b_a);
+  y.p_BinW = x.p_BinW + x.v_BinW * dt_ + 0.5 * nav::gravity_W() * dt_ * dt_ +
              x.R_BtoW * dp_corrected(x.b_g, x.b_a);
   return y;
 }

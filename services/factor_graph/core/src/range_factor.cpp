@@ -1,11 +1,11 @@
 #include "nr5g/factor_graph/range_factor.hpp"
 
 #include "nr5g/factor_graph/so3_manifold.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
 
-RangeFactor::RangeFactor(const pose_fusion::RangeMeasurement& m, const Eigen::Vector3d& p_AinB,
+RangeFactor::RangeFactor(const nav::RangeMeasurement& m, const Eigen::Vector3d& p_AinB,
                          bool tdoa)
     : p_GinW_(m.p_GinW), p_AinB_(p_AinB), range_m_(m.range_m), inv_sigma_(1.0 / m.sigma_m),
       tdoa_(tdoa) {
@@ -27,7 +27,7 @@ bool RangeFactor::Evaluate(double const* const* par, double* residuals, double**
   const Eigen::RowVector3d u = (n > 1e-9 ? Eigen::Vector3d(d / n) : Eigen::Vector3d::Zero()).transpose();
   if (jac[0] != nullptr) {
     // R Exp(th) l ~ R l - R [l]x th
-    const Eigen::Matrix<double, 1, 3> J_th = -inv_sigma_ * u * R * pose_fusion::so3::skew(p_AinB_);
+    const Eigen::Matrix<double, 1, 3> J_th = -inv_sigma_ * u * R * nav::so3::skew(p_AinB_);
     {
       Eigen::Map<Eigen::Matrix<double, 1, 4>> out_(jac[0]);
       out_ = tangent_to_ambient<1>(J_th, Eigen::Quaterniond(q));

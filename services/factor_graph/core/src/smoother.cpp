@@ -14,16 +14,16 @@
 #include "nr5g/factor_graph/position_factor.hpp"
 #include "nr5g/factor_graph/preintegration.hpp"
 #include "nr5g/factor_graph/range_factor.hpp"
-#include "nr5g/pose_fusion/chi2.hpp"
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/chi2.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
 
-namespace so3 = pose_fusion::so3;
-using pose_fusion::Mat15;
-using pose_fusion::NavState;
-using pose_fusion::Reason;
-using pose_fusion::Stream;
+namespace so3 = nav::so3;
+using nav::Mat15;
+using nav::NavState;
+using nav::Reason;
+using nav::Stream;
 
 namespace {
 
@@ -57,7 +57,7 @@ struct FixedLagSmoother::Keyframe {
 
 FixedLagSmoother::FixedLagSmoother(const SmootherConfig& cfg)
     : cfg_(cfg), ekf_([&] {
-        pose_fusion::EkfConfig e = cfg.init_ekf;
+        nav::EkfConfig e = cfg.init_ekf;
         e.imu = cfg.imu;
         e.p_AinB = cfg.p_AinB;
         return e;
@@ -69,7 +69,7 @@ FixedLagSmoother::FixedLagSmoother(const SmootherConfig& cfg)
   po.enable_fast_removal = true;
   problem_ = std::make_unique<ceres::Problem>(po);
   for (int m = 1; m <= 3; ++m)
-    rssi_gate_[m] = pose_fusion::chi2_quantile(cfg_.rssi_gate_probability, m);
+    rssi_gate_[m] = nav::chi2_quantile(cfg_.rssi_gate_probability, m);
 }
 
 FixedLagSmoother::~FixedLagSmoother() = default;
@@ -95,9 +95,9 @@ NavState FixedLagSmoother::nav_of(const Keyframe& kf) const {
 
 // ---------------------------------------------------------------- inputs
 
-void FixedLagSmoother::add_imu(const sim::ImuSample& imu) {
-  if (!imu.f_B.allFinite() || !imu.w_B.allFinite()) {
-    counters_.count(Stream::Imu, Reason::NonFinite);
+void FixedLagSmoother::add_imu(const nav::ImuSample& imu) {
+  if (const auto why = nav::invalid(imu)) {
+    counters_.count(Stream::Imu, *why);
     return;
   }
   if (last_imu_ns_ >= 0 && imu.stamp_ns <= last_imu_ns_) {
@@ -114,7 +114,7 @@ void FixedLagSmoother::add_imu(const sim::ImuSample& imu) {
     while (imu_buf_.size() > 2000) imu_buf_.pop_front();
   } else if (imu.stamp_ns > out_ns_) {
     const double dt = time::to_sec(imu.stamp_ns - out_ns_);
-    pose_fusion::propagate(out_x_, &out_P_, out_imu_.f_B, out_imu_.w_B, imu.f_B, imu.w_B, dt,
+    nav::propagate(out_x_, &out_P_, out_imu_.f_B, out_imu_.w_B, imu.f_B, imu.w_B, dt,
                            cfg_.imu, dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
     out_ns_ = imu.stamp_ns;
     out_imu_ = imu;
@@ -132,20 +132,15 @@ void FixedLagSmoother::add_imu(const sim::ImuSample& imu) {
   }
 }
 
-void FixedLagSmoother::add_odom(const sim::OdomSample& odom) {
-  if (!odom.v_B.allFinite() || !odom.w_B.allFinite() || !std::isfinite(odom.v_sigma_mps)) {
-    counters_.count(Stream::Odom, Reason::NonFinite);
+void FixedLagSmoother::add_odom(const nav::OdomSample& odom) {
+  if (const auto why = nav::invalid(odom)) {
+    counters_.count(Stream::Odom, *why);
     return;
   }
-  if (odom.v_sigma_mps <= 0.0) {
-    counters_.count(Stream::Odom, Reason::BadCovariance);
-    return;
-  }
-  if (last_odom_ns_ >= 0 && odom.stamp_ns <= last_odom_ns_) {
+  if (!odom_order_.admit(odom.stamp_ns)) {
     counters_.count(Stream::Odom, Reason::OutOfOrder);
     return;
   }
-  last_odom_ns_ = odom.stamp_ns;
   counters_.accept(Stream::Odom);
   last_odom_ = odom;
   if (!initialised_) ekf_.process_odom(odom);
@@ -153,7 +148,7 @@ void FixedLagSmoother::add_odom(const sim::OdomSample& odom) {
 
 void FixedLagSmoother::add_range_epoch(const RangeEpoch& epoch_in) {
   if (cfg_.coupling != Coupling::Tight) return;
-  if (last_range_ns_ >= 0 && epoch_in.stamp_ns <= last_range_ns_) {
+  if (range_order_.any() && epoch_in.stamp_ns <= range_order_.last()) {
     counters_.count(Stream::Range, Reason::OutOfOrder);
     return;
   }
@@ -163,12 +158,8 @@ void FixedLagSmoother::add_range_epoch(const RangeEpoch& epoch_in) {
   r.epoch.stamp_ns = epoch_in.stamp_ns;
   r.epoch.tdoa = epoch_in.tdoa;
   for (const auto& m : epoch_in.ranges) {
-    if (!m.p_GinW.allFinite() || !std::isfinite(m.range_m) || !std::isfinite(m.sigma_m)) {
-      counters_.count(Stream::Range, Reason::NonFinite);
-      continue;
-    }
-    if (m.sigma_m <= 0.0) {
-      counters_.count(Stream::Range, Reason::BadCovariance);
+    if (const auto why = nav::invalid(m)) {
+      counters_.count(Stream::Range, *why);
       continue;
     }
     r.epoch.ranges.push_back(m);
@@ -177,27 +168,21 @@ void FixedLagSmoother::add_range_epoch(const RangeEpoch& epoch_in) {
     counters_.count(Stream::Range, Reason::TooFewRanges);
     return;
   }
-  last_range_ns_ = epoch_in.stamp_ns;
+  range_order_.admit(epoch_in.stamp_ns);  // only an epoch with enough ranges takes the slot
   pending_.push_back(std::move(r));
   process_pending();
 }
 
 void FixedLagSmoother::add_position_fix(const PositionFix& fix) {
   if (cfg_.coupling != Coupling::Loose) return;
-  const int m = fix.planar ? 2 : 3;
-  if (!fix.p_inW.head(m).allFinite() || !fix.cov.topLeftCorner(m, m).allFinite()) {
-    counters_.count(Stream::Fix, Reason::NonFinite);
+  if (const auto why = nav::invalid(fix, fix.planar)) {
+    counters_.count(Stream::Fix, *why);
     return;
   }
-  if (Eigen::LLT<Eigen::MatrixXd>(fix.cov.topLeftCorner(m, m)).info() != Eigen::Success) {
-    counters_.count(Stream::Fix, Reason::BadCovariance);
-    return;
-  }
-  if (last_fix_ns_ >= 0 && fix.stamp_ns <= last_fix_ns_) {
+  if (!fix_order_.admit(fix.stamp_ns)) {
     counters_.count(Stream::Fix, Reason::OutOfOrder);
     return;
   }
-  last_fix_ns_ = fix.stamp_ns;
   Radio r;
   r.stamp_ns = fix.stamp_ns;
   r.is_range = false;
@@ -207,20 +192,14 @@ void FixedLagSmoother::add_position_fix(const PositionFix& fix) {
 }
 
 void FixedLagSmoother::add_rssi_pose(const PositionFix& pose) {
-  const int m = pose.planar ? 2 : 3;
-  if (!pose.p_inW.head(m).allFinite() || !pose.cov.topLeftCorner(m, m).allFinite()) {
-    counters_.count(Stream::RssiPose, Reason::NonFinite);
+  if (const auto why = nav::invalid(pose, pose.planar)) {
+    counters_.count(Stream::RssiPose, *why);
     return;
   }
-  if (Eigen::LLT<Eigen::MatrixXd>(pose.cov.topLeftCorner(m, m)).info() != Eigen::Success) {
-    counters_.count(Stream::RssiPose, Reason::BadCovariance);
-    return;
-  }
-  if (last_rssi_ns_ >= 0 && pose.stamp_ns <= last_rssi_ns_) {
+  if (!rssi_order_.admit(pose.stamp_ns)) {
     counters_.count(Stream::RssiPose, Reason::OutOfOrder);
     return;
   }
-  last_rssi_ns_ = pose.stamp_ns;
   rssi_.push_back(pose);
 }
 
@@ -272,7 +251,7 @@ std::optional<PositionFix> FixedLagSmoother::multilaterate(const RangeEpoch& e) 
   f.stamp_ns = e.stamp_ns;
   f.p_inW = x.head<3>();
   f.cov = H.inverse().topLeftCorner<3, 3>();
-  f.point = pose_fusion::FixPoint::Antenna;
+  f.point = nav::FixPoint::Antenna;
   if (!f.p_inW.allFinite() || !f.cov.allFinite()) return std::nullopt;
   return f;
 }
@@ -310,7 +289,7 @@ void FixedLagSmoother::start(const Radio& r) {
   kf->stamp_ns = r.stamp_ns;
   // The start-up filter at the epoch's own stamp (the radio may arrive late,
   // after the IMU has moved on): re-run from its checkpoint before it.
-  const pose_fusion::Ekf at = ekf_.filter_at(r.stamp_ns).value_or(ekf_.filter());
+  const nav::Ekf at = ekf_.filter_at(r.stamp_ns).value_or(ekf_.filter());
   NavState x = at.nav();
   x.p_BinW -= x.v_BinW * time::to_sec(at.stamp_ns() - r.stamp_ns);
   {
@@ -418,7 +397,7 @@ void FixedLagSmoother::attach_rssi(Keyframe& kf, const Radio* r) {
                                    Eigen::Map<const Eigen::Vector3d>(kf.v) * dt;
     const Eigen::VectorXd e = (z.p_inW - p_pred).head(m);
     const Eigen::MatrixXd S =
-        z.cov.topLeftCorner(m, m) + out_P_.block(pose_fusion::kP, pose_fusion::kP, m, m);
+        z.cov.topLeftCorner(m, m) + out_P_.block(nav::kP, nav::kP, m, m);
     const double d2 = e.dot(S.ldlt().solve(e));
     if (!(d2 <= rssi_gate_[m])) {
       counters_.count(Stream::RssiPose, Reason::Gated);
@@ -430,22 +409,22 @@ void FixedLagSmoother::attach_rssi(Keyframe& kf, const Radio* r) {
   }
 }
 
-sim::ImuSample FixedLagSmoother::imu_at(time::Ns t) const {
+nav::ImuSample FixedLagSmoother::imu_at(time::Ns t) const {
   // Linear interpolation between the buffered samples around t (held at the ends).
-  if (imu_buf_.empty()) return sim::ImuSample{t, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  if (imu_buf_.empty()) return nav::ImuSample{t, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   if (t <= imu_buf_.front().stamp_ns) {
-    sim::ImuSample s = imu_buf_.front();
+    nav::ImuSample s = imu_buf_.front();
     s.stamp_ns = t;
     return s;
   }
   for (std::size_t k = 1; k < imu_buf_.size(); ++k) {
-    const sim::ImuSample& b = imu_buf_[k];
+    const nav::ImuSample& b = imu_buf_[k];
     if (b.stamp_ns < t) continue;
-    const sim::ImuSample& a = imu_buf_[k - 1];
+    const nav::ImuSample& a = imu_buf_[k - 1];
     const double u = static_cast<double>(t - a.stamp_ns) / static_cast<double>(b.stamp_ns - a.stamp_ns);
-    return sim::ImuSample{t, (1.0 - u) * a.f_B + u * b.f_B, (1.0 - u) * a.w_B + u * b.w_B};
+    return nav::ImuSample{t, (1.0 - u) * a.f_B + u * b.f_B, (1.0 - u) * a.w_B + u * b.w_B};
   }
-  sim::ImuSample s = imu_buf_.back();
+  nav::ImuSample s = imu_buf_.back();
   s.stamp_ns = t;
   return s;
 }
@@ -460,8 +439,8 @@ void FixedLagSmoother::add_keyframe(time::Ns t, const Radio* r) {
   // Preintegrate [t_i, t_j] from the buffer (interpolated at both ends).
   const NavState xi = nav_of(ki);
   auto pre = std::make_shared<Preintegration>(cfg_.imu, xi.b_g, xi.b_a);
-  sim::ImuSample prev = imu_at(ki.stamp_ns);
-  for (const sim::ImuSample& s : imu_buf_) {
+  nav::ImuSample prev = imu_at(ki.stamp_ns);
+  for (const nav::ImuSample& s : imu_buf_) {
     if (s.stamp_ns <= ki.stamp_ns) continue;
     if (s.stamp_ns >= t) break;
     const double dt = time::to_sec(s.stamp_ns - prev.stamp_ns);
@@ -469,7 +448,7 @@ void FixedLagSmoother::add_keyframe(time::Ns t, const Radio* r) {
                    dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
     prev = s;
   }
-  const sim::ImuSample last = imu_at(t);
+  const nav::ImuSample last = imu_at(t);
   const double dt_last = time::to_sec(t - prev.stamp_ns);
   if (dt_last > 0.0)
     pre->integrate(dt_last, prev.f_B, prev.w_B, last.f_B, last.w_B,
@@ -612,10 +591,10 @@ void FixedLagSmoother::reset_output(time::Ns t) {
   out_P_ = kn.cov;
   out_ns_ = t;
   out_imu_ = imu_at(t);
-  for (const sim::ImuSample& s : imu_buf_) {
+  for (const nav::ImuSample& s : imu_buf_) {
     if (s.stamp_ns <= t) continue;
     const double dt = time::to_sec(s.stamp_ns - out_ns_);
-    pose_fusion::propagate(out_x_, &out_P_, out_imu_.f_B, out_imu_.w_B, s.f_B, s.w_B, dt,
+    nav::propagate(out_x_, &out_P_, out_imu_.f_B, out_imu_.w_B, s.f_B, s.w_B, dt,
                            cfg_.imu, dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
     out_ns_ = s.stamp_ns;
     out_imu_ = s;
@@ -631,7 +610,7 @@ PoseWithCov FixedLagSmoother::latest() const {
     out.valid = false;
     return out;
   }
-  out = pose_fusion::make_pose(out_ns_, out_x_, out_P_, out_imu_);
+  out = nav::make_pose(out_ns_, out_x_, out_P_, out_imu_);
   out.valid = true;
   out.coasting = last_radio_ns_ < 0 || time::to_sec(out_ns_ - last_radio_ns_) > cfg_.coast_after_s;
   return out;

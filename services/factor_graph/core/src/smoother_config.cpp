@@ -5,7 +5,7 @@ namespace nr5g::factor_graph {
 SmootherConfig parse_smoother_config(const config::Node& root) {
   const config::Node s = root.child_or_empty("factor_graph");
   SmootherConfig c;
-  c.imu = pose_fusion::parse_imu_noise(s);
+  c.imu = nav::parse_imu_noise(s);
   if (s.has("antenna_lever_arm_m")) {
     const auto v = s.numbers("antenna_lever_arm_m", 3, -10.0, 10.0, "m");
     c.p_AinB = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -44,7 +44,7 @@ SmootherConfig parse_smoother_config(const config::Node& root) {
       s.number("mlat_antenna_z_sigma_m", 1e-3, 1e4, c.mlat_antenna_z_sigma_m, "m");
   s.check_unknown();
   // The start-up EKF takes the pose_fusion section (its own keys and defaults).
-  c.init_ekf = pose_fusion::parse_ekf_config(root);
+  c.init_ekf = nav::parse_ekf_config(root);
   return c;
 }
 

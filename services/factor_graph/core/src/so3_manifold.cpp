@@ -1,10 +1,10 @@
 #include "nr5g/factor_graph/so3_manifold.hpp"
 
-#include "nr5g/pose_fusion/so3.hpp"
+#include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
 
-namespace so3 = pose_fusion::so3;
+namespace so3 = nav::so3;
 
 Eigen::Matrix<double, 4, 3> quaternion_plus_jacobian(const Eigen::Quaterniond& q) {
   // q (x) (d/2, 1): vector part 1/2 (w I + [v]x) d, scalar part -1/2 v . d

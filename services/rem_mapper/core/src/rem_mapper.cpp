@@ -7,7 +7,7 @@
 namespace nr5g::rem_mapper {
 
 RemMapper::RemMapper(const RemConfig& cfg, const radio::RadioConfig& radio,
-                     const std::vector<radio::CellConfig>& cells, const pose_fusion::EkfConfig& ekf,
+                     const std::vector<radio::CellConfig>& cells, const nav::EkfConfig& ekf,
                      Eigen::Vector3d p_AinB, uint64_t seed)
     : cfg_(cfg), map_(cfg, radio, cells), ekf_(ekf), p_AinB_(std::move(p_AinB)), rng_(seed) {}
 
@@ -20,10 +20,10 @@ void RemMapper::add_localization(time::Ns stamp, const Eigen::Vector3d& p_BinW,
   while (poses_.size() > 2 && poses_.front().stamp_ns < stamp - keep) poses_.pop_front();
 }
 
-void RemMapper::add_imu(const sim::ImuSample& imu) {
+void RemMapper::add_imu(const nav::ImuSample& imu) {
   if (cfg_.profile == Profile::Paper) ekf_.process_imu(imu);
 }
-void RemMapper::add_odom(const sim::OdomSample& odom) {
+void RemMapper::add_odom(const nav::OdomSample& odom) {
   if (cfg_.profile == Profile::Paper) ekf_.process_odom(odom);
 }
 
@@ -106,17 +106,17 @@ std::optional<RssiFix> RemMapper::add_epoch(const RssiEpoch& e) {
       fix.cov(2, 2) = cfg_.z_variance_m2;
       if (cfg_.profile == Profile::Paper) {
         // The paper's smoothing EKF (UEB configuration): IMU + odometry + the GA fix.
-        pose_fusion::PositionFix pf;
+        nav::PositionFix pf;
         pf.stamp_ns = e.stamp_ns;
         pf.p_inW = Eigen::Vector3d(sol.p_AinW.x(), sol.p_AinW.y(), p_AinW.z());
         pf.cov = fix.cov;
-        pf.point = pose_fusion::FixPoint::Antenna;
+        pf.point = nav::FixPoint::Antenna;
         pf.planar = true;
         ekf_.process_fix(pf);
         if (ekf_.initialised()) {
           // The filter at the epoch, not at its latest IMU sample (up to the
           // replay window later when the solve is behind).
-          const pose_fusion::PoseWithCov s = ekf_.state_at(e.stamp_ns);
+          const nav::PoseWithCov s = ekf_.state_at(e.stamp_ns);
           if (s.valid && s.p_BinW.allFinite()) {
             fix.p_BinW = s.p_BinW;
             fix.cov = s.cov_p_theta.topLeftCorner<3, 3>();

@@ -10,7 +10,7 @@
 //   offset and a Gauss–Markov drift when the scenario has gNB sync error;
 // - propagation: the IMU at its rate with robot_sim's white-noise and
 //   bias random-walk densities, linearised at the true attitude, specific
-//   force and rate (pose_fusion::error_transition / process_noise);
+//   force and rate (nav::error_transition / process_noise);
 // - measurements: at each bound.csv epoch, per gNB with a finite CRLB, the
 //   range to the UE antenna (lever arm p_AinB) with σ = that CRLB; and the
 //   wheel odometry's body velocity (PcrbModel::use_odometry).

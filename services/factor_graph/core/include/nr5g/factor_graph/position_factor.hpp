@@ -11,14 +11,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "nr5g/pose_fusion/measurements.hpp"
+#include "nr5g/nav/measurements.hpp"
 
 namespace nr5g::factor_graph {
 
 struct PositionResidual {
-  PositionResidual(const pose_fusion::PositionFix& fix, const Eigen::Vector3d& p_AinB, double dt_s)
+  PositionResidual(const nav::PositionFix& fix, const Eigen::Vector3d& p_AinB, double dt_s)
       : z(fix.p_inW), dt(dt_s), m(fix.planar ? 2 : 3) {
-    lever = fix.point == pose_fusion::FixPoint::Antenna ? p_AinB : Eigen::Vector3d::Zero();
+    lever = fix.point == nav::FixPoint::Antenna ? p_AinB : Eigen::Vector3d::Zero();
     const Eigen::MatrixXd C = fix.cov.topLeftCorner(m, m);
     const Eigen::MatrixXd Linv =
         Eigen::LLT<Eigen::MatrixXd>(C).matrixL().solve(Eigen::MatrixXd::Identity(m, m));
@@ -34,7 +34,7 @@ struct PositionResidual {
     for (int i = 0; i < m; ++i) res[i] = w[i];
     return true;
   }
-  static ceres::CostFunction* create(const pose_fusion::PositionFix& fix,
+  static ceres::CostFunction* create(const nav::PositionFix& fix,
                                      const Eigen::Vector3d& p_AinB, double dt_s) {
     auto* f = new PositionResidual(fix, p_AinB, dt_s);
     return new ceres::AutoDiffCostFunction<PositionResidual, ceres::DYNAMIC, 4, 3, 3>(f, f->m);

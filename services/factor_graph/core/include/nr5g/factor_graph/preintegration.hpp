@@ -2,28 +2,28 @@
 // Eqs. 7-9) between two keyframes i and j, with the bias Jacobians, the
 // covariance of the preintegrated noise and the bias random walk.
 //
-// Error state and residual order (as pose_fusion::NavState):
+// Error state and residual order (as nav::NavState):
 //   [dtheta (3), dp (3), dv (3), db_g (3), db_a (3)].
 // Mean: gyro-midpoint rotation, trapezoidal velocity, position exact for a
 // linear acceleration; covariance and Jacobians by the first-order transition
-// shared with the EKF (pose_fusion::error_transition without gravity).
+// shared with the EKF (nav::error_transition without gravity).
 #pragma once
 
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "nr5g/pose_fusion/imu_noise.hpp"
-#include "nr5g/pose_fusion/nav_state.hpp"
+#include "nr5g/nav/imu_noise.hpp"
+#include "nr5g/nav/nav_state.hpp"
 
 namespace nr5g::factor_graph {
 
-using pose_fusion::Mat15;
-using pose_fusion::NavState;
+using nav::Mat15;
+using nav::NavState;
 
 class Preintegration {
  public:
-  Preintegration(const pose_fusion::ImuNoise& noise, const Eigen::Vector3d& b_g,
+  Preintegration(const nav::ImuNoise& noise, const Eigen::Vector3d& b_g,
                  const Eigen::Vector3d& b_a);
 
   /// One step between two IMU readings dt seconds apart (f in B, m/s^2; w in B,
@@ -60,7 +60,7 @@ class Preintegration {
   void reset();
   void step(const Step& s);
 
-  pose_fusion::ImuNoise noise_;
+  nav::ImuNoise noise_;
   Eigen::Vector3d bg_, ba_;
   std::vector<Step> steps_;
   double dt_ = 0.0;

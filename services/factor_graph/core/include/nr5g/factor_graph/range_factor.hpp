@@ -8,13 +8,13 @@
 #include <ceres/cost_function.h>
 #include <Eigen/Core>
 
-#include "nr5g/pose_fusion/measurements.hpp"
+#include "nr5g/nav/measurements.hpp"
 
 namespace nr5g::factor_graph {
 
 class RangeFactor final : public ceres::CostFunction {
  public:
-  RangeFactor(const pose_fusion::RangeMeasurement& m, const Eigen::Vector3d& p_AinB, bool tdoa);
+  RangeFactor(const nav::RangeMeasurement& m, const Eigen::Vector3d& p_AinB, bool tdoa);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 

@@ -21,26 +21,27 @@
 #include "nr5g/common/time.hpp"
 #include "nr5g/factor_graph/marginalizer.hpp"
 #include "nr5g/factor_graph/so3_manifold.hpp"
-#include "nr5g/pose_fusion/counters.hpp"
-#include "nr5g/pose_fusion/ekf.hpp"
-#include "nr5g/pose_fusion/replay_ekf.hpp"
-#include "nr5g/pose_fusion/measurements.hpp"
-#include "nr5g/pose_fusion/nav_state.hpp"
-#include "nr5g/robot_sim/samples.hpp"
+#include "nr5g/nav/counters.hpp"
+#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/replay_ekf.hpp"
+#include "nr5g/nav/measurements.hpp"
+#include "nr5g/nav/validate.hpp"
+#include "nr5g/nav/nav_state.hpp"
+#include "nr5g/nav/samples.hpp"
 
 namespace nr5g::factor_graph {
 
-using pose_fusion::Counters;
-using pose_fusion::PoseWithCov;
-using pose_fusion::PositionFix;
-using pose_fusion::RangeEpoch;
+using nav::Counters;
+using nav::PoseWithCov;
+using nav::PositionFix;
+using nav::RangeEpoch;
 
 enum class Coupling { Tight, Loose };
 enum class RssiPolicy { Weighted, Swap };
 enum class RobustLoss { None, Huber, Cauchy };
 
 struct SmootherConfig {
-  pose_fusion::ImuNoise imu;
+  nav::ImuNoise imu;
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
   Coupling coupling = Coupling::Tight;        ///< default: ranges; paper: position fixes
   RssiPolicy rssi_policy = RssiPolicy::Weighted;
@@ -64,7 +65,7 @@ struct SmootherConfig {
   double prior_sigma_scale = 1.0;             ///< inflates the EKF covariance of the first prior (1: as the start-up EKF reports it)
   double mlat_antenna_z_m = 1.0;              ///< antenna height prior of the start-up multilateration
   double mlat_antenna_z_sigma_m = 2.0;
-  pose_fusion::EkfConfig init_ekf;            ///< the start-up filter (imu, lever arm shared)
+  nav::EkfConfig init_ekf;            ///< the start-up filter (imu, lever arm shared)
 };
 
 /// Reads the `factor_graph` section (all keys optional, check_unknown on it).
@@ -73,10 +74,10 @@ SmootherConfig parse_smoother_config(const config::Node& scenario_root);
 /// An optimised keyframe state (the smoothed trajectory once it left the window).
 struct KeyframeState {
   time::Ns stamp_ns = 0;
-  pose_fusion::NavState x;
+  nav::NavState x;
   double clock_bias_m = 0.0;
   bool coasting = false;
-  pose_fusion::Mat15 cov = pose_fusion::Mat15::Identity();  ///< when it was the newest
+  nav::Mat15 cov = nav::Mat15::Identity();  ///< when it was the newest
 };
 
 /// Timing and size of the last keyframe update (benchmarks, logs).
@@ -97,8 +98,8 @@ class FixedLagSmoother {
   FixedLagSmoother(const FixedLagSmoother&) = delete;
   FixedLagSmoother& operator=(const FixedLagSmoother&) = delete;
 
-  void add_imu(const sim::ImuSample& imu);
-  void add_odom(const sim::OdomSample& odom);
+  void add_imu(const nav::ImuSample& imu);
+  void add_odom(const nav::OdomSample& odom);
   /// Tight coupling input (ignored in loose mode).
   void add_range_epoch(const RangeEpoch& epoch);
   /// Loose coupling input, the paper's NR5G factor (ignored in tight mode).
@@ -138,8 +139,8 @@ class FixedLagSmoother {
   void marginalize_oldest();
   void solve_and_publish(time::Ns t);
   void reset_output(time::Ns t);
-  sim::ImuSample imu_at(time::Ns t) const;
-  pose_fusion::NavState nav_of(const Keyframe& kf) const;
+  nav::ImuSample imu_at(time::Ns t) const;
+  nav::NavState nav_of(const Keyframe& kf) const;
   ceres::LossFunction* make_loss() const;
 
   SmootherConfig cfg_;
@@ -147,24 +148,24 @@ class FixedLagSmoother {
   std::unique_ptr<ceres::Problem> problem_;
   std::deque<std::unique_ptr<Keyframe>> window_;
   std::vector<KeyframeState> history_;
-  pose_fusion::ReplayEkf ekf_;  ///< the start-up filter: late fixes at their stamp
+  nav::ReplayEkf ekf_;  ///< the start-up filter: late fixes at their stamp
   bool initialised_ = false;
   time::Ns heading_since_ns_ = -1;
-  std::deque<sim::ImuSample> imu_buf_;
+  std::deque<nav::ImuSample> imu_buf_;
   std::deque<Radio> pending_;
   std::deque<PositionFix> rssi_;
-  std::optional<sim::OdomSample> last_odom_;
+  std::optional<nav::OdomSample> last_odom_;
   time::Ns last_odom_factor_ns_ = -1;
-  time::Ns last_imu_ns_ = -1, last_odom_ns_ = -1, last_range_ns_ = -1, last_fix_ns_ = -1,
-           last_rssi_ns_ = -1;
+  time::Ns last_imu_ns_ = -1;
+  nav::StampOrder odom_order_, range_order_, fix_order_, rssi_order_;
   time::Ns last_radio_ns_ = -1;
   time::Ns last_radio_arrival_ns_ = -1;  ///< IMU time at which the last radio epoch was used
   std::optional<PositionFix> last_mlat_;
   // 200 Hz output
-  pose_fusion::NavState out_x_;
-  pose_fusion::Mat15 out_P_ = pose_fusion::Mat15::Identity();
+  nav::NavState out_x_;
+  nav::Mat15 out_P_ = nav::Mat15::Identity();
   time::Ns out_ns_ = 0;
-  sim::ImuSample out_imu_;
+  nav::ImuSample out_imu_;
   Counters counters_;
   UpdateStats stats_;
   double rssi_gate_[4] = {};

@@ -29,11 +29,11 @@
 
 #include "nr5g/common/config.hpp"
 #include "nr5g/common/time.hpp"
-#include "nr5g/pose_fusion/ekf.hpp"
-#include "nr5g/pose_fusion/replay_ekf.hpp"
+#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/replay_ekf.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/path_loss.hpp"
-#include "nr5g/robot_sim/samples.hpp"
+#include "nr5g/nav/samples.hpp"
 
 namespace nr5g::rem_mapper {
 
@@ -225,12 +225,12 @@ Solution2d solve_ga(const RadioMap&, const std::vector<RssiSample>&, const Eigen
 class RemMapper {
  public:
   RemMapper(const RemConfig&, const radio::RadioConfig&, const std::vector<radio::CellConfig>&,
-            const pose_fusion::EkfConfig& ekf, Eigen::Vector3d p_AinB, uint64_t seed);
+            const nav::EkfConfig& ekf, Eigen::Vector3d p_AinB, uint64_t seed);
   /// FEB estimate (nr5g/localization). Kept pose_buffer_s; out-of-order stamps dropped.
   void add_localization(time::Ns stamp, const Eigen::Vector3d& p_BinW,
                         const Eigen::Quaterniond& q_BtoW);
-  void add_imu(const sim::ImuSample&);   ///< paper smoothing EKF
-  void add_odom(const sim::OdomSample&);
+  void add_imu(const nav::ImuSample&);   ///< paper smoothing EKF
+  void add_odom(const nav::OdomSample&);
   /// One 5G epoch's RSSI vector: the pose at the epoch stamp (interpolated
   /// between the bracketing localizations; else the nearest within
   /// max_pose_gap_s; else the epoch is counted no_pose and dropped), solve
@@ -254,7 +254,7 @@ class RemMapper {
   RadioMap map_;
   /// The smoothing EKF; GA fixes that come late (the solve is slow, the
   /// IMU runs ahead) are applied at their stamp (ReplayEkf).
-  pose_fusion::ReplayEkf ekf_;
+  nav::ReplayEkf ekf_;
   Eigen::Vector3d p_AinB_;
   std::mt19937_64 rng_;
   std::deque<Pose> poses_;

@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "nr5g/common/time.hpp"
+#include "nr5g/nav/samples.hpp"
 
 namespace nr5g::sim {
 
@@ -28,21 +29,10 @@ struct TruthSample {
   Eigen::Vector3d a_BinW = Eigen::Vector3d::Zero();  ///< acceleration, in W
 };
 
-/// IMU measurement (noisy unless imu.noise is false).
-struct ImuSample {
-  time::Ns stamp_ns = 0;
-  Eigen::Vector3d f_B = Eigen::Vector3d::Zero();  ///< specific force R_BtoW^T (a_BinW - g_W)
-  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< angular rate of B, in B
-};
-
-/// Wheel odometry: body twist, with the 1-sigma a consumer should assume.
-struct OdomSample {
-  time::Ns stamp_ns = 0;
-  Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  ///< velocity of B in B (x forward)
-  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  ///< angular rate of B in B
-  double v_sigma_mps = 0.0;
-  double w_sigma_radps = 0.0;
-};
+/// The IMU and odometry samples are the estimation kernel's types
+/// (common/nav): robot_sim produces what the estimators consume.
+using nav::ImuSample;
+using nav::OdomSample;
 
 using SensorEvent = std::variant<TruthSample, ImuSample, OdomSample>;
 
@@ -58,7 +48,6 @@ class SensorSource {
   virtual std::optional<SensorEvent> next() = 0;
 };
 
-/// Gravity in W (standard gravity, z up).
-inline Eigen::Vector3d gravity_W() { return Eigen::Vector3d(0.0, 0.0, -9.80665); }
+using nav::gravity_W;
 
 }  // namespace nr5g::sim

@@ -1,0 +1,204 @@
+// The kernel's INS EKF (pose_fusion runs it): an error-state EKF in the role of the paper's robot_localization
+// EKF (sec. 3.2), with IMU bias states. Predict with every IMU sample; update
+// with 5G position fixes (their covariance), wheel-odometry body velocity
+// (non-holonomic option) and the gravity direction of a 6-axis IMU; chi^2
+// gating; heading initialised from the motion; a 2D mode; a health state
+// (initialising / ok / coasting / diverged) and a full re-initialisation from
+// the fixes when they are rejected for good. Late inputs: ReplayEkf
+// (replay_ekf.hpp) wraps this filter and applies them at their own stamp.
+// Design and maths: docs/estimation.md ("EKF").
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "nr5g/common/config.hpp"
+#include "nr5g/common/time.hpp"
+#include "nr5g/nav/counters.hpp"
+#include "nr5g/nav/imu_noise.hpp"
+#include "nr5g/nav/measurements.hpp"
+#include "nr5g/nav/validate.hpp"
+#include "nr5g/nav/nav_state.hpp"
+#include "nr5g/nav/samples.hpp"
+
+namespace nr5g::nav {
+
+struct EkfConfig {
+  ImuNoise imu;
+  Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};  ///< UE antenna lever arm in B (m)
+  double gate_probability = 0.999;        ///< chi^2 gate; 1 disables gating
+  /// After this many consecutive gated fixes, if those fixes agree with
+  /// each other (a straight-line track within the chi^2 gate), the whole
+  /// state is re-initialised from the latest one (counted ForcedReset).
+  int max_consecutive_fix_rejects = 10;
+  /// ReplayEkf's replay window: fixes and odometry up to this much older
+  /// than the latest IMU sample are applied at their own stamp (rewind and
+  /// replay); older ones are TooOld. Not used by Ekf itself.
+  double max_fix_latency_s = 1.5;
+  /// Ekf on its own: a fix further than this from the state stamp is TooOld;
+  /// closer ones are predicted back (or forward) to the state stamp.
+  double max_fix_extrapolation_s = 0.2;
+  /// ReplayEkf: one checkpoint (a copy of the filter) every this many IMU samples.
+  int checkpoint_every_imu = 10;
+  // Health (docs/estimation.md, "Health")
+  double coast_after_s = 2.0;           ///< coasting: no fix accepted for longer (scenario time)
+  double diverged_sigma_m = 10.0;       ///< diverged: horizontal position sigma above this
+  /// diverged (output withheld): this many gated fixes since the last
+  /// accepted one; recovery: re-anchor at max_consecutive_fix_rejects, full
+  /// re-initialisation if that did not help
+  int diverged_after_rejects = 5;
+  // Wheel odometry
+  bool use_odometry = true;
+  bool nonholonomic = true;          ///< measure (v_x, 0, 0) instead of v_B
+  double nonholonomic_sigma_mps = 0.05;
+  double odom_sigma_scale = 1.0;     ///< multiplies the sample's v_sigma_mps
+  /// Odometry updates at most this often: its slip error is correlated over
+  /// seconds (robot_sim: OU, tau 10 s), so fusing every 50 Hz sample as white
+  /// noise makes the filter overconfident.
+  double odom_period_s = 0.2;
+  // Gravity (roll/pitch) from the accelerometer
+  bool use_gravity = true;
+  double gravity_sigma_mps2 = 0.3;   ///< covers the robot's accelerations
+  double gravity_max_deviation_mps2 = 0.3;  ///< use only when | |f| - g | below this
+  double gravity_max_rate_radps = 0.2;      ///< and |w| below this
+  double gravity_period_s = 0.1;
+  /// and only while the wheels say (nearly) still: a centripetal or forward
+  /// acceleration hardly changes |f| but tilts it, and it is correlated over
+  /// seconds, so using it while moving makes roll/pitch overconfident.
+  double gravity_max_speed_mps = 0.05;
+  // Initialisation
+  int level_samples = 20;               ///< IMU samples averaged for the initial roll/pitch
+  /// yaw from the motion once that fit's sigma (noise from the reported
+  /// covariance or the residuals, time correlation, odometry speed) is below this
+  double heading_init_max_sigma_rad = 0.06;
+  double heading_min_speed_mps = 0.2;   ///< fixes used only while odometry says moving
+  double initial_yaw_sigma_rad = 3.0;   ///< until the heading is initialised
+  double heading_min_sigma_rad = 0.03;  ///< floor of the motion heading's sigma (tilted lever arm, slip)
+  std::optional<double> initial_yaw_rad;  ///< known start heading: no motion initialisation
+  double initial_velocity_sigma_mps = 0.5;
+  // Input validation
+  double max_imu_gap_s = 1.0;       ///< larger gaps: hold the last sample, inflate noise
+  double gap_noise_scale = 30.0;    ///< IMU noise multiplier across a gap
+  // 2D mode: x, y from the fixes; z and v_z held by pseudo-measurements
+  bool two_d_mode = false;
+  double two_d_z_m = 0.0;
+  double two_d_z_sigma_m = 0.5;
+  double two_d_vz_sigma_mps = 0.1;
+};
+
+/// Reads the `pose_fusion` section of the scenario root (all keys optional;
+/// check_unknown on the section). Throws config::ConfigError naming the key.
+EkfConfig parse_ekf_config(const config::Node& scenario_root);
+
+/// What the filter's output is good for (docs/estimation.md, "Health").
+enum class EkfHealth : uint8_t {
+  Initialising,  ///< no fix yet, or the heading not yet known (position valid, yaw not)
+  Ok,
+  Coasting,      ///< no fix accepted for longer than coast_after_s
+  Diverged,      ///< position sigma above diverged_sigma_m, or the fixes gated for good: not valid
+};
+const char* to_string(EkfHealth h);
+
+class Ekf {
+ public:
+  explicit Ekf(const EkfConfig& cfg);
+
+  /// Predict to the sample's stamp (the first samples level the filter).
+  void process_imu(const nav::ImuSample& imu);
+  /// Position update (antenna or base, full covariance).
+  void process_fix(const PositionFix& fix);
+  /// Body-velocity update (and zero-velocity while still before heading init).
+  void process_odom(const nav::OdomSample& odom);
+
+  /// The state at the last IMU stamp; valid once a fix initialised it and
+  /// while not Diverged; coasting while Coasting.
+  PoseWithCov state() const;
+  EkfHealth health() const;
+  /// Why the health is what it is ("no fix accepted for 3.1 s", ...).
+  std::string health_reason() const;
+  const NavState& nav() const { return x_; }
+  const Mat15& covariance() const { return P_; }
+  time::Ns stamp_ns() const { return stamp_ns_; }
+  bool initialised() const { return initialised_; }
+  bool heading_initialised() const { return heading_initialised_; }
+  const Counters& counters() const { return counters_; }
+  const EkfConfig& config() const { return cfg_; }
+
+  /// Sets the full state and covariance (tests, and the smoother's recovery).
+  void reset(time::Ns stamp_ns, const NavState& x, const Mat15& P, bool heading_known);
+
+ private:
+  /// The one update routine: chi^2 gate, Joseph-form update, error injection.
+  /// Returns false when gated.
+  /// consider_tilt_and_biases: the attitude (yaw included; it is reset by the
+  /// heading initialisation) and the biases are consider states (Schmidt):
+  /// their gain rows are zero, and the Joseph form keeps the covariance exact
+  /// for that gain. Used by the fix and 2D updates before the heading is
+  /// initialised (docs/estimation.md, "Heading initialisation").
+  bool update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
+              Stream stream, bool gate = true, bool consider_tilt_and_biases = false);
+  /// First initialisation (level from the averaged specific force) or, with
+  /// reinit, the re-initialisation after the fixes were gated for good
+  /// (roll/pitch kept, everything else from the prior and the fix).
+  void initialise_from_fix(const PositionFix& fix, bool reinit = false);
+  /// The consecutive gated fixes lie on one straight-line track within the gate.
+  bool rejected_fixes_agree() const;
+  /// Position onto the fix, its correlations cut (the first recovery step).
+  void reanchor_on_fix(const PositionFix& fix, double dt);
+  double horizontal_sigma_m() const;
+  void try_heading_init(const PositionFix& fix);
+  void apply_odom(const nav::OdomSample& odom);
+  void apply_pending_odom();  ///< those whose stamp the prediction reached
+  void apply_two_d();
+
+  EkfConfig cfg_;
+  NavState x_;
+  Mat15 P_ = Mat15::Identity();
+  time::Ns stamp_ns_ = 0;
+  bool have_imu_ = false;
+  nav::ImuSample last_imu_;
+  Eigen::Vector3d level_sum_ = Eigen::Vector3d::Zero();
+  int level_count_ = 0;
+  bool initialised_ = false;
+  bool heading_initialised_ = false;
+  StampOrder fix_order_, odom_order_;
+  time::Ns last_odom_update_ns_ = -1;
+  time::Ns last_gravity_ns_ = -1;
+  int consecutive_fix_rejects_ = 0;
+  int rejects_since_accept_ = 0;  ///< gated fixes since the last accepted one (re-anchoring does not reset it)
+  bool reanchored_ = false;  ///< re-anchored since the last accepted fix: next time re-initialise
+  time::Ns last_accepted_fix_ns_ = -1;  ///< stamp of the last fix that updated (or initialised) the state
+  struct Rejected {
+    double t;
+    Eigen::Vector3d p;
+    Eigen::Matrix3d cov;
+    int m;
+  };
+  std::deque<Rejected> rejected_;  ///< the current run of consecutive gated fixes
+  double odom_vx_ = 0.0;
+  double odom_sigma_ = 0.05;
+  /// Odometry stamped after the filter's time (it arrived before the IMU
+  /// samples of its time): applied when the prediction reaches its stamp.
+  std::deque<nav::OdomSample> pending_odom_;
+  /// Wheel-odometry distance (integral of v_x), for the heading fit.
+  double odom_distance_m_ = 0.0;
+  time::Ns last_odom_apply_ns_ = -1;
+  /// Integral of the bias-corrected body z rate (relative heading).
+  double gyro_heading_rad_ = 0.0;
+  struct Pt {
+    double t;
+    Eigen::Vector2d xy;
+    double s;    ///< odometry distance at the fix
+    double var;  ///< reported variance per horizontal axis
+    double psi;  ///< gyro-integrated heading at the fix
+  };
+  std::deque<Pt> heading_track_;
+  double gate_thresh_[7] = {};
+  Counters counters_;
+};
+
+}  // namespace nr5g::nav
