@@ -35,9 +35,6 @@ processes:
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
-    # It computes the run's PCRB when it stops (seconds of CPU at nice 19,
-    # minutes on a loaded machine): it must not be killed for that.
-    stop_timeout_s: 600
   - name: ue_receiver
     command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:2"]
   - name: pose_fusion
@@ -57,3 +54,6 @@ processes:
     restart: on-failure         # restarted, it reloads its persisted map (tests/faults)
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]
+    # It computes the run's PCRB when it stops (seconds of CPU, minutes on a
+    # loaded machine): it must not be killed for that.
+    stop_timeout_s: 600

@@ -54,3 +54,4 @@ processes:
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]
     enabled: "${with_evaluator}"
+    stop_timeout_s: 600           # it computes the run's PCRB when it stops

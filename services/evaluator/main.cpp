@@ -6,6 +6,7 @@
 // recording is what everything else is checked from.
 #include <algorithm>
 #include <deque>
+#include <fstream>
 #include <map>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
+#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/evaluator/results.hpp"
 #include "nr5g/evaluator/segments.hpp"
 #include "nr5g/evaluator/stream_stats.hpp"
@@ -203,6 +205,20 @@ int main(int argc, char** argv) {
       spdlog::info("stream statistics -> {}", path);
     } catch (const std::exception& e) {
       spdlog::error("streams.json: {}", e.what());
+    }
+    // The radio-inertial PCRB of this trajectory (docs/evaluation.md, "PCRB")
+    // from gnb_emulator's bound.csv, complete by now: it stops first. A few
+    // seconds of CPU at normal priority (at nice 19 beside busy processes it
+    // took minutes); the stacks give the evaluator the time.
+    if (std::ifstream(layout.scenario_dir() + "/bound.csv")) {
+      try {
+        spdlog::info("pcrb.csv: {} samples", nr5g::eval::write_pcrb(out, scenario));
+      } catch (const std::exception& e) {
+        spdlog::error("pcrb.csv not written: {}", e.what());
+      }
+    } else {
+      spdlog::info("no {}/bound.csv (gnb_emulator without --out, or on another host): no pcrb.csv",
+                   layout.scenario_dir());
     }
     return 0;
   });

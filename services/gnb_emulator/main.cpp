@@ -3,12 +3,11 @@
 // epoch and per gNB (the others muted in its slot), the PRS resource received
 // at the UE antenna on nr5g/prs, driven by the ground-truth stream. Writes
 // the per-epoch ranging and position bounds to <out>/<scenario>/bound.csv
-// and, at shutdown, the radio-inertial PCRB of the run to pcrb.csv.
+// (the evaluator turns them into the run's radio-inertial PCRB).
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
-#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
 #include "nr5g/gnb_emulator/epoch_scheduler.hpp"
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
@@ -73,16 +72,6 @@ int main(int argc, char** argv) {
     if (bound) bound->close();
     const bool acked = prs_w->flush(5.0);
     spdlog::info("emulated {} PRS epochs{}", epochs, acked ? "" : " (some readers did not acknowledge everything)");
-    if (bound && epochs > 0) {
-      // A few seconds of CPU after the run, at normal priority: in lockstep
-      // a stack beside this one loses nothing by it, and at nice 19 beside
-      // busy processes it took minutes (a loaded ./nr5g run).
-      try {  // the radio-inertial bound next to bound.csv (docs/evaluation.md, "PCRB")
-        spdlog::info("pcrb.csv: {} samples", nr5g::eval::write_pcrb(out, scenario));
-      } catch (const std::exception& e) {
-        spdlog::error("pcrb.csv not written: {}", e.what());
-      }
-    }
     return 0;
   });
 }
