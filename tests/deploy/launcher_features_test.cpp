@@ -112,7 +112,10 @@ TEST(LauncherDiscoveryServer, StartsFirstStopsLast) {
       "ds_run.yaml", "name: dsrun\nvars: {local_address: 127.0.0.1, ds_address: 127.0.0.1, ds_port: '" + port +
                          "'}\nfiles:\n  - {template: '" + src + "/config/dds/discovery_server.xml', output: '${run_dir}/ds.xml'}\n"
                          "discovery_server: {xml: '${run_dir}/ds.xml'}\n"
-                         "processes:\n  - {name: job, command: [sh, -c, 'sleep 1.5; echo job-done'], ends_stack: true}\n");
+                         // The job ends once the server listens (at most 30 s: `fastdds` is a
+                         // Python wrapper, slow to start on a busy machine; a fixed 1.5 s flaked).
+                         "processes:\n  - {name: job, command: [sh, -c, 'for i in $(seq 150); do ss -lun | grep -q :" + port +
+                         " && break; sleep 0.2; done; sleep 0.3; echo job-done'], ends_stack: true}\n");
   const auto [code, out] = nr5g::test::run({nr5g::test::bin("nr5g_launch"), stack, "--run-dir",
                                             testing::TempDir() + "/ds_run_dir"},
                                            {}, std::chrono::seconds(60));
