@@ -1,8 +1,19 @@
 # Unit tests per core library, then multi-process DDS tests.
 add_subdirectory(support)
 add_subdirectory(common)
+# ctest labels (./nr5g test -L unit): unit = one process, no DDS, seconds;
+# dds = processes over DDS on loopback; netns = network namespaces (root).
+set(NR5G_UNIT_DIRS common nav robot_sim radio evaluator launcher estimation rem_mapper)
 foreach(dir nav robot_sim radio evaluator launcher dds estimation rem_mapper multihost cyclone deploy e2e faults)
   if(NOT dir IN_LIST NR5G_SKIP_DIRS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
+    if(dir IN_LIST NR5G_UNIT_DIRS)
+      set_property(DIRECTORY ${dir} PROPERTY LABELS unit)
+    elseif(dir STREQUAL "multihost")
+      set_property(DIRECTORY ${dir} PROPERTY LABELS dds netns)
+    else()
+      set_property(DIRECTORY ${dir} PROPERTY LABELS dds)
+    endif()
   endif()
 endforeach()
+set_property(DIRECTORY common PROPERTY LABELS unit)
