@@ -4,7 +4,7 @@
 
 #include "nr5g/radio/bounds.hpp"
 #include "nr5g/ue_receiver/genetic_fix.hpp"
-#include "nr5g/ue_receiver/least_squares_fix.hpp"
+#include "nr5g/ue_receiver/position_fix.hpp"
 #include "radio_test_util.hpp"
 
 using namespace nr5g;
@@ -35,7 +35,7 @@ TEST(LeastSquaresFix, ReachesSigmaTimesHdopAtPaperGeometry) {
     for (int i = 0; i < n; ++i) {
       // The z prior is itself uncertain: draw it around the truth.
       const double z_prior = truth.z() + z_sigma * std::normal_distribution<double>(0, 1)(rng);
-      const PositionFix f = solve_least_squares(ranges(truth, sigma, 0.0, rng), cfg,
+      const MlatSolution f = solve_least_squares(ranges(truth, sigma, 0.0, rng), cfg,
                                                 Eigen::Vector3d(0, 0, 1), z_prior);
       ASSERT_TRUE(f.ok);
       se += (f.p_UinW - truth).head<2>().squaredNorm();
@@ -54,7 +54,7 @@ TEST(LeastSquaresFix, CovarianceIsTheBound) {
   const Eigen::Vector3d truth(10, 20, 1);
   LeastSquaresConfig cfg;
   cfg.z_prior_sigma_m = 0.5;
-  const PositionFix f = solve_least_squares(ranges(truth, 0.2, 0.0, rng), cfg, {0, 0, 1}, 1.0);
+  const MlatSolution f = solve_least_squares(ranges(truth, 0.2, 0.0, rng), cfg, {0, 0, 1}, 1.0);
   const radio::GeometryBound b = radio::position_bound(
       radio::test::paper_gnbs(), std::vector<double>(5, 0.2), f.p_UinW, false, 0.5);
   EXPECT_TRUE((f.cov_p_m2 - b.cov_p_m2).norm() < 1e-9 * b.cov_p_m2.norm());
@@ -67,13 +67,13 @@ TEST(LeastSquaresFix, TdoaRecoversClockBias) {
   cfg.model = RangeModel::Tdoa;
   cfg.z_prior_sigma_m = 0.1;
   const double bias = 123.4;  // metres (412 ns of UE clock offset)
-  const PositionFix f = solve_least_squares(ranges(truth, 0.1, bias, rng), cfg, {0, 0, 1}, 1.0);
+  const MlatSolution f = solve_least_squares(ranges(truth, 0.1, bias, rng), cfg, {0, 0, 1}, 1.0);
   ASSERT_TRUE(f.ok);
   EXPECT_NEAR(f.clock_bias_m, bias, 4.0 * std::sqrt(f.clock_bias_var_m2));
   EXPECT_LT((f.p_UinW - truth).head<2>().norm(), 4.0 * std::sqrt(f.cov_p_m2.topLeftCorner<2, 2>().trace()));
   // The same ranges in ToA mode are far off: the bias is not a position.
   cfg.model = RangeModel::Toa;
-  const PositionFix g = solve_least_squares(ranges(truth, 0.1, bias, rng), cfg, {0, 0, 1}, 1.0);
+  const MlatSolution g = solve_least_squares(ranges(truth, 0.1, bias, rng), cfg, {0, 0, 1}, 1.0);
   EXPECT_GT((g.p_UinW - truth).head<2>().norm(), 5.0);
 }
 
@@ -90,7 +90,7 @@ TEST(GeneticFix, ConvergesWithinOneCentimetreOnExactRanges) {
   double worst = 0.0;
   for (const Eigen::Vector3d& truth : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(40, -30, 1),
                                       Eigen::Vector3d(-55, 40, 1)}) {
-    const PositionFix f = solve_genetic(ranges(truth, 0.0, 0.0, rng), cfg,
+    const MlatSolution f = solve_genetic(ranges(truth, 0.0, 0.0, rng), cfg,
                                         Eigen::Vector3d(truth.x() + 12, truth.y() - 9, 1), rng);
     ASSERT_TRUE(f.ok);
     worst = std::max(worst, (f.p_UinW - truth).head<2>().norm());
@@ -118,8 +118,8 @@ TEST(GeneticFix, NoisyRangesNearLeastSquaresAccuracy) {
 TEST(GeneticFix, FitnessScaledCovarianceGrowsWithResiduals) {
   std::mt19937_64 rng(10);
   const Eigen::Vector3d p0(0, 0, 1);
-  const PositionFix a = solve_genetic(ranges(p0, 0.1, 0.0, rng), GeneticConfig{}, p0, rng);
-  const PositionFix b = solve_genetic(ranges(p0, 2.0, 0.0, rng), GeneticConfig{}, p0, rng);
+  const MlatSolution a = solve_genetic(ranges(p0, 0.1, 0.0, rng), GeneticConfig{}, p0, rng);
+  const MlatSolution b = solve_genetic(ranges(p0, 2.0, 0.0, rng), GeneticConfig{}, p0, rng);
   const double ta = a.cov_p_m2.topLeftCorner<2, 2>().trace();
   const double tb = b.cov_p_m2.topLeftCorner<2, 2>().trace();
   EXPECT_GT(tb, ta);

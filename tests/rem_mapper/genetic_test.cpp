@@ -24,7 +24,7 @@ TEST(Genetic, UeReceiverFixIsUnchangedByTheRefactor) {
     r.push_back(m);
   }
   std::mt19937_64 rng(42);
-  const PositionFix f = solve_genetic(r, GeneticConfig{}, {0, 0, 1}, rng);
+  const MlatSolution f = solve_genetic(r, GeneticConfig{}, {0, 0, 1}, rng);
   // Recorded with the pre-refactor genetic_fix.cpp (commit 22a1d5a), -O2.
   EXPECT_DOUBLE_EQ(f.p_UinW.x(), 10.852075942339104);
   EXPECT_DOUBLE_EQ(f.p_UinW.y(), -6.9816063820873184);

@@ -1,11 +1,11 @@
-#include "nr5g/ue_receiver/least_squares_fix.hpp"
+#include "nr5g/nav/multilateration.hpp"
 
 #include <cmath>
 
 #include <Eigen/Dense>
 #include <ceres/ceres.h>
 
-namespace nr5g::ue_receiver {
+namespace nr5g::nav {
 namespace {
 
 // One range (or pseudorange) residual; autodiff is cheap at 4 parameters.
@@ -34,10 +34,9 @@ struct ZPriorResidual {
 
 }  // namespace
 
-PositionFix solve_least_squares(const std::vector<RangeMeasurement>& ranges,
-                                const LeastSquaresConfig& cfg, const Eigen::Vector3d& p_init,
-                                double z_prior_m) {
-  PositionFix fix;
+MlatSolution solve_least_squares(const std::vector<RangeMeasurement>& ranges, const LeastSquaresConfig& cfg,
+                                 const Eigen::Vector3d& p_init, double z_prior_m) {
+  MlatSolution fix;
   const bool tdoa = cfg.model == RangeModel::Tdoa;
   const bool z_prior = cfg.z_prior_sigma_m > 0.0;
   const std::size_t unknowns = (tdoa ? 4u : 3u) - (z_prior ? 1u : 0u);
@@ -104,4 +103,4 @@ PositionFix solve_least_squares(const std::vector<RangeMeasurement>& ranges,
   return fix;
 }
 
-}  // namespace nr5g::ue_receiver
+}  // namespace nr5g::nav

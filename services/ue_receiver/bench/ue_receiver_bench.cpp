@@ -71,7 +71,7 @@ void multilateration(benchmark::State& state, bool genetic) {
     for (std::size_t i = 0; i < g.size(); ++i)
       r.push_back({static_cast<uint32_t>(i + 1), g[i], (truth - g[i]).norm() + 0.5 * n01(rng), 0.5});
     state.ResumeTiming();
-    const ue_receiver::PositionFix f =
+    const ue_receiver::MlatSolution f =
         genetic ? ue_receiver::solve_genetic(r, ga, {0, 0, 1}, rng)
                 : ue_receiver::solve_least_squares(r, ls, {0, 0, 1}, 1.0);
     se += (f.p_UinW - truth).head<2>().squaredNorm();

@@ -15,6 +15,7 @@
 #include "nr5g/factor_graph/preintegration.hpp"
 #include "nr5g/factor_graph/range_factor.hpp"
 #include "nr5g/nav/chi2.hpp"
+#include "nr5g/nav/multilateration.hpp"
 #include "nr5g/nav/so3.hpp"
 
 namespace nr5g::factor_graph {
@@ -216,43 +217,22 @@ void FixedLagSmoother::process_pending() {
 }
 
 std::optional<PositionFix> FixedLagSmoother::multilaterate(const RangeEpoch& e) const {
-  // Start-up only: Gauss-Newton on the antenna position (+ clock bias in
-  // TDoA) with a weak antenna-height prior (the gNBs are far and low, so
-  // the vertical is poorly observed).
-  const bool tdoa = e.tdoa;
-  const int n = tdoa ? 4 : 3;
-  if (e.ranges.size() < static_cast<std::size_t>(tdoa ? 4 : 3)) return std::nullopt;
-  Eigen::Vector4d x = Eigen::Vector4d::Zero();
-  x.head<3>() = last_mlat_ ? last_mlat_->p_inW : Eigen::Vector3d(0.0, 0.0, cfg_.mlat_antenna_z_m);
-  Eigen::MatrixXd H;
-  for (int it = 0; it < 20; ++it) {
-    H = Eigen::MatrixXd::Zero(n, n);
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-    for (const auto& m : e.ranges) {
-      const Eigen::Vector3d d = x.head<3>() - m.p_GinW;
-      const double rn = d.norm();
-      Eigen::RowVectorXd J = Eigen::RowVectorXd::Zero(n);
-      J.head<3>() = d.transpose() / rn;
-      if (tdoa) J(3) = 1.0;
-      const double res = rn + (tdoa ? x(3) : 0.0) - m.range_m;
-      const double w = 1.0 / (m.sigma_m * m.sigma_m);
-      H += w * J.transpose() * J;
-      g += w * J.transpose() * res;
-    }
-    const double wz = 1.0 / (cfg_.mlat_antenna_z_sigma_m * cfg_.mlat_antenna_z_sigma_m);
-    H(2, 2) += wz;
-    g(2) += wz * (x(2) - cfg_.mlat_antenna_z_m);
-    const Eigen::VectorXd dx = -H.ldlt().solve(g);
-    if (!dx.allFinite()) return std::nullopt;
-    x.head(n) += dx;
-    if (dx.norm() < 1e-6) break;
-  }
+  // Start-up only: the kernel's multilateration (plain least squares) on the
+  // antenna position (+ clock bias in TDoA) with a weak antenna-height prior
+  // (the gNBs are far and low, so the vertical is poorly observed).
+  if (e.ranges.size() < static_cast<std::size_t>(e.tdoa ? 4 : 3)) return std::nullopt;
+  nav::LeastSquaresConfig ls;
+  ls.model = e.tdoa ? nav::RangeModel::Tdoa : nav::RangeModel::Toa;
+  ls.z_prior_sigma_m = cfg_.mlat_antenna_z_sigma_m;
+  ls.huber_k = 0.0;
+  const Eigen::Vector3d p0 = last_mlat_ ? last_mlat_->p_inW : Eigen::Vector3d(0.0, 0.0, cfg_.mlat_antenna_z_m);
+  const nav::MlatSolution sol = nav::solve_least_squares(e.ranges, ls, p0, cfg_.mlat_antenna_z_m);
+  if (!sol.ok || !sol.p_UinW.allFinite() || !sol.cov_p_m2.allFinite()) return std::nullopt;
   PositionFix f;
   f.stamp_ns = e.stamp_ns;
-  f.p_inW = x.head<3>();
-  f.cov = H.inverse().topLeftCorner<3, 3>();
+  f.p_inW = sol.p_UinW;
+  f.cov = sol.cov_p_m2;
   f.point = nav::FixPoint::Antenna;
-  if (!f.p_inW.allFinite() || !f.cov.allFinite()) return std::nullopt;
   return f;
 }
 

@@ -21,9 +21,9 @@ double fitness(const Eigen::Vector3d& p, const std::vector<RangeMeasurement>& ra
 
 }  // namespace
 
-PositionFix solve_genetic(const std::vector<RangeMeasurement>& ranges, const GeneticConfig& cfg,
+MlatSolution solve_genetic(const std::vector<RangeMeasurement>& ranges, const GeneticConfig& cfg,
                           const Eigen::Vector3d& p_center, std::mt19937_64& rng) {
-  PositionFix fix;
+  MlatSolution fix;
   if (ranges.size() < 3 || cfg.population < 4) return fix;
   const Eigen::Vector3d lo(p_center.x() - cfg.search_radius_m, p_center.y() - cfg.search_radius_m,
                            cfg.z_lo_m);

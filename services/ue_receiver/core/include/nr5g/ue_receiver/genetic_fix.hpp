@@ -35,7 +35,7 @@ struct GeneticConfig {
   double z_variance_m2 = 100.0;   // z excluded, as in the paper
 };
 
-PositionFix solve_genetic(const std::vector<RangeMeasurement>& ranges, const GeneticConfig& cfg,
+MlatSolution solve_genetic(const std::vector<RangeMeasurement>& ranges, const GeneticConfig& cfg,
                           const Eigen::Vector3d& p_center, std::mt19937_64& rng);
 
 }  // namespace nr5g::ue_receiver

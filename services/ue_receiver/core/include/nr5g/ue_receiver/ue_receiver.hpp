@@ -19,7 +19,7 @@
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/observation.hpp"
 #include "nr5g/ue_receiver/genetic_fix.hpp"
-#include "nr5g/ue_receiver/least_squares_fix.hpp"
+#include "nr5g/ue_receiver/position_fix.hpp"
 #include "nr5g/ue_receiver/toa_estimator.hpp"
 
 namespace nr5g::ue_receiver {
@@ -80,7 +80,7 @@ struct RangeResult {
 struct FixResult {
   RejectReason reason = RejectReason::None;  // None: `fix` is valid
   int64_t stamp_ns = 0;
-  PositionFix fix;
+  MlatSolution fix;
   std::vector<RangeResult> ranges;   // all of the epoch, usable and rejected
   radio::GeometryBound bound;        // PEB at the fix with the ranges' CRLBs
 };
