@@ -9,6 +9,7 @@
 #include "nr5g/factor_graph/odom_factor.hpp"
 #include "nr5g/factor_graph/position_factor.hpp"
 #include "nr5g/factor_graph/range_factor.hpp"
+#include "nr5g/factor_graph/so3_manifold.hpp"
 #include "nr5g/nav/so3.hpp"
 
 namespace nr5g {
@@ -16,6 +17,11 @@ namespace {
 
 using factor_graph::Preintegration;
 namespace so3 = nav::so3;
+
+// The manifold of each parameter block, as the smoother registers them.
+const factor_graph::So3Manifold kSo3;
+const ceres::Manifold* const kR = &kSo3;      // a rotation (quaternion) block
+const ceres::Manifold* const kE = nullptr;    // a Euclidean block
 
 struct State {
   double q[4], p[3], v[3], b[6];
@@ -60,18 +66,47 @@ TEST(ImuFactor, JacobianMatchesNumeric) {
   pb = xj.p_BinW + Eigen::Vector3d(0.1, 0.0, -0.05);
   std::vector<double*> x{a.q, a.p, a.v, a.b, b.q, b.p, b.v, b.b};
   // residuals are whitened (sigma ~ 1e-4): compare relative to their scale
-  EXPECT_LT(test::jacobian_error(f, x, {true, false, false, false, true, false, false, false}, 1e-7),
+  EXPECT_LT(test::jacobian_error(f, x, {kR, kE, kE, kE, kR, kE, kE, kE}, 1e-7),
             2e-3);
+}
+
+// The checker itself: a Jacobian off by 1 % in one block must fail it.
+class SkewedJacobian : public ceres::CostFunction {
+ public:
+  SkewedJacobian(const ceres::CostFunction& f, std::size_t block) : f_(f), block_(block) {
+    set_num_residuals(f.num_residuals());
+    *mutable_parameter_block_sizes() = f.parameter_block_sizes();
+  }
+  bool Evaluate(double const* const* x, double* r, double** J) const override {
+    if (!f_.Evaluate(x, r, J)) return false;
+    if (J && J[block_])
+      for (int i = 0; i < num_residuals() * parameter_block_sizes()[block_]; ++i) J[block_][i] *= 1.01;
+    return true;
+  }
+
+ private:
+  const ceres::CostFunction& f_;
+  std::size_t block_;
+};
+
+TEST(JacobianCheck, CatchesAOnePercentError) {
+  State s(3);
+  nav::RangeMeasurement m{2, Eigen::Vector3d(800, -800, 25), 1130.0, 0.05};
+  const factor_graph::RangeFactor toa(m, Eigen::Vector3d(0.1, -0.2, 1.0), false);
+  for (std::size_t block : {0u, 1u}) {
+    const SkewedJacobian bad(toa, block);
+    EXPECT_GT(test::jacobian_error(bad, {s.q, s.p}, {kR, kE}), 1e-3) << "block " << block;
+  }
 }
 
 TEST(RangeFactor, JacobianMatchesNumericToaAndTdoa) {
   State s(3);
   nav::RangeMeasurement m{2, Eigen::Vector3d(800, -800, 25), 1130.0, 0.05};
   const factor_graph::RangeFactor toa(m, Eigen::Vector3d(0.1, -0.2, 1.0), false);
-  EXPECT_LT(test::jacobian_error(toa, {s.q, s.p}, {true, false}), 1e-5);
+  EXPECT_LT(test::jacobian_error(toa, {s.q, s.p}, {kR, kE}), 1e-5);
   double c[1] = {3.0};
   const factor_graph::RangeFactor tdoa(m, Eigen::Vector3d(0.1, -0.2, 1.0), true);
-  EXPECT_LT(test::jacobian_error(tdoa, {s.q, s.p, c}, {true, false, false}), 1e-5);
+  EXPECT_LT(test::jacobian_error(tdoa, {s.q, s.p, c}, {kR, kE, kE}), 1e-5);
 }
 
 TEST(PositionFactor, JacobianMatchesNumericAntennaPlanarAndBase) {
@@ -86,16 +121,16 @@ TEST(PositionFactor, JacobianMatchesNumericAntennaPlanarAndBase) {
       std::unique_ptr<ceres::CostFunction> f(
           factor_graph::PositionResidual::create(fix, Eigen::Vector3d(0, 0, 1), 0.013));
       EXPECT_EQ(f->num_residuals(), planar ? 2 : 3);
-      EXPECT_LT(test::jacobian_error(*f, {s.q, s.p, s.v}, {true, false, false}), 1e-5);
+      EXPECT_LT(test::jacobian_error(*f, {s.q, s.p, s.v}, {kR, kE, kE}), 1e-5);
     }
 }
 
 TEST(OdomFactor, JacobianMatchesNumericNonholonomicAndFull) {
   State s(5);
-  for (const bool nh : {true, false}) {
+  for (const bool nh : {kR, kE}) {
     std::unique_ptr<ceres::CostFunction> f(
         factor_graph::OdomResidual::create(Eigen::Vector3d(0.8, 0.01, -0.02), 0.05, nh, 0.05));
-    EXPECT_LT(test::jacobian_error(*f, {s.q, s.v}, {true, false}), 1e-5);
+    EXPECT_LT(test::jacobian_error(*f, {s.q, s.v}, {kR, kE}), 1e-5);
   }
 }
 
@@ -109,7 +144,7 @@ TEST(LinearPrior, JacobianMatchesNumericAwayFromLinearisationPoint) {
   Eigen::Map<Eigen::Quaterniond> q(s.q);
   q = (q * so3::exp_q(Eigen::Vector3d(0.3, -0.2, 0.4))).normalized();
   s.p[0] += 0.5;
-  EXPECT_LT(test::jacobian_error(f, {s.q, s.p, s.b}, {true, false, false}), 1e-5);
+  EXPECT_LT(test::jacobian_error(f, {s.q, s.p, s.b}, {kR, kE, kE}), 1e-5);
 }
 
 TEST(So3Manifold, PlusMinusRoundTripAndPlusJacobianMatchesNumeric) {

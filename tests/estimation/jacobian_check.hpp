@@ -1,62 +1,41 @@
-// Shared test helper (fuse-style): a cost function's Jacobians, mapped to the
-// tangent space through the blocks' manifolds, against central differences
-// of the residual along Plus(x, +-h e_k).
+// Shared test helper: a cost function's Jacobians against numeric ones, both
+// in the tangent space of each parameter block's manifold, with Ceres'
+// GradientChecker doing the differencing and the mapping (Ceres' numeric
+// diff, central differences, `relative_step_size` h; nullptr manifold:
+// Euclidean block).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include <ceres/cost_function.h>
-#include <Eigen/Core>
-
-#include "nr5g/factor_graph/so3_manifold.hpp"
+#include <ceres/gradient_checker.h>
+#include <ceres/manifold.h>
+#include <ceres/numeric_diff_options.h>
 
 namespace nr5g::test {
 
-/// Max |J_analytic - J_numeric| / max(1, |J_numeric|) over all entries.
+/// Max |J_analytic - J_numeric| / max(1, |J_numeric|) over all entries of
+/// the tangent-space Jacobians (an absolute error for entries below 1, so
+/// structural zeros with difference noise do not count as relative errors).
+/// Infinity when the cost function fails to evaluate.
 inline double jacobian_error(const ceres::CostFunction& f, const std::vector<double*>& x,
-                             const std::vector<bool>& rotation, double h = 1e-6) {
-  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const int m = f.num_residuals();
-  const auto& sizes = f.parameter_block_sizes();
-  std::vector<RowMat> J(sizes.size());
-  std::vector<double*> jp(sizes.size());
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    J[k].resize(m, sizes[k]);
-    jp[k] = J[k].data();
-  }
-  Eigen::VectorXd r0(m);
-  f.Evaluate(x.data(), r0.data(), jp.data());
-  factor_graph::So3Manifold so3;
+                             const std::vector<const ceres::Manifold*>& manifolds, double h = 1e-6) {
+  ceres::NumericDiffOptions options;
+  options.relative_step_size = h;
+  const ceres::GradientChecker checker(&f, &manifolds, options);
+  ceres::GradientChecker::ProbeResults results;
+  checker.Probe(x.data(), std::numeric_limits<double>::infinity(), &results);
+  if (!results.return_value) return std::numeric_limits<double>::infinity();
   double worst = 0.0;
-  for (std::size_t k = 0; k < sizes.size(); ++k) {
-    const int n = rotation[k] ? 3 : sizes[k];
-    Eigen::MatrixXd Ja;
-    if (rotation[k]) {
-      Eigen::Matrix<double, 4, 3, Eigen::RowMajor> P;
-      so3.PlusJacobian(x[k], P.data());
-      Ja = J[k] * P;
-    } else {
-      Ja = J[k];
-    }
-    const std::vector<double> orig(x[k], x[k] + sizes[k]);
-    for (int d = 0; d < n; ++d) {
-      Eigen::VectorXd rp(m), rm(m);
-      for (int s = -1; s <= 1; s += 2) {
-        if (rotation[k]) {
-          Eigen::Vector3d delta = Eigen::Vector3d::Zero();
-          delta[d] = s * h;
-          so3.Plus(orig.data(), delta.data(), x[k]);
-        } else {
-          std::copy(orig.begin(), orig.end(), x[k]);
-          x[k][d] += s * h;
-        }
-        f.Evaluate(x.data(), (s < 0 ? rm : rp).data(), nullptr);
-      }
-      std::copy(orig.begin(), orig.end(), x[k]);
-      const Eigen::VectorXd num = (rp - rm) / (2.0 * h);
-      for (int i = 0; i < m; ++i)
-        worst = std::max(worst, std::fabs(Ja(i, d) - num[i]) / std::max(1.0, std::fabs(num[i])));
-    }
+  for (std::size_t k = 0; k < results.local_jacobians.size(); ++k) {
+    const auto& a = results.local_jacobians[k];
+    const auto& n = results.local_numeric_jacobians[k];
+    for (int i = 0; i < a.rows(); ++i)
+      for (int j = 0; j < a.cols(); ++j)
+        worst = std::max(worst, std::fabs(a(i, j) - n(i, j)) / std::max(1.0, std::fabs(n(i, j))));
   }
   return worst;
 }
