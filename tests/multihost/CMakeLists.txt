@@ -3,6 +3,16 @@
 add_executable(nr5g_topic_probe probe.cpp)
 target_link_libraries(nr5g_topic_probe PRIVATE nr5g::dds CLI11::CLI11 nr5g_warnings)
 
+# The impaired link (issue 13): this kernel has no sch_netem, so a user-space
+# layer-2 bridge delays, jitters and drops frames between two veths. The
+# per-packet model has no sockets and is unit-tested on its own.
+add_library(nr5g_link_impairment STATIC link_impairment.cpp)
+target_include_directories(nr5g_link_impairment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nr5g_link_impairment PRIVATE nr5g_warnings)
+add_executable(link_impairment_tests link_impairment_test.cpp)
+target_link_libraries(link_impairment_tests PRIVATE nr5g_link_impairment GTest::gtest_main nr5g_warnings)
+add_test(NAME link_impairment_model COMMAND link_impairment_tests)
+
 add_executable(multihost_tests multihost_test.cpp netns.cpp)
 target_link_libraries(multihost_tests PRIVATE nr5g_test_support GTest::gtest_main nr5g_warnings)
 target_compile_definitions(multihost_tests PRIVATE NR5G_SOURCE_DIR="${NR5G_SOURCE_DIR}")
