@@ -9,6 +9,8 @@ target_link_libraries(nr5g_topic_probe PRIVATE nr5g::dds CLI11::CLI11 nr5g_warni
 add_library(nr5g_link_impairment STATIC link_impairment.cpp)
 target_include_directories(nr5g_link_impairment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nr5g_link_impairment PRIVATE nr5g_warnings)
+add_executable(nr5g_link_emulator link_emulator.cpp)
+target_link_libraries(nr5g_link_emulator PRIVATE nr5g_link_impairment CLI11::CLI11 nr5g_warnings)
 add_executable(link_impairment_tests link_impairment_test.cpp)
 target_link_libraries(link_impairment_tests PRIVATE nr5g_link_impairment GTest::gtest_main nr5g_warnings)
 add_test(NAME link_impairment_model COMMAND link_impairment_tests)
