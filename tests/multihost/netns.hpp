@@ -38,6 +38,39 @@ class NetnsPair {
   std::string error_;
 };
 
+/// Three namespaces in a row, robot -- link -- mec: veth robot0 (robot) <->
+/// linkr (link) and veth mec0 (mec) <-> linkm (link). robot0 has
+/// 10.77.<subnet>.1/24, mec0 .2/24: one subnet, so ARP and everything else
+/// must cross the link namespace, where a user-space bridge
+/// (nr5g_link_emulator --a linkr --b linkm) forwards frames between linkr and
+/// linkm. linkr and linkm have no address (IPv6 is off in the link namespace,
+/// so not even a link-local one): the link namespace's own stack never
+/// talks. Without the emulator running, robot and mec cannot reach each
+/// other. Multicast is off on every interface; names carry tag and pid, the
+/// veths are born inside their namespaces, the destructor removes all.
+class NetnsLink {
+ public:
+  NetnsLink(const std::string& tag, int subnet);
+  ~NetnsLink();
+  NetnsLink(const NetnsLink&) = delete;
+  NetnsLink& operator=(const NetnsLink&) = delete;
+
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+  const std::string& robot() const { return robot_; }
+  const std::string& link() const { return link_; }
+  const std::string& mec() const { return mec_; }
+  const std::string& robot_ip() const { return robot_ip_; }
+  const std::string& mec_ip() const { return mec_ip_; }
+  /// The link namespace's interfaces: toward the robot, toward the MEC.
+  static const char* robot_side() { return "linkr"; }
+  static const char* mec_side() { return "linkm"; }
+
+ private:
+  std::string robot_, link_, mec_, robot_ip_, mec_ip_;
+  std::string error_;
+};
+
 /// One network namespace with only the loopback interface (multicast off):
 /// whatever binds 0.0.0.0 inside can reach nothing but loopback.
 class LoopbackNetns {
