@@ -9,7 +9,9 @@
 //     sampled_delay_ms mean M min M max M actual_delay_ms mean M max M late_ms mean M max M
 // `actual` is send time minus receive time (what the frames really saw,
 // this process's scheduling included), `late` how far after its delivery
-// time a frame left. Meant for two veth ends without addresses inside a
+// time a frame left (run it with --realtime on a busy machine: at normal
+// priority the scheduler, not the model, decides when a frame leaves).
+// Meant for two veth ends without addresses inside a
 // namespace of their own (tests/multihost/netns.hpp, NetnsLink); see
 // docs/deploy.md, "Impaired link".
 //
@@ -26,6 +28,7 @@
 #include <net/ethernet.h>
 #include <net/if.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/signalfd.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -143,7 +146,8 @@ int main(int argc, char** argv) {
   std::string distribution = "uniform";
   bool no_reorder = false;
   uint64_t seed = 1;
-  std::size_t limit = 1000;
+  std::size_t limit = 10000;
+  int realtime = 0;
   app.add_option("--a", a.name, "first interface (e.g. the robot side)")->required();
   app.add_option("--b", b.name, "second interface (e.g. the MEC side)")->required();
   app.add_option("--delay-ms", delay_ms, "base one-way delay, both directions")->capture_default_str();
@@ -156,7 +160,13 @@ int main(int argc, char** argv) {
                "FIFO link: a frame never overtakes the one before it (netem reorders with jitter; a 5G bearer "
                "with in-order delivery does not)");
   app.add_option("--seed", seed, "seed of direction a->b (b->a uses a seed derived from it)")->capture_default_str();
-  app.add_option("--limit", limit, "frames waiting per direction before tail drop (netem's limit)")
+  app.add_option("--limit", limit,
+                 "frames waiting per direction before tail drop (netem's limit; its default of 1000 overflowed in "
+                 "bursts of the two-host stack at 20 ms)")
+      ->capture_default_str();
+  app.add_option("--realtime", realtime,
+                 "SCHED_FIFO priority (1-99; 0: normal scheduling). netem runs in the kernel; in user space, on a "
+                 "machine busy with the stacks, a frame would otherwise leave whenever the scheduler lets us run")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -190,6 +200,14 @@ int main(int argc, char** argv) {
     std::perror("link_emulator: signalfd");
     return 1;
   }
+  if (realtime > 0) {
+    sched_param sp{};
+    sp.sched_priority = realtime;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+      std::fprintf(stderr, "link_emulator: SCHED_FIFO %d refused (%s)\n", realtime, std::strerror(errno));
+      return 1;
+    }
+  }
   for (Port* p : {&a, &b}) {
     if (const std::string err = open_port(*p, 4 << 20); !err.empty()) {
       std::fprintf(stderr, "link_emulator: %s\n", err.c_str());
@@ -201,9 +219,9 @@ int main(int argc, char** argv) {
   DelayLine<Frame> line[2];  // line[d]: frames read on port d, to be written on port 1 - d
   DirectionStats stats[2];
   std::printf("link_emulator ready: %s <-> %s delay %.3f ms jitter %.3f ms (%s) loss %.3f %% reorder %s seed %llu "
-              "limit %zu\n",
+              "limit %zu realtime %d\n",
               a.name.c_str(), b.name.c_str(), delay_ms, jitter_ms, distribution.c_str(), loss_pct,
-              cfg.reorder ? "on" : "off", static_cast<unsigned long long>(seed), limit);
+              cfg.reorder ? "on" : "off", static_cast<unsigned long long>(seed), limit, realtime);
   std::fflush(stdout);
 
   // 64 KiB frames at most (a GSO frame, should one come by) plus the header.
@@ -276,7 +294,7 @@ int main(int argc, char** argv) {
     }
   }
   // Frames still waiting are neither forwarded nor dropped: say how many.
-  std::size_t waiting = line[0].size() + line[1].size();
+  const std::size_t waiting = line[0].size() + line[1].size();
   DirectionStats total;
   for (int d = 0; d < 2; ++d) {
     print_stats(label[d].c_str(), stats[d], tap_drops(port[d]->fd));
