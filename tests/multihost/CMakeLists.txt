@@ -16,10 +16,10 @@ target_link_libraries(link_impairment_tests PRIVATE nr5g_link_impairment GTest::
 add_test(NAME link_impairment_model COMMAND link_impairment_tests)
 
 add_executable(multihost_tests multihost_test.cpp netns.cpp)
-target_link_libraries(multihost_tests PRIVATE nr5g_test_support GTest::gtest_main nr5g_warnings)
+target_link_libraries(multihost_tests PRIVATE nr5g_test_support nr5g::evaluator_core GTest::gtest_main nr5g_warnings)
 target_compile_definitions(multihost_tests PRIVATE NR5G_SOURCE_DIR="${NR5G_SOURCE_DIR}")
 add_dependencies(multihost_tests nr5g_topic_probe nr5g_launch robot_sim gnb_emulator ue_receiver pose_fusion
-  factor_graph evaluator)
+  factor_graph evaluator nr5g_link_emulator)
 if(TARGET rem_mapper)
   add_dependencies(multihost_tests rem_mapper)
 endif()
@@ -27,5 +27,8 @@ endif()
 # One ctest per deployment mode; a gtest skip (no root, no rem_mapper yet) shows as skipped.
 add_test(NAME multihost_unicast_peers COMMAND multihost_tests --gtest_filter=Multihost.*)
 add_test(NAME discovery_server_two_hosts COMMAND multihost_tests --gtest_filter=DiscoveryServer.*)
-set_tests_properties(multihost_unicast_peers discovery_server_two_hosts PROPERTIES
+# The same stack twice through nr5g_link_emulator: a transparent bridge, then
+# 20 ms +- 10 ms and 1 % loss each way (about 40 s of the TIMEOUT).
+add_test(NAME multihost_impaired_link COMMAND multihost_tests --gtest_filter=MultihostImpairedLink.*)
+set_tests_properties(multihost_unicast_peers discovery_server_two_hosts multihost_impaired_link PROPERTIES
   TIMEOUT 150 PROCESSORS 2 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
