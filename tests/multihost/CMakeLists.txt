@@ -14,6 +14,9 @@ target_link_libraries(nr5g_link_emulator PRIVATE nr5g_link_impairment CLI11::CLI
 add_executable(link_impairment_tests link_impairment_test.cpp)
 target_link_libraries(link_impairment_tests PRIVATE nr5g_link_impairment GTest::gtest_main nr5g_warnings)
 add_test(NAME link_impairment_model COMMAND link_impairment_tests)
+# One process, no DDS, no root: a unit test, whatever labels this directory
+# carries (ctest adds a directory's LABELS to its tests').
+set_tests_properties(link_impairment_model PROPERTIES LABELS unit)
 
 add_executable(multihost_tests multihost_test.cpp netns.cpp)
 target_link_libraries(multihost_tests PRIVATE nr5g_test_support nr5g::evaluator_core GTest::gtest_main nr5g_warnings)
