@@ -19,6 +19,9 @@ vars:
   # rem_mapper's) has got there, so arrival order does not matter; at most
   # this much scenario time; 0 with --rate.
   hold: "0.5"
+  # ue_receiver --follow: closes the PRS epochs up to gnb_emulator's progress
+  # (an outage or the end of input then holds no one); empty with --rate.
+  follow: gnb_emulator
   burst_ms: "5"               # robot_sim --burst-ms: at most 5 ms late, none at 1x (docs/running.md)
   out: results/manual
   domain: "0"
@@ -36,7 +39,8 @@ processes:
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
   - name: ue_receiver
-    command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:2"]
+    command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --follow, "${follow}",
+              --wait, "nr5g/ue_fix:2"]
   - name: pose_fusion
     command: [pose_fusion, --scenario, "${scenario}", --profile, "${profile}", --hold, "${hold}", --wait, "nr5g/ue_pose:1"]
   - name: factor_graph
@@ -52,6 +56,7 @@ processes:
     command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}", --hold, "${hold}",
               --wait, "nr5g/rssi_pose:1"]
     restart: on-failure         # restarted, it reloads its persisted map (tests/faults)
+    stop_timeout_s: 60          # it exports the REM layers when it stops (seconds on a busy machine)
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]
     # It computes the run's PCRB when it stops (seconds of CPU, minutes on a

@@ -51,6 +51,10 @@ processes:
     command: [rem_mapper, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/rssi_pose:${rssi_readers}", --wait-timeout, "${wait_timeout}"]
     enabled: "${with_rem_mapper}"
+    # At stop it waits up to 5 s per writer for acknowledgements (robot-side
+    # readers that left over a lossy link are still matched until their lease
+    # ends) and exports five REM layers: more than the 10 s default.
+    stop_timeout_s: 60
   - name: evaluator
     command: [evaluator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}"]
     enabled: "${with_evaluator}"

@@ -30,6 +30,12 @@ using nr5g::ue_receiver::RejectReason;
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("ue_receiver", "nr5g-sam ue_receiver: PRS ToA, ranges, RSSI and the 5G fix (UEB)");
+  std::string follow;
+  service.cli().add_option(
+      "--follow", follow,
+      "lockstep on one host: close the PRS epochs up to PROCESS's nr5g/progress (gnb_emulator) and report that "
+      "progress, so an outage or the end of input holds no consumer; only where that progress cannot overtake "
+      "the PRS samples (empty: off; a lossy or reordering link breaks it, docs/running.md)");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     const auto radio = nr5g::radio::parse_radio(scenario.root);
@@ -182,18 +188,20 @@ int main(int argc, char** argv) {
           }
           for (const auto& e : out.epochs) process(e);
         });
-    // gnb_emulator reports a stamp once every epoch up to it is written: the
+    // --follow: gnb_emulator reports a stamp once every epoch up to it is written: the
     // epochs it closes are handed out now, complete or not, and the progress
     // goes to the newest of them. Epoch stamps only: a consumer releases IMU
     // between two epochs only once the later one is out, as without this,
     // so the order its inputs meet in does not change. This assumes the
     // progress does not overtake the PRS samples (docs/running.md).
-    auto gnb_progress_r = nr5g::dds::progress_reader(participant, "gnb_emulator", [&](nr5g::time::Ns t) {
-      if (t < 0) return;
-      const int64_t k = t / period_ns;
-      for (const auto& e : assembler.close_through(k).epochs) process(e);
-      report_progress(k * period_ns);
-    });
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> gnb_progress_r;
+    if (!follow.empty())
+      gnb_progress_r = nr5g::dds::progress_reader(participant, follow, [&](nr5g::time::Ns t) {
+        if (t < 0) return;
+        const int64_t k = t / period_ns;
+        for (const auto& e : assembler.close_through(k).epochs) process(e);
+        report_progress(k * period_ns);
+      });
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
     }

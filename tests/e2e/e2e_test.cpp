@@ -225,7 +225,7 @@ class Overload : public testing::Test {
     fs::remove_all(out_);
     auto [code, log] = nr5g::test::run(
         {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-         "scenario=smoke", "--set", "rate=1000", "--set", "lockstep=", "--set", "hold=0", "--set", "out=" + out_,
+         "scenario=smoke", "--set", "rate=1000", "--set", "lockstep=", "--set", "hold=0", "--set", "follow=", "--set", "out=" + out_,
          "--set", "domain=136", "--timeout", "150"},
         {}, std::chrono::seconds(180));
     code_ = code;

@@ -65,7 +65,7 @@ struct Stack {
         nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
         "scenario=smoke", "--set", "rate=2", "--set", "out=" + out, "--set", "domain=" + std::to_string(domain),
         "--timeout", "120"};
-    if (real_time) argv.insert(argv.end(), {"--set", "lockstep=", "--set", "hold=0"});
+    if (real_time) argv.insert(argv.end(), {"--set", "lockstep=", "--set", "hold=0", "--set", "follow="});
     launcher = std::make_unique<nr5g::test::Process>(argv);
   }
   int finish() { return launcher->wait(150s); }

@@ -447,20 +447,16 @@ TEST(MultihostImpairedLink, RobotAndMecSurvive20msJitter1PctLoss) {
   ASSERT_GT(ce.count, static_cast<std::size_t>(kImuSamples / 2));
   ASSERT_GT(ie.count, static_cast<std::size_t>(kImuSamples / 2));
   // Bounds from measured runs (docs/results/2026-12-17-impaired-link.md):
-  // clean 1.68-1.92 mm; impaired 17-132 mm, median about 40 mm, a long
-  // tail. The impaired figure is 10-80x the clean one and varies from run
-  // to run because ue_receiver loses 78-89 % of its fixes (67-134 of 601),
-  // not because of the delay itself (20 ms without jitter or loss: 601
-  // fixes, 2.2 mm): gnb_emulator's progress closes PRS epochs
-  // (EpochAssembler::close_through) before reordered or repaired PRS samples
-  // complete them, the assembler hands out older partial epochs once a newer
-  // one completes, and the samples that come after are rejected as late.
-  // docs/running.md states the assumption this breaks (the progress does
-  // not overtake the PRS). Between fixes the localization coasts on IMU and
-  // odometry. The bounds catch a bridge that is not transparent and a link
-  // that breaks the localization beyond what it costs today; tighten the
-  // impaired one when ue_receiver tolerates a reordering link.
-  constexpr double kCleanBoundM = 0.003, kImpairedBoundM = 0.200;
+  // clean 1.68-1.92 mm; impaired 4.6-9.3 mm over six runs (530-562 of 601
+  // fixes), since the two-host stacks no longer close PRS epochs on
+  // gnb_emulator's progress (ue_receiver --follow is off: across a link the
+  // progress can overtake reordered or repaired PRS samples). With it on,
+  // the impaired figure was 14-132 mm (67-134 fixes). The rest of the cost
+  // is the assembler handing out older partial epochs once a newer one
+  // completes, before a repair can arrive. The bounds catch a bridge that
+  // is not transparent and a link that breaks the localization beyond what
+  // it costs today: twice the worst impaired run.
+  constexpr double kCleanBoundM = 0.003, kImpairedBoundM = 0.020;
   EXPECT_LT(ce.rmse_m, kCleanBoundM);
   EXPECT_LT(ie.rmse_m, kImpairedBoundM);
 }
