@@ -10,7 +10,7 @@ foreach(dir nav robot_sim radio evaluator launcher dds estimation rem_mapper mul
     if(dir IN_LIST NR5G_UNIT_DIRS)
       set_property(DIRECTORY ${dir} PROPERTY LABELS unit)
     elseif(dir STREQUAL "multihost")
-      set_property(DIRECTORY ${dir} PROPERTY LABELS dds netns)
+      # labelled per test there: it holds a unit test too
     else()
       set_property(DIRECTORY ${dir} PROPERTY LABELS dds)
     endif()

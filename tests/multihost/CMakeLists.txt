@@ -14,8 +14,7 @@ target_link_libraries(nr5g_link_emulator PRIVATE nr5g_link_impairment CLI11::CLI
 add_executable(link_impairment_tests link_impairment_test.cpp)
 target_link_libraries(link_impairment_tests PRIVATE nr5g_link_impairment GTest::gtest_main nr5g_warnings)
 add_test(NAME link_impairment_model COMMAND link_impairment_tests)
-# One process, no DDS, no root: a unit test, whatever labels this directory
-# carries (ctest adds a directory's LABELS to its tests').
+# One process, no DDS, no root: a unit test (labels per test in this folder).
 set_tests_properties(link_impairment_model PROPERTIES LABELS unit)
 
 add_executable(multihost_tests multihost_test.cpp netns.cpp)
@@ -34,4 +33,4 @@ add_test(NAME discovery_server_two_hosts COMMAND multihost_tests --gtest_filter=
 # 20 ms +- 10 ms and 1 % loss each way (about 40 s of the TIMEOUT).
 add_test(NAME multihost_impaired_link COMMAND multihost_tests --gtest_filter=MultihostImpairedLink.*)
 set_tests_properties(multihost_unicast_peers discovery_server_two_hosts multihost_impaired_link PROPERTIES
-  TIMEOUT 150 PROCESSORS 2 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  TIMEOUT 150 PROCESSORS 2 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" LABELS "dds;netns")
