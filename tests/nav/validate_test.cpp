@@ -73,11 +73,12 @@ TEST(Validate, ARangeNeedsAFiniteValueAnchorAndPositiveSigma) {
 
 TEST(Validate, StampOrderAdmitsOnlyNewerStamps) {
   nav::StampOrder order;
-  EXPECT_FALSE(order.any());
+  EXPECT_TRUE(order.newer(-5));
   EXPECT_TRUE(order.admit(-5)) << "any first stamp, also one before the scenario start";
   EXPECT_TRUE(order.admit(10));
   EXPECT_FALSE(order.admit(10)) << "a duplicate";
   EXPECT_FALSE(order.admit(9)) << "late";
+  EXPECT_FALSE(order.newer(10));
   EXPECT_EQ(order.last(), 10);
   EXPECT_TRUE(order.admit(11));
 }

@@ -15,11 +15,6 @@ namespace {
 
 constexpr std::size_t kMaxPendingOdom = 50;  // 1 s of 50 Hz odometry
 
-template <typename M>
-bool finite(const M& m) {
-  return m.allFinite();
-}
-
 
 /// The fix point's offset from B, in W.
 Eigen::Vector3d lever_W(const PositionFix& fix, const Eigen::Matrix3d& R_BtoW,

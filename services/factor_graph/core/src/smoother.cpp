@@ -149,7 +149,7 @@ void FixedLagSmoother::add_odom(const nav::OdomSample& odom) {
 
 void FixedLagSmoother::add_range_epoch(const RangeEpoch& epoch_in) {
   if (cfg_.coupling != Coupling::Tight) return;
-  if (range_order_.any() && epoch_in.stamp_ns <= range_order_.last()) {
+  if (!range_order_.newer(epoch_in.stamp_ns)) {
     counters_.count(Stream::Range, Reason::OutOfOrder);
     return;
   }

@@ -31,14 +31,15 @@ std::optional<Reason> invalid(const RangeMeasurement& range);
 /// admitted (else OutOfOrder: late, duplicated or replayed).
 class StampOrder {
  public:
-  /// True, and remembered, when `t` is newer than the last admitted stamp.
+  /// `t` is newer than the last admitted stamp (or none was admitted yet).
+  bool newer(time::Ns t) const { return !have_ || t > last_; }
+  /// True, and remembered, when `t` is newer.
   bool admit(time::Ns t) {
-    if (have_ && t <= last_) return false;
+    if (!newer(t)) return false;
     have_ = true;
     last_ = t;
     return true;
   }
-  bool any() const { return have_; }
   time::Ns last() const { return last_; }
 
  private:
