@@ -2,8 +2,9 @@
 # profile. Processes are listed upstream first: that is the order the
 # launcher stops them in, so each one's writers flush to the next. Each
 # process creates its writers, waits (--wait) for its downstream readers,
-# and only then subscribes to its inputs, so robot_sim starts the scenario
-# only when the whole chain is connected.
+# and only then subscribes to its inputs; robot_sim starts the scenario only
+# when every process has said it is ready and robot_sim's writers have
+# matched the readers they announce (--start-with), so none misses the start.
 name: experiment
 description: the paper's experiment, every process on this host over DDS (loopback)
 vars:
@@ -13,6 +14,10 @@ vars:
   # robot_sim --lockstep: the processes it paces by (nr5g/progress); empty:
   # wall-clock pacing only (./nr5g run --rate R sets it empty).
   lockstep: gnb_emulator,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
+  # robot_sim --start-with: the first sample waits until these have said they
+  # are ready and robot_sim's writers have matched every reader of ground
+  # truth, IMU and odometry they announce (kept with --rate).
+  start_with: gnb_emulator,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
   lead: "0.2"                 # robot_sim --lead: scenario s the world may run ahead of the slowest
   # pose_fusion / factor_graph / rem_mapper --hold: IMU (epochs) held until
   # the radio input (factor_graph's progress; for factor_graph also
@@ -32,8 +37,7 @@ env:
 processes:
   - name: robot_sim
     command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}", --burst-ms, "${burst_ms}",
-              --lockstep, "${lockstep}", --lead, "${lead}",
-              --wait, "nr5g/ground_truth:2", --wait, "nr5g/imu:2", --wait, "nr5g/wheel_odom:2"]
+              --lockstep, "${lockstep}", --lead, "${lead}", --start-with, "${start_with}"]
     ends_stack: true
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",

@@ -28,6 +28,10 @@ vars:
   ds_port: "11811"
   gt_readers: "2"                # nr5g/ground_truth readers to wait for: gnb_emulator, evaluator (MEC)
   imu_readers: "2"               # nr5g/imu: pose_fusion, factor_graph
+  # robot_sim --start-with: the first sample waits until these (on either
+  # host) are ready and robot_sim has matched every ground-truth, IMU and
+  # odometry reader they announce; drop the MEC processes you do not run.
+  start_with: ue_receiver,pose_fusion,factor_graph,gnb_emulator,rem_mapper,evaluator
   fix_readers: "2"               # nr5g/ue_fix: pose_fusion, evaluator (MEC)
   localization_readers: "2"      # nr5g/localization: evaluator, rem_mapper (MEC)
   wait_timeout: "120"            # s robot_sim waits for its readers (the MEC may start later)
@@ -42,7 +46,7 @@ processes:
   - name: robot_sim
     command: [robot_sim, --scenario, "${scenario}", --profile, "${profile}", --rate, "${rate}",
               --wait, "nr5g/ground_truth:${gt_readers}", --wait, "nr5g/imu:${imu_readers}",
-              --wait, "nr5g/wheel_odom:2", --wait-timeout, "${wait_timeout}"]
+              --wait, "nr5g/wheel_odom:2", --start-with, "${start_with}", --wait-timeout, "${wait_timeout}"]
     ends_stack: true
   - name: ue_receiver
     command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --wait, "nr5g/ue_fix:${fix_readers}",

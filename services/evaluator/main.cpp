@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
@@ -158,16 +159,25 @@ int main(int argc, char** argv) {
         });
     // Samples DDS lost at the other processes' readers (their nr5g/status;
     // the stop order, upstream first, lets their last report reach here).
-    std::map<std::string, std::map<std::string, std::uint64_t>> dds_lost;
+    std::map<std::string, std::map<std::string, std::uint64_t>> dds_lost, dds_joined_late;
+    std::map<std::string, std::set<uint32_t>> pids;
     auto status_r = participant.reader<nr5g::msg::ProcessStatus>(
         topic::kStatus, [&](const nr5g::msg::ProcessStatus& m, const nr5g::dds::ReceiveInfo&) {
           const std::string process = m.process().to_string();
           if (process == participant.process_name()) return;  // its own losses are the seq gaps above
-          for (const auto& t : m.topics())
-            if (!t.is_writer() && t.lost() > 0) {
+          pids[process].insert(m.pid());
+          for (const auto& t : m.topics()) {
+            if (t.is_writer()) continue;
+            // Cumulative per process instance; the max across a restart.
+            if (t.lost() > 0) {
               auto& n = dds_lost[process][t.topic().to_string()];
-              n = std::max<std::uint64_t>(n, t.lost());  // cumulative; max across a restart
+              n = std::max<std::uint64_t>(n, t.lost());
             }
+            if (t.joined_late() > 0) {
+              auto& n = dds_joined_late[process][t.topic().to_string()];
+              n = std::max<std::uint64_t>(n, t.joined_late());
+            }
+          }
         });
     status.set_state("running");
     spdlog::info("recording {} / {} into {}", scenario.name, scenario.profile, layout.scenario_dir());
@@ -195,11 +205,21 @@ int main(int argc, char** argv) {
     for (const auto& [name, s] : streams)
       if (s.seq_gaps() || s.seq_out_of_order())
         spdlog::warn("{}: {} samples lost (seq gaps), {} out of order", name, s.seq_gaps(), s.seq_out_of_order());
+    for (const auto& c : participant.counters())  // this process's own late joins
+      if (!c->is_writer() && c->joined_late.load() > 0)
+        dds_joined_late[participant.process_name()][c->topic()] = c->joined_late.load();
+    std::vector<std::string> restarted;
+    for (const auto& [process, ids] : pids)
+      if (ids.size() > 1) restarted.push_back(process);
     try {
       const std::string path = layout.profile_dir() + "/streams.json";
-      nr5g::eval::write_streams_json(
-          path, streams,
-          {scenario.name, scenario.profile, nr5g::time::to_sec(wall_last_ns - wall_first_ns), dds_lost});
+      nr5g::eval::write_streams_json(path, streams,
+                                     {scenario.name, scenario.profile,
+                                      nr5g::time::to_sec(wall_last_ns - wall_first_ns), dds_lost, dds_joined_late,
+                                      restarted});
+      for (const auto& [process, topics] : dds_joined_late)
+        for (const auto& [t, n] : topics)
+          spdlog::warn("{} joined {} late: missed {} message(s) (its nr5g/status)", process, t, n);
       for (const auto& [process, topics] : dds_lost)
         for (const auto& [t, n] : topics) spdlog::warn("{} lost {} samples of {} (its nr5g/status)", process, n, t);
       spdlog::info("stream statistics -> {}", path);

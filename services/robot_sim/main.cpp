@@ -41,6 +41,17 @@ int main(int argc, char** argv) {
                  "comma-separated processes to pace by (nr5g/progress): a sample stamped t goes out only when each "
                  "has got to t - lead, so nothing is dropped because a consumer is busy (empty: pace by the wall "
                  "clock only; docs/running.md)");
+  std::string start_with;
+  bool start_with_set = false;
+  cli.add_option_function<std::string>(
+         "--start-with",
+         [&](const std::string& v) {
+           start_with = v;
+           start_with_set = true;
+         },
+         "comma-separated processes that must be there before the first sample: each has said it is ready "
+         "(nr5g/progress) and every reader it announces of ground truth, IMU and odometry is matched (default: "
+         "the --lockstep processes; empty: none)");
   cli.add_option("--lead", lead_s, "lockstep: how far (scenario s) the world may run ahead of the slowest process")
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
@@ -66,25 +77,33 @@ int main(int argc, char** argv) {
     if (duration_s <= 0.0) duration_s = scenario.duration_s;
     if (duration_s > 0.0) end_ns = end_ns > 0 ? std::min(end_ns, nr5g::time::from_sec(duration_s)) : nr5g::time::from_sec(duration_s);
 
-    std::vector<std::string> gated;
-    {
-      std::stringstream ss(lockstep);
+    auto names = [](const std::string& list) {
+      std::vector<std::string> out;
+      std::stringstream ss(list);
       for (std::string name; std::getline(ss, name, ',');)
-        if (!name.empty()) gated.push_back(name);
-    }
-    nr5g::time::ProgressGate gate(gated, nr5g::time::from_sec(lead_s), nr5g::time::from_sec(stall_s));
+        if (!name.empty()) out.push_back(name);
+      return out;
+    };
+    nr5g::time::ProgressGate gate(names(lockstep), nr5g::time::from_sec(lead_s), nr5g::time::from_sec(stall_s));
+    // The start: only the readiness and the announced inputs of these count.
+    nr5g::time::ProgressGate start_gate(names(start_with_set ? start_with : lockstep), nr5g::time::from_sec(lead_s),
+                                        nr5g::time::from_sec(stall_s));
     std::mutex gate_mutex;
     std::condition_variable gate_cv;
 
     nr5g::dds::Participant participant("robot_sim", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
-    if (gate.enabled())
+    if (gate.enabled() || start_gate.enabled())
       progress_r = participant.reader<nr5g::msg::Progress>(
           nr5g::dds::topic::kProgress, [&](const nr5g::msg::Progress& m, const nr5g::dds::ReceiveInfo&) {
             {
               std::lock_guard<std::mutex> lock(gate_mutex);
-              if (!gate.report(m.process().to_string(), m.header().stamp_ns(), nr5g::time::steady_now_ns())) return;
+              const auto now = nr5g::time::steady_now_ns();
+              std::vector<std::string> inputs;
+              for (const auto& t : m.inputs()) inputs.emplace_back(t);
+              const bool used = start_gate.report(m.process().to_string(), m.header().stamp_ns(), now, inputs);
+              if (!gate.report(m.process().to_string(), m.header().stamp_ns(), now) && !used) return;
             }
             gate_cv.notify_all();
           });
@@ -105,21 +124,47 @@ int main(int argc, char** argv) {
     };
 
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
-    if (gate.enabled()) {
-      // Every paced process must be there before the first sample: one that
-      // joins later would miss the start (volatile streams).
+    if (start_gate.enabled()) {
+      // Every process of the stack must be there before the first sample,
+      // its readers matched by our writers: one that joins later misses the
+      // start (volatile streams). A reader it has created is not yet one
+      // our writer has matched, so its ready alone is not enough.
+      auto unmatched = [&] {
+        std::string out;
+        for (const auto& [w, topic] : {std::pair<int, const char*>{gt_w->matched(), nr5g::dds::topic::kGroundTruth.name},
+                                       {imu_w->matched(), nr5g::dds::topic::kImu.name},
+                                       {odom_w->matched(), nr5g::dds::topic::kWheelOdom.name}}) {
+          const std::size_t want = start_gate.readers_of(topic);
+          if (static_cast<std::size_t>(w) < want)
+            out += fmt::format("{}{} ({} of {} readers)", out.empty() ? "" : ", ", topic, w, want);
+        }
+        return out;
+      };
+      const auto deadline = std::chrono::steady_clock::now() +
+                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(service.args().wait_timeout_s));
       std::unique_lock<std::mutex> lock(gate_mutex);
-      const bool all = gate_cv.wait_for(lock, std::chrono::duration<double>(service.args().wait_timeout_s), [&] {
-        return gate.all_reported() || nr5g::shutdown_requested();
-      });
+      bool there = false;
+      while (!nr5g::shutdown_requested() && std::chrono::steady_clock::now() < deadline) {
+        if ((there = start_gate.all_reported() && unmatched().empty())) break;
+        gate_cv.wait_for(lock, std::chrono::milliseconds(20));  // matches are not notified: poll
+      }
       if (nr5g::shutdown_requested()) return 0;
-      if (!all) {
-        spdlog::error("--lockstep: no nr5g/progress from {} after {:.0f} s: giving up", gate.missing(),
-                      service.args().wait_timeout_s);
+      if (!there) {
+        if (!start_gate.all_reported())
+          spdlog::error("--start-with: no nr5g/progress from {} after {:.0f} s: giving up", start_gate.missing(),
+                        service.args().wait_timeout_s);
+        else
+          spdlog::error("--start-with: readers announced but not matched after {:.0f} s: {}: giving up",
+                        service.args().wait_timeout_s, unmatched());
         return 4;
       }
-      spdlog::info("lockstep: paced by {} ({} s lead)", lockstep, lead_s);
+      spdlog::info("start: {} ready, their {} IMU, {} odometry and {} ground-truth readers matched",
+                   start_with_set ? start_with : lockstep, start_gate.readers_of(nr5g::dds::topic::kImu.name),
+                   start_gate.readers_of(nr5g::dds::topic::kWheelOdom.name),
+                   start_gate.readers_of(nr5g::dds::topic::kGroundTruth.name));
     }
+    if (gate.enabled()) spdlog::info("lockstep: paced by {} ({} s lead)", lockstep, lead_s);
     status.set_state("running");
     // Lockstep: wait until every paced process has got to t - lead. Waits in
     // short slices, so a stall (an idle process) is noticed and shutdown too.

@@ -246,6 +246,23 @@ TEST(HoldQueue, TwoStreamsComeOutInStampOrderWhateverTheirArrival) {
   }
 }
 
+// The start gate: how many listed processes read a topic, from the inputs
+// their latest report announced (unlisted processes do not count).
+TEST(ProgressGate, CountsTheReadersTheListedProcessesAnnounce) {
+  ProgressGate g({"pose_fusion", "factor_graph", "rem_mapper"}, from_sec(0.2), from_sec(3.0));
+  EXPECT_EQ(g.readers_of("nr5g/imu"), 0u);
+  g.report("pose_fusion", -1, 0, {"nr5g/imu", "nr5g/wheel_odom", "nr5g/ue_fix"});
+  g.report("factor_graph", -1, 0, {"nr5g/imu", "nr5g/wheel_odom"});
+  g.report("evaluator", -1, 0, {"nr5g/imu"});  // not listed
+  EXPECT_EQ(g.readers_of("nr5g/imu"), 2u);
+  EXPECT_EQ(g.readers_of("nr5g/ue_fix"), 1u);
+  EXPECT_EQ(g.readers_of("nr5g/ground_truth"), 0u);
+  g.report("rem_mapper", -1, 0, {"nr5g/imu"});
+  EXPECT_EQ(g.readers_of("nr5g/imu"), 3u);
+  g.report("rem_mapper", from_sec(1.0), 0);  // a report without inputs keeps the announced ones
+  EXPECT_EQ(g.readers_of("nr5g/imu"), 3u);
+}
+
 TEST(HoldQueue, DisabledReleasesAtOnce) {
   HoldQueue<int> q(0);
   std::vector<int> out;

@@ -1,4 +1,5 @@
 // nr5g/status reports a process's endpoints; QoS mismatches are counted.
+#include <atomic>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -91,6 +92,41 @@ TEST(LateJoiner, TransientLocalStatusReachesALateReader) {
         if (s.process() == "early") got = true;
       });
   EXPECT_TRUE(nr5g::test::eventually([&] { return got.load(); }, std::chrono::seconds(10)));
+}
+
+// A stream reader that matched its writer late counts what it missed (the
+// header.seq of the writer's first message it received); a latched topic's
+// late joiner, which is meant to take only the last state, does not.
+TEST(LateJoiner, AStreamReaderCountsTheMessagesItMissed) {
+  const int d = 145;
+  nr5g::dds::Participant a("early_writer", domain(d));
+  nr5g::dds::Participant b("late_reader", domain(d));
+  auto writer = a.writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
+  auto cells = a.writer<nr5g::msg::CellInfo>(nr5g::dds::topic::kCellInfo);
+  nr5g::msg::ImuBatch m;
+  nr5g::msg::CellInfo c;
+  for (int i = 0; i < 5; ++i) {  // nobody reads yet
+    m.header().stamp_ns(i);
+    writer->write(m);
+    c.gnb_id(static_cast<uint32_t>(i));
+    cells->write(c);
+  }
+  std::atomic<int> got{0}, got_cells{0};
+  auto reader = b.reader<nr5g::msg::ImuBatch>(
+      nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) { ++got; });
+  auto cell_r = b.reader<nr5g::msg::CellInfo>(
+      nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo&, const nr5g::dds::ReceiveInfo&) { ++got_cells; });
+  ASSERT_TRUE(nr5g::test::eventually([&] { return writer->matched() >= 1 && cells->matched() >= 1; },
+                                     std::chrono::seconds(10)));
+  for (int i = 5; i < 8; ++i) {
+    m.header().stamp_ns(i);
+    writer->write(m);
+  }
+  ASSERT_TRUE(nr5g::test::eventually([&] { return got.load() == 3 && got_cells.load() == 5; },
+                                     std::chrono::seconds(10)));
+  EXPECT_EQ(reader->counters().joined_late.load(), 5u) << "messages 0..4 went out before the match";
+  EXPECT_EQ(reader->counters().lost.load(), 0u);
+  EXPECT_EQ(cell_r->counters().joined_late.load(), 0u) << "latched state: the late joiner is served";
 }
 
 TEST(ReaderCallback, AnExceptionIsCountedAsRejectedNotACrash) {

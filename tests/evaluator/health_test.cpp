@@ -265,6 +265,37 @@ TEST(Health, LossesInsideTheStackFail) {
   EXPECT_EQ(rep.exit_code(), kExitRunFailed);
 }
 
+// A reader that matched its writer after the start (the IMU batch robot_sim
+// sent before factor_graph's reader was matched) fails a run; the same in a
+// process that restarted is only a note.
+TEST(Health, AReaderThatJoinedLateFailsUnlessItsProcessRestarted) {
+  test::TempDir tmp("health_joined_late");
+  test::make_synthetic_run(tmp.path);
+  edit_streams(tmp, [](auto& j) {
+    j["dds_joined_late"] = {{"factor_graph", {{"nr5g/imu", 1}}}, {"rem_mapper", {{"nr5g/localization", 310}}}};
+    j["restarted"] = {"rem_mapper"};
+  });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "default").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].check, "joined_late");
+  EXPECT_NE(h.causes[0].text.find("(factor_graph nr5g/imu 1)"), std::string::npos) << h.causes[0].text;
+  EXPECT_EQ(h.causes[0].text.find("rem_mapper"), std::string::npos) << h.causes[0].text;
+  EXPECT_EQ(rep.exit_code(), kExitRunFailed);
+  const std::string notes = ::testing::PrintToString(h.notes);
+  EXPECT_NE(notes.find("rem_mapper nr5g/localization 310"), std::string::npos) << notes;
+
+  test::TempDir ok("health_joined_late_restart");
+  test::make_synthetic_run(ok.path);
+  edit_streams(ok, [](auto& j) {
+    j["dds_joined_late"] = {{"rem_mapper", {{"nr5g/localization", 310}}}};
+    j["restarted"] = {"rem_mapper"};
+  });
+  const auto rep2 = evaluate_run(ok.path.string());
+  EXPECT_TRUE(profile(rep2, "default").health.causes.empty())
+      << ::testing::PrintToString(cause_texts(profile(rep2, "default").health));
+}
+
 TEST(Health, FixesFarBehindTheImuAreAnOverload) {
   // A real-time run beyond the machine: the estimators may publish nothing
   // at all, and the lag of the fixes behind the IMU is what says why.

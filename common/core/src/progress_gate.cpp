@@ -15,7 +15,7 @@ ProgressGate::ProgressGate(std::vector<std::string> processes, Ns lead, Ns stall
   }
 }
 
-bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now) {
+bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now, std::vector<std::string> inputs) {
   auto it = procs_.find(process);
   if (it == procs_.end()) return false;
   Proc& p = it->second;
@@ -31,7 +31,15 @@ bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now) {
   }
   p.reported = true;
   p.t = t;
+  if (!inputs.empty()) p.inputs = std::move(inputs);
   return true;
+}
+
+std::size_t ProgressGate::readers_of(const std::string& topic) const {
+  return static_cast<std::size_t>(std::count_if(procs_.begin(), procs_.end(), [&](const auto& kv) {
+    const auto& in = kv.second.inputs;
+    return std::find(in.begin(), in.end(), topic) != in.end();
+  }));
 }
 
 bool ProgressGate::open(Ns t, Ns wall_now) {

@@ -24,6 +24,7 @@ EndpointCounters::Snapshot EndpointCounters::snapshot(double period_s) {
   Snapshot s{};
   s.samples = samples.load();
   s.lost = lost.load();
+  s.joined_late = joined_late.load();
   s.rejected = rejected.load();
   s.deadline_missed = deadline_missed.load();
   s.incompatible_qos = incompatible_qos.load();

@@ -1,5 +1,6 @@
 #include "nr5g/dds/participant.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -106,6 +107,20 @@ void ReaderListenerBase::on_sample_lost(fdds::DataReader*, const fdds::SampleLos
   if (lost_log_.allow(suppressed))
     spdlog::warn("{}: {} sample(s) lost (total {}, {} similar messages suppressed)", c_->topic(),
                  s.total_count_change, s.total_count, suppressed);
+}
+
+void ReaderListenerBase::note_writer(const fdds::SampleInfo& info, uint32_t seq) {
+  std::array<uint8_t, 16> key{};
+  const eprosima::fastrtps::rtps::octet* h = info.publication_handle.value;
+  std::copy(h, h + key.size(), key.begin());
+  {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (!writers_.insert(key).second) return;
+  }
+  if (seq == 0) return;
+  c_->joined_late.fetch_add(seq);
+  spdlog::warn("{}: matched a writer after it had sent {} message(s): they never reached this reader", c_->topic(),
+               seq);
 }
 
 void ReaderListenerBase::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) {

@@ -64,6 +64,13 @@ void StatusPublisher::write_progress(time::Ns t) {
   // waits for the callback mutex, whose holder may be in set_scenario_time.
   msg::Progress m = progress_msg_;
   m.header().stamp_ns(t);
+  // The topics this process reads: a source waits until its writers have
+  // matched every reader a paced process announces (robot_sim --start-with).
+  for (const auto& c : participant_.counters())
+    if (!c->is_writer() && c->topic() != topic::kProgress.name && c->topic() != topic::kStatus.name &&
+        m.inputs().size() < msg::MAX_STATUS_TOPICS &&
+        std::find(m.inputs().begin(), m.inputs().end(), c->topic()) == m.inputs().end())
+      m.inputs().push_back(c->topic().substr(0, 64));
   progress_writer_->write(m);
 }
 
@@ -151,6 +158,7 @@ void StatusPublisher::publish_now() {
     t.samples(snap.samples);
     t.rate_hz(snap.rate_hz);
     t.lost(snap.lost);
+    t.joined_late(snap.joined_late);
     t.rejected(snap.rejected);
     t.deadline_missed(snap.deadline_missed);
     t.incompatible_qos(snap.incompatible_qos);

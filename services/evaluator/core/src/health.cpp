@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -183,6 +184,32 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
       cause(K::Overload, "dds_loss", "processes",
             "DDS lost " + std::to_string(lost) + " samples inside the stack (" + which +
                 "): a reader's queue overflowed while its process was busy");
+  }
+
+  // (a'') a stream reader that matched its writer after the start: the
+  // messages before never reached it. Expected of a restarted process (the
+  // launcher brought it back mid-run), a fault in a run that started clean.
+  if (streams.is_object() && streams.contains("dds_joined_late") && streams["dds_joined_late"].is_object()) {
+    std::set<std::string> restarted;
+    if (streams.contains("restarted") && streams["restarted"].is_array())
+      for (const auto& p : streams["restarted"])
+        if (p.is_string()) restarted.insert(p.get<std::string>());
+    std::string which, after_restart;
+    for (const auto& [process, late] : streams["dds_joined_late"].items()) {
+      if (!late.is_object()) continue;
+      for (const auto& [topic, n] : late.items()) {
+        const auto k = n.is_number_unsigned() ? n.get<std::uint64_t>() : std::uint64_t{0};
+        if (k == 0) continue;
+        auto& into = restarted.count(process) ? after_restart : which;
+        into += (into.empty() ? "" : ", ") + process + " " + topic + " " + std::to_string(k);
+      }
+    }
+    if (!after_restart.empty())
+      h.notes.push_back("restarted processes joined their streams late (messages missed: " + after_restart + ")");
+    if (!which.empty())
+      cause(K::Incomplete, "joined_late", "processes",
+            "a reader matched its writer after the start and missed its first messages (" + which +
+                "): the stack started before every reader was connected");
   }
 
   // The outage fraction: PRS epochs without a HEB (no gNB transmitted).

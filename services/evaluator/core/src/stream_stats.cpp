@@ -97,6 +97,10 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
   j["dds_lost"] = nlohmann::ordered_json::object();
   for (const auto& [process, lost] : ctx.dds_lost)
     for (const auto& [topic, n] : lost) j["dds_lost"][process][topic] = n;
+  j["dds_joined_late"] = nlohmann::ordered_json::object();
+  for (const auto& [process, late] : ctx.dds_joined_late)
+    for (const auto& [topic, n] : late) j["dds_joined_late"][process][topic] = n;
+  j["restarted"] = ctx.restarted;
   auto& t = j["topics"];
   t = nlohmann::ordered_json::object();
   for (const auto& [name, s] : topics) {

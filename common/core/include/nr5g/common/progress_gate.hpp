@@ -35,12 +35,16 @@ class ProgressGate {
 
   /// A progress report: `process` has handled its input up to scenario time `t`.
   /// Reports from processes not in the list are ignored; returns whether it was used.
-  bool report(const std::string& process, Ns t, Ns wall_now);
+  /// `inputs`: the topics it reads (its nr5g/progress says), kept for readers_of().
+  bool report(const std::string& process, Ns t, Ns wall_now, std::vector<std::string> inputs = {});
   /// True when the sample stamped `t` may be released at wall time `wall_now`.
   /// Marks processes as stalled (see above) as a side effect.
   bool open(Ns t, Ns wall_now);
   /// Every listed process has reported at least once.
   bool all_reported() const;
+  /// How many listed processes read `topic` (their latest report's inputs):
+  /// the readers a writer of it must have matched before its first sample.
+  std::size_t readers_of(const std::string& topic) const;
 
   /// The process holding the gate at `t` (empty if open), for logs.
   std::string holder(Ns t) const;
@@ -63,6 +67,7 @@ class ProgressGate {
     bool idle = false;    ///< stalled: not waited for until it reports again
     bool rejoining = false;  ///< restarted: not waited for until it has caught up
     uint64_t stalls = 0;
+    std::vector<std::string> inputs;
   };
   bool holds(const Proc& p, Ns t) const { return !p.idle && !p.rejoining && p.t < t - lead_; }
   std::map<std::string, Proc> procs_;

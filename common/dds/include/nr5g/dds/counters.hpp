@@ -19,6 +19,9 @@ class EndpointCounters {
 
   std::atomic<uint64_t> samples{0};
   std::atomic<uint64_t> lost{0};
+  /// Stream readers: messages a writer had sent before this reader matched
+  /// it (the header.seq of the first message received from each writer).
+  std::atomic<uint64_t> joined_late{0};
   std::atomic<uint64_t> rejected{0};
   std::atomic<uint64_t> deadline_missed{0};
   std::atomic<uint64_t> incompatible_qos{0};
@@ -28,7 +31,7 @@ class EndpointCounters {
   void add_latency_us(double us);
 
   struct Snapshot {
-    uint64_t samples, lost, rejected, deadline_missed, incompatible_qos;
+    uint64_t samples, lost, joined_late, rejected, deadline_missed, incompatible_qos;
     int32_t matched;
     double rate_hz, latency_p50_us, latency_p99_us, latency_max_us;
   };

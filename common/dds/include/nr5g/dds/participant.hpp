@@ -11,7 +11,9 @@
 //   service's state needs no locking of its own.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -84,6 +86,12 @@ class ReaderListenerBase : public fdds::DataReaderListener {
   void on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) override;
 
  protected:
+  /// Streams: the first message of each writer tells what this reader
+  /// missed of it (its header.seq, counted from 0): counted as joined_late
+  /// and logged. Called from the receive thread only.
+  void note_writer(const fdds::SampleInfo& info, uint32_t seq);
+  std::mutex writers_mutex_;
+  std::set<std::array<uint8_t, 16>> writers_;
   std::shared_ptr<EndpointCounters> c_;
   log::RateLimiter deadline_log_;
   log::RateLimiter lost_log_;
@@ -157,13 +165,14 @@ class Reader {
   friend class Participant;
   class Listener : public detail::ReaderListenerBase {
    public:
-    Listener(std::shared_ptr<EndpointCounters> c, Callback cb, std::mutex* m)
-        : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m) {}
+    Listener(std::shared_ptr<EndpointCounters> c, Callback cb, std::mutex* m, bool stream)
+        : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m), stream_(stream) {}
     void on_data_available(fdds::DataReader* reader) override {
       fdds::SampleInfo info;
       while (reader->take_next_sample(&sample_, &info) ==
              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
+        if (stream_) note_writer(info, sample_.header().seq());
         ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns(), c_.get()};
         c_->samples.fetch_add(1, std::memory_order_relaxed);
         c_->add_latency_us(static_cast<double>(ri.receive_wall_ns - ri.source_wall_ns) * 1e-3);
@@ -185,6 +194,7 @@ class Reader {
     T sample_;
     Callback cb_;
     std::mutex* mutex_;
+    bool stream_;
     log::RateLimiter error_log_;
   };
   Reader(std::shared_ptr<EndpointCounters> c, std::weak_ptr<void> alive)
@@ -259,7 +269,8 @@ class Participant {
   std::unique_ptr<Reader<T>> reader(const TopicSpec& spec, typename Reader<T>::Callback cb) {
     auto counters = make_counters(spec.name, false);
     std::unique_ptr<Reader<T>> r(new Reader<T>(counters, alive_));
-    r->listener_ = std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_);
+    r->listener_ =
+        std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_, spec.stream());
     r->reader_ = create_reader(spec, topic_for<T>(spec.name), r->listener_.get());
     return r;
   }

@@ -2,11 +2,21 @@
 // (config/dds/qos.xml defines the intents; docs/topics.md is the table).
 #pragma once
 
+#include <string_view>
+
 namespace nr5g::dds {
 
 struct TopicSpec {
   const char* name;
   const char* intent;  // data_writer / data_reader profile name in qos.xml
+  /// A stream (every sample matters, from the first: sensors, epochs,
+  /// estimates), not state a late joiner takes the last of (latched,
+  /// status, progress). A stream reader counts what it missed of a writer
+  /// it matched late (EndpointCounters::joined_late).
+  constexpr bool stream() const {
+    const std::string_view i = intent;
+    return i != "latched" && i != "status" && i != "progress";
+  }
 };
 
 namespace topic {

@@ -92,12 +92,18 @@ struct StreamsContext {
   /// Samples DDS reported lost at the readers of the other processes
   /// (nr5g/status, latest report): process -> topic -> count, counts > 0 only.
   std::map<std::string, std::map<std::string, std::uint64_t>> dds_lost;
+  /// Messages a stream reader missed because it matched its writer late
+  /// (every process, this one included): process -> topic -> count.
+  std::map<std::string, std::map<std::string, std::uint64_t>> dds_joined_late;
+  /// Processes seen with more than one pid (restarted during the run).
+  std::vector<std::string> restarted;
 };
 
 /// streams.json: {"schema", "scenario", "profile", "wall_duration_s",
 /// "topics": {TOPIC: {...}}}; pose topics have "flags": {"any", NAME: count
 /// per kPoseFlagBits row, "bit<k>" for other bits that occurred},
-/// "dds_lost": {PROCESS: {TOPIC: count}}. Written through NAME.part; throws std::runtime_error.
+/// "dds_lost" and "dds_joined_late": {PROCESS: {TOPIC: count}}, "restarted":
+/// [PROCESS]. Written through NAME.part; throws std::runtime_error.
 std::string streams_json(const std::map<std::string, StreamStats>& topics, const StreamsContext& ctx);
 void write_streams_json(const std::string& path, const std::map<std::string, StreamStats>& topics,
                         const StreamsContext& ctx);
