@@ -54,3 +54,43 @@ TEST(Scenario, MissingNameIsReported) {
   const auto path = write_tmp("noname.yaml", "seed: 3\n");
   EXPECT_NE(error_of(path).find("name: required key is missing"), std::string::npos);
 }
+
+// `base:` - a scenario names a file it stands on (relative to itself); its
+// keys are merged over the base's, the base's profiles included.
+TEST(Scenario, BaseFileIsMergedUnderTheScenario) {
+  write_tmp("b_base.yaml",
+            "name: from_base\nseed: 7\nimu: {rate_hz: 200, noise: true}\nprofiles:\n  paper: {imu: {rate_hz: 100}}\n");
+  const auto path = write_tmp("b_top.yaml", "base: b_base.yaml\nname: top\nimu: {noise: false}\n");
+  const auto s = nr5g::load_scenario(path, "default");
+  EXPECT_EQ(s.name, "top");
+  EXPECT_EQ(s.seed, 7u) << "a key only the base has";
+  EXPECT_FALSE(s.root.child("imu").flag("noise")) << "the scenario's key wins";
+  EXPECT_EQ(s.root.child("imu").number("rate_hz", 1, 1000), 200.0) << "the rest of the base's map stays";
+  EXPECT_EQ(nr5g::load_scenario(path, "paper").root.child("imu").number("rate_hz", 1, 1000), 100.0)
+      << "the base's profiles apply";
+}
+
+TEST(Scenario, BaseErrorsNameTheFiles) {
+  const auto missing = write_tmp("b_missing.yaml", "base: nope.yaml\nname: m\n");
+  EXPECT_NE(error_of(missing).find("b_missing.yaml: base: no such file"), std::string::npos) << error_of(missing);
+  write_tmp("b_loop_a.yaml", "base: b_loop_b.yaml\nname: a\n");
+  const auto loop = write_tmp("b_loop_b.yaml", "base: b_loop_a.yaml\nname: b\n");
+  EXPECT_NE(error_of(loop).find("runs in a circle"), std::string::npos) << error_of(loop);
+  write_tmp("b_bad_base.yaml", "name: x\nimuu: {rate_hz: 200}\n");
+  const auto top = write_tmp("b_bad_top.yaml", "base: b_bad_base.yaml\nname: y\n");
+  EXPECT_NE(error_of(top).find("b_bad_top.yaml (over "), std::string::npos) << error_of(top);
+  EXPECT_NE(error_of(top).find("b_bad_base.yaml): imuu: unknown top-level section"), std::string::npos)
+      << error_of(top);
+}
+
+// The two paper scenarios stand on base/paper.yaml and add only the band.
+TEST(Scenario, PaperScenariosShareTheirBase) {
+  const auto fr1 = nr5g::load_scenario("paper_fr1", "default"), fr2 = nr5g::load_scenario("paper_fr2", "default");
+  EXPECT_EQ(fr1.root.child("radio").text("band"), "n78");
+  EXPECT_EQ(fr2.root.child("radio").text("band"), "n257");
+  EXPECT_EQ(fr1.root.child("channel").integer("seed", 0, 1 << 30), 11);
+  EXPECT_EQ(fr2.root.child("channel").integer("seed", 0, 1 << 30), 12);
+  EXPECT_EQ(fr1.root.child("channel").child("path_loss").text("model"), "eq13") << "from the base";
+  EXPECT_EQ(fr1.root.list("cells").size(), 5u);
+  EXPECT_EQ(nr5g::load_scenario("paper_fr2", "paper").root.child("ue_receiver").text("profile"), "paper");
+}

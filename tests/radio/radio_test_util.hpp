@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "nr5g/common/config.hpp"
+#include "nr5g/common/scenario.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/prs.hpp"
 
@@ -36,7 +37,8 @@ inline std::vector<CellConfig> paper_cells() {
 }
 
 inline config::Node scenario(const std::string& name) {
-  return config::Node::load_file(std::string(NR5G_SCENARIO_DIR) + "/" + name);
+  // Through the loader: a scenario's `base:` file is merged under it.
+  return load_scenario(std::string(NR5G_SCENARIO_DIR) + "/" + name, "default").root;
 }
 
 /// Y_k = a·exp(−j2π k Δf τ)·r_k + CN(0,1) with |a|² = SNR_out / N_RE.

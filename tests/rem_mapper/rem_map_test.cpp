@@ -1,5 +1,6 @@
 // REM layers: the prior equals the emulator's deterministic RSSI, input
 // validation, tiles, exports, the BEB's pose buffer and solve cadence.
+#include "nr5g/common/scenario.hpp"
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -26,19 +27,17 @@ bool same_tile(const TileView& a, const TileView& b) {
 
 TEST(RemConfig, ParsesEveryScenarioAndRejectsUnknownKeys) {
   for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2"}) {
-    const config::Node root =
-        config::Node::load_file(std::string(NR5G_SCENARIO_DIR) + "/" + name + ".yaml");
+    const config::Node root = load_scenario(name, "default").root;
     const RemConfig c = parse_rem_config(root);
     EXPECT_EQ(c.profile, Profile::Default) << name;
     EXPECT_GT(c.rssi_sigma_db, 0.0);
     // The paper profile selects the GA and IDW.
-    const config::Node paper = root.merged_with(root.child("profiles").child("paper"));
+    const config::Node paper = load_scenario(name, "paper").root;
     const RemConfig p = parse_rem_config(paper);
     EXPECT_EQ(p.profile, Profile::Paper) << name;
     EXPECT_EQ(p.interpolator, Interpolator::Idw) << name;
   }
-  const config::Node field =
-      config::Node::load_file(std::string(NR5G_SCENARIO_DIR) + "/field_fr1.yaml");
+  const config::Node field = load_scenario("field_fr1", "default").root;
   const RemConfig f = parse_rem_config(field);
   EXPECT_EQ(f.path_loss, radio::PathLossModel::RmaLos);  // the scenario's channel.path_loss
   EXPECT_NEAR(f.tap_power_linear, 1.0 + std::pow(10, -0.8) + std::pow(10, -1.2) + std::pow(10, -1.8), 1e-12);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nr5g/radio/link_budget.hpp"
+#include "nr5g/common/scenario.hpp"
 #include "nr5g/radio/path_loss.hpp"
 #include "nr5g/radio/prs.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
@@ -16,7 +17,7 @@
 namespace nr5g::rem_mapper::test {
 
 inline config::Node smoke_root() {
-  return config::Node::load_file(std::string(NR5G_SCENARIO_DIR) + "/smoke.yaml");
+  return load_scenario(std::string(NR5G_SCENARIO_DIR) + "/smoke.yaml", "default").root;
 }
 
 struct Scene {

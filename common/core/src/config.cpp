@@ -68,6 +68,11 @@ Node Node::merged_with(const Node& overlay) const {
   return Node(deep_merge(node_, overlay.node_), source_, path_);
 }
 
+Node Node::layered_over(const Node& base) const {
+  return Node(deep_merge(base.node_, node_), std::make_shared<const std::string>(*source_ + " (over " + *base.source_ + ")"),
+              path_);
+}
+
 std::string Node::full(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }

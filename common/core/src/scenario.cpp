@@ -9,7 +9,7 @@ namespace {
 // Top-level sections and who owns them (docs/configuration.md).
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> s{
-      "name", "description", "seed", "robot_id", "duration_s", "profiles", "ue",
+      "base", "name", "description", "seed", "robot_id", "duration_s", "profiles", "ue",
       // robot_sim
       "world", "trajectory", "imu", "wheel_odom", "ground_truth", "replay",
       // gnb_emulator / ue_receiver (radio)
@@ -19,6 +19,23 @@ const std::vector<std::string>& known_sections() {
       // evaluation
       "evaluation"};
   return s;
+}
+
+/// The file with its `base:` chain applied: each file's keys over its
+/// base's (a path relative to the file), at most four deep, no cycles.
+config::Node load_layered(const std::string& path, std::vector<std::string>& chain) {
+  namespace fs = std::filesystem;
+  const std::string canonical = fs::weakly_canonical(path).string();
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end())
+    throw config::ConfigError(path + ": `base:` chain runs in a circle (" + chain.front() + " ...)");
+  if (chain.size() >= 4) throw config::ConfigError(path + ": `base:` chain deeper than 4 files");
+  chain.push_back(canonical);
+  config::Node file = config::Node::load_file(path);
+  if (!file.has("base")) return file;
+  const std::string rel = file.text("base");
+  const std::string base_path = (fs::path(path).parent_path() / rel).string();
+  if (!fs::exists(base_path)) throw config::ConfigError(file.where("base") + ": no such file " + base_path);
+  return file.layered_over(load_layered(base_path, chain));
 }
 
 }  // namespace
@@ -35,7 +52,9 @@ Scenario load_scenario(const std::string& file, const std::string& profile) {
   if (std::find(profiles.begin(), profiles.end(), profile) == profiles.end())
     throw config::ConfigError("profile '" + profile + "' is not one of {default, paper}");
   const std::string path = scenario_path(file);
-  config::Node base = config::Node::load_file(path);
+  std::vector<std::string> chain;
+  config::Node base = load_layered(path, chain);
+  base.ignore("base");
   config::Node root = base;
   if (base.has("profiles")) {
     config::Node all = base.child("profiles");

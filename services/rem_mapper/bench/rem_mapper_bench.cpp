@@ -13,6 +13,7 @@
 #include <string>
 
 #include "nr5g/rem_mapper/rem_mapper.hpp"
+#include "nr5g/common/scenario.hpp"
 
 using namespace nr5g;
 using namespace nr5g::rem_mapper;
@@ -26,8 +27,7 @@ struct Scene {
 };
 
 Scene load(Interpolator interp) {
-  const config::Node root = config::Node::load_file(std::string(NR5G_SOURCE_DIR) +
-                                                    "/config/scenarios/paper_fr1.yaml");
+  const config::Node root = load_scenario("paper_fr1", "default").root;
   Scene s;
   s.radio = radio::parse_radio(root);
   s.cells = radio::parse_cells(root, s.radio);

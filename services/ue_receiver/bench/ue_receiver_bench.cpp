@@ -10,6 +10,7 @@
 #include <string>
 
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
+#include "nr5g/common/scenario.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
 using namespace nr5g;
@@ -24,8 +25,7 @@ struct Scenario {
 };
 
 Scenario load(const std::string& name, bool paper) {
-  const config::Node root = config::Node::load_file(std::string(NR5G_SOURCE_DIR) +
-                                                    "/config/scenarios/" + name + ".yaml");
+  const config::Node root = load_scenario(name, "default").root;
   Scenario s;
   s.radio = radio::parse_radio(root);
   s.cells = radio::parse_cells(root, s.radio);

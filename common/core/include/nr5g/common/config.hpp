@@ -34,6 +34,9 @@ class Node {
   /// Deep-merges `overlay` onto a copy of this node (maps merge key by key,
   /// everything else is replaced). Used for profile overrides in scenarios.
   Node merged_with(const Node& overlay) const;
+  /// This file's keys over `base` (merged as merged_with); messages name
+  /// this file and the base it stands on.
+  Node layered_over(const Node& base) const;
 
   bool has(const std::string& key) const;
   /// A required map-valued child.
