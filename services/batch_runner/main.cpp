@@ -25,6 +25,7 @@
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
 #include "nr5g/nav/replay_ekf.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
@@ -94,29 +95,24 @@ struct SolverComparison {
   }
 };
 
-Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double duration_s,
+Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, double duration_s,
                const std::string& export_csv, bool compare_rssi) {
-  const auto sim_cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
-  const auto radio = nr5g::radio::parse_radio(scenario.root);
-  const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
-  nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, nr5g::gnb_emulator::parse_channel(scenario.root));
+  const nr5g::Scenario& scenario = run.scenario;
+  const auto& sim_cfg = run.sim;
+  const auto& cells = run.cells;
+  nr5g::gnb_emulator::GnbEmulator emulator(run.radio, cells, run.channel);
   nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
-  const auto rx_cfg = nr5g::ue_receiver::parse_ue_receiver(scenario.root);
-  nr5g::ue_receiver::UeReceiver receiver(radio, cells, rx_cfg);
-  const bool tdoa = rx_cfg.ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
-  auto ekf_cfg = nr5g::nav::parse_ekf_config(scenario.root);
-  ekf_cfg.p_AinB = scenario.p_AinB;
-  nr5g::nav::ReplayEkf ekf(ekf_cfg);  // the same late-input handling as the pose_fusion service
-  auto fg_cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
-  fg_cfg.p_AinB = scenario.p_AinB;
-  const bool loose = fg_cfg.coupling == nr5g::factor_graph::Coupling::Loose;
-  nr5g::factor_graph::FixedLagSmoother smoother(fg_cfg);
-  const auto rem_cfg = nr5g::rem_mapper::parse_rem_config(scenario.root);
-  nr5g::rem_mapper::RemMapper rem(rem_cfg, radio, cells, ekf_cfg, scenario.p_AinB, scenario.seed);
+  nr5g::ue_receiver::UeReceiver receiver(run.radio, cells, run.rx);
+  const bool tdoa = run.tdoa();
+  nr5g::nav::ReplayEkf ekf(run.ekf);  // the same late-input handling as the pose_fusion service
+  const bool loose = run.smoother.coupling == nr5g::factor_graph::Coupling::Loose;
+  nr5g::factor_graph::FixedLagSmoother smoother(run.smoother);
+  const auto& rem_cfg = run.rem;
+  nr5g::rem_mapper::RemMapper rem(rem_cfg, run.radio, cells, run.ekf, scenario.p_AinB, scenario.seed);
   SolverComparison cmp;
 
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
-  nr5g::eval::write_segments(out, scenario);  // the prior/post split, as the evaluator service writes it
+  nr5g::eval::write_segments(out, scenario, run.sim);  // the prior/post split, as the evaluator service writes it
   const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
   const nr5g::time::Ns end_ns = limit_s > 0 ? nr5g::time::from_sec(limit_s) : INT64_MAX;
   CutSource source(nr5g::sim::make_sim_source(sim_cfg), end_ns);
@@ -242,7 +238,8 @@ Counts run_one(const nr5g::Scenario& scenario, const std::string& out, double du
   gt_antenna.close();
   bound.close();
   try {  // the radio-inertial bound of this trajectory (docs/evaluation.md, "PCRB")
-    const std::size_t k = nr5g::eval::write_pcrb(out, scenario);
+    const std::size_t k =
+        nr5g::eval::write_pcrb(out, scenario.name, nr5g::pipeline::pcrb_model(run));
     spdlog::info("pcrb.csv: {} samples", k);
   } catch (const std::exception& e) {
     spdlog::error("pcrb.csv not written: {}", e.what());
@@ -291,9 +288,10 @@ int main(int argc, char** argv) {
   try {
     for (const auto& scenario_name : scenarios) {
       for (const auto& profile : profiles) {
-        const nr5g::Scenario scenario = nr5g::load_scenario(scenario_name, profile);
+        const nr5g::pipeline::RunConfig run = nr5g::pipeline::load_run_config(scenario_name, profile);
+        const nr5g::Scenario& scenario = run.scenario;
         const auto t0 = nr5g::time::steady_now_ns();
-        const Counts n = run_one(scenario, out, duration_s, export_csv, compare_rssi);
+        const Counts n = run_one(run, out, duration_s, export_csv, compare_rssi);
         spdlog::info("{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
                      "{} localizations, {} RSSI poses in {:.1f} s -> {}",
                      scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes, n.poses, n.localizations,

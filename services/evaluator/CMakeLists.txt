@@ -1,5 +1,5 @@
 add_subdirectory(core)
 add_executable(evaluator main.cpp)
-target_link_libraries(evaluator PRIVATE nr5g::evaluator_core nr5g::dds nr5g_warnings)
+target_link_libraries(evaluator PRIVATE nr5g::pipeline nr5g::evaluator_core nr5g::dds nr5g_warnings)
 add_executable(nr5g_report report_main.cpp)
 target_link_libraries(nr5g_report PRIVATE nr5g::evaluator_core nr5g_warnings)

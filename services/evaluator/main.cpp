@@ -20,6 +20,7 @@
 #include "nr5g/evaluator/segments.hpp"
 #include "nr5g/evaluator/stream_stats.hpp"
 #include "nr5g/evaluator/tum.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 namespace {
 
@@ -59,10 +60,11 @@ int main(int argc, char** argv) {
   service.cli().add_option("--out,-o", out, "run directory (results/<run>)")->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
     const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
     // The prior/post split travels with the run, so nr5g_report needs no config.
     try {
-      nr5g::eval::write_segments(out, scenario);
+      nr5g::eval::write_segments(out, scenario, run.sim);
     } catch (const std::exception& e) {
       spdlog::warn("segments.json not written ({}): nr5g_report falls back to the scenario config", e.what());
     }
@@ -232,7 +234,8 @@ int main(int argc, char** argv) {
     // took minutes); the stacks give the evaluator the time.
     if (std::ifstream(layout.scenario_dir() + "/bound.csv")) {
       try {
-        spdlog::info("pcrb.csv: {} samples", nr5g::eval::write_pcrb(out, scenario));
+        spdlog::info("pcrb.csv: {} samples",
+                     nr5g::eval::write_pcrb(out, scenario.name, nr5g::pipeline::pcrb_model(run)));
       } catch (const std::exception& e) {
         spdlog::error("pcrb.csv not written: {}", e.what());
       }

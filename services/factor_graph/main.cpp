@@ -18,8 +18,7 @@
 #include "nr5g/dds/status.hpp"
 #include "nr5g/factor_graph/smoother.hpp"
 #include "nr5g/nav_msg/convert.hpp"
-#include "nr5g/radio/cells.hpp"
-#include "nr5g/ue_receiver/ue_receiver.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("factor_graph", "nr5g-sam factor_graph: the NR5G-SAM fixed-lag smoother (FEB)");
@@ -40,13 +39,11 @@ int main(int argc, char** argv) {
       "an epoch before (its nr5g/progress), so each RSSI pose meets the same keyframe on any machine");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    auto cfg = nr5g::factor_graph::parse_smoother_config(scenario.root);
-    cfg.p_AinB = scenario.p_AinB;
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
+    const auto& cfg = run.smoother;
     const bool loose = cfg.coupling == nr5g::factor_graph::Coupling::Loose;
-    const bool tdoa =
-        nr5g::ue_receiver::parse_ue_receiver(scenario.root).ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
-    const int64_t epoch_ns =
-        static_cast<int64_t>(std::llround(1e9 / nr5g::radio::parse_radio(scenario.root).epoch_hz));
+    const bool tdoa = run.tdoa();
+    const int64_t epoch_ns = run.epoch_ns();
     nr5g::factor_graph::FixedLagSmoother smoother(cfg);
 
     nr5g::dds::Participant participant("factor_graph", service.args().dds);

@@ -12,6 +12,7 @@
 #include "nr5g/gnb_emulator/epoch_scheduler.hpp"
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/radio_msg/convert.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("gnb_emulator", "nr5g-sam gnb_emulator: 5G NR cells, PRS and CSI-RSSI at the UE");
@@ -19,10 +20,10 @@ int main(int argc, char** argv) {
   service.cli().add_option("--out,-o", out, "run directory: write <out>/<scenario>/bound.csv (empty: none)");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    const auto radio = nr5g::radio::parse_radio(scenario.root);
-    const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
-    const auto channel = nr5g::gnb_emulator::parse_channel(scenario.root);
-    nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, channel);
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
+    const auto& radio = run.radio;
+    const auto& cells = run.cells;
+    nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, run.channel);
     nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
     std::unique_ptr<nr5g::gnb_emulator::BoundWriter> bound;
     if (!out.empty()) bound = std::make_unique<nr5g::gnb_emulator::BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);

@@ -13,6 +13,7 @@
 #include "nr5g/dds/status.hpp"
 #include "nr5g/nav/replay_ekf.hpp"
 #include "nr5g/nav_msg/convert.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("pose_fusion", "nr5g-sam pose_fusion: EKF of IMU, wheel odometry and 5G fixes (UEB)");
@@ -25,8 +26,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    auto cfg = nr5g::nav::parse_ekf_config(scenario.root);
-    cfg.p_AinB = scenario.p_AinB;
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
+    const auto& cfg = run.ekf;
     nr5g::nav::ReplayEkf ekf(cfg);
 
     nr5g::dds::Participant participant("pose_fusion", service.args().dds);

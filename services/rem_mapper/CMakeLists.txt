@@ -9,6 +9,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(rem_mapper main.cpp)
-  target_link_libraries(rem_mapper PRIVATE nr5g::rem_mapper_core nr5g::nav_msg nr5g::radio_msg
+  target_link_libraries(rem_mapper PRIVATE nr5g::pipeline nr5g::rem_mapper_core nr5g::nav_msg nr5g::radio_msg
     nr5g::dds nr5g_warnings)
 endif()

@@ -25,6 +25,7 @@
 #include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 namespace {
 
@@ -71,10 +72,10 @@ int main(int argc, char** argv) {
                            "(default with --out: <out>/<scenario>/<profile>/rem/radio_map.rem; 'none': no persistence)");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    const auto radio = nr5g::radio::parse_radio(scenario.root);
-    const rm::RemConfig cfg = rm::parse_rem_config(scenario.root);
-    auto ekf_cfg = nr5g::nav::parse_ekf_config(scenario.root);
-    ekf_cfg.p_AinB = scenario.p_AinB;
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
+    const auto& radio = run.radio;
+    const rm::RemConfig& cfg = run.rem;
+    const auto& ekf_cfg = run.ekf;
     const std::string rem_dir = out.empty() ? "" : out + "/" + scenario.name + "/" + scenario.profile + "/rem";
     if (map_path.empty() && !rem_dir.empty()) map_path = rem_dir + "/radio_map.rem";
     if (map_path == "none") map_path.clear();

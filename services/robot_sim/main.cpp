@@ -15,6 +15,7 @@
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
@@ -63,7 +64,8 @@ int main(int argc, char** argv) {
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     // Parse (and so validate) the configuration before touching DDS.
-    const nr5g::sim::RobotSimConfig cfg = nr5g::sim::parse_robot_sim_config(scenario.root);
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
+    const nr5g::sim::RobotSimConfig& cfg = run.sim;
     std::unique_ptr<nr5g::sim::SensorSource> source;
     nr5g::time::Ns end_ns = 0;
     if (replay_dir.empty()) {

@@ -20,6 +20,7 @@
 #include "nr5g/ue_receiver/epoch_assembler.hpp"
 #include "nr5g/ue_receiver/fix_quality.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 
 namespace {
 
@@ -38,12 +39,13 @@ int main(int argc, char** argv) {
       "the PRS samples (empty: off; a lossy or reordering link breaks it, docs/running.md)");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
-    const auto radio = nr5g::radio::parse_radio(scenario.root);
-    const auto cfg = nr5g::ue_receiver::parse_ue_receiver(scenario.root);
+    const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
+    const auto& radio = run.radio;
+    const auto& cfg = run.rx;
     // The cells come from nr5g/cell_info, as a real UE learns them; the
     // scenario's `cells:` belong to gnb_emulator.
-    const bool tdoa = cfg.ls.model == nr5g::ue_receiver::RangeModel::Tdoa;
-    const int64_t period_ns = static_cast<int64_t>(std::llround(1e9 / radio.epoch_hz));
+    const bool tdoa = run.tdoa();
+    const int64_t period_ns = run.epoch_ns();
     nr5g::ue_receiver::UeReceiver receiver(radio, {}, cfg);
     nr5g::ue_receiver::EpochAssembler assembler(0);
     std::map<uint32_t, nr5g::radio::CellConfig> cells;

@@ -7,4 +7,4 @@ target_include_directories(nr5g_evaluator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 # pcrb.cpp: the trajectory (robot_sim), the INS error model (pose_fusion), the
 # cells (radio) and the sync-error model (gnb_emulator); all DDS-free cores.
 target_link_libraries(nr5g_evaluator_core PUBLIC nr5g::common nr5g::robot_sim_core PRIVATE
-  nr5g::nav nr5g::radio nr5g::gnb_emulator_core nlohmann_json::nlohmann_json nr5g_warnings)
+  nr5g::nav nlohmann_json::nlohmann_json nr5g_warnings)

@@ -8,11 +8,9 @@
 
 #include <Eigen/Dense>
 
-#include "nr5g/gnb_emulator/channel_config.hpp"
 #include "nr5g/nav/measurement_models.hpp"
 #include "nr5g/nav/nav_state.hpp"
 #include "nr5g/nav/so3.hpp"
-#include "nr5g/radio/cells.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
 #include "numeric_csv.hpp"
 #include "write_file.hpp"
@@ -49,21 +47,6 @@ std::vector<RangeBoundEpoch> read_range_bounds(const std::string& bound_csv) {
     out.push_back(std::move(e));
   }
   return out;
-}
-
-PcrbModel pcrb_model_of(const Scenario& scenario) {
-  PcrbModel m;
-  m.sim = sim::parse_robot_sim_config(scenario.root);
-  const auto radio = radio::parse_radio(scenario.root);
-  for (const auto& c : radio::parse_cells(scenario.root, radio)) m.gnb[c.gnb_id] = c.p_GinW;
-  const auto ch = gnb_emulator::parse_channel(scenario.root);
-  constexpr double kC = 299792458.0;
-  m.sync_static_sigma_m = kC * 1e-9 * ch.sync_static_sigma_ns;
-  m.sync_drift_sigma_m = kC * 1e-9 * ch.sync_drift_sigma_ns;
-  m.sync_drift_tau_s = ch.sync_drift_time_constant_s;
-  m.p_AinB = scenario.p_AinB;
-  if (scenario.duration_s > 0) m.end_ns = time::from_sec(scenario.duration_s);
-  return m;
 }
 
 std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::vector<RangeBoundEpoch>& epochs) {
@@ -246,10 +229,9 @@ PcrbStats pcrb_rms(const std::vector<PcrbSample>& s, time::Ns t_from, time::Ns t
   return st;
 }
 
-std::size_t write_pcrb(const std::string& run_dir, const Scenario& scenario) {
-  const std::string sdir = run_dir + "/" + scenario.name;
+std::size_t write_pcrb(const std::string& run_dir, const std::string& scenario_name, PcrbModel model) {
+  const std::string sdir = run_dir + "/" + scenario_name;
   const auto epochs = read_range_bounds(sdir + "/bound.csv");
-  PcrbModel model = pcrb_model_of(scenario);
   // A run cut short (batch_runner --duration) ends with its last epoch.
   if (!epochs.empty() && (model.end_ns == 0 || epochs.back().stamp_ns < model.end_ns))
     model.end_ns = epochs.back().stamp_ns;

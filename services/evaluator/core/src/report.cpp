@@ -57,7 +57,8 @@ Segments find_segments(const fs::path& sdir) {
   const std::string cfg = scenario_path(name);
   if (!fs::exists(cfg)) return {};
   try {
-    Segments s = segments_of(load_scenario(cfg, "default"));
+    const Scenario sc = load_scenario(cfg, "default");
+    Segments s = segments_of(sc.name, sim::parse_robot_sim_config(sc.root));
     s.source = cfg + " (no segments.json in the run: the config as it is now)";
     return s;
   } catch (const std::exception&) {

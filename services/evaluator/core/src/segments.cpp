@@ -20,14 +20,13 @@ constexpr const char* kRule =
     "robot_sim Trajectory::split_ns)";
 }  // namespace
 
-Segments segments_of(const Scenario& scenario) {
-  const auto cfg = sim::parse_robot_sim_config(scenario.root);
+Segments segments_of(const std::string& scenario_name, const sim::RobotSimConfig& cfg) {
   const sim::Trajectory traj(cfg);
   Segments s;
   s.known = true;
   s.split_ns = traj.split_ns();
   s.barn_x_min_m = cfg.world.barn_x_min_m;
-  s.source = "robot_sim trajectory of scenario " + scenario.name;
+  s.source = "robot_sim trajectory of scenario " + scenario_name;
   return s;
 }
 
@@ -58,9 +57,9 @@ Segments read_segments_json(const std::string& path) {
   }
 }
 
-void write_segments(const std::string& run_dir, const Scenario& scenario) {
+void write_segments(const std::string& run_dir, const Scenario& scenario, const sim::RobotSimConfig& sim) {
   const ResultsLayout layout{run_dir, scenario.name, scenario.profile};
-  write_segments_json(layout.scenario_dir() + "/segments.json", segments_of(scenario));
+  write_segments_json(layout.scenario_dir() + "/segments.json", segments_of(scenario.name, sim));
 }
 
 }  // namespace nr5g::eval

@@ -68,9 +68,8 @@ struct PcrbModel {
   double prior_attitude_sigma_rad = 3.0;
 };
 
-/// The model of a scenario: robot_sim, cells, channel sync error, lever arm,
-/// duration. Throws config::ConfigError like those services do.
-PcrbModel pcrb_model_of(const Scenario& scenario);
+// The model of a scenario (robot_sim, cells, channel sync error, lever arm,
+// duration) is built from its parsed configuration: pipeline::pcrb_model().
 
 /// The bound at one IMU stamp (after that stamp's epoch, if any).
 struct PcrbSample {
@@ -104,6 +103,6 @@ PcrbStats pcrb_rms(const std::vector<PcrbSample>& s, time::Ns t_from = INT64_MIN
 
 /// <run>/<scenario>/bound.csv -> <run>/<scenario>/pcrb.csv. Returns the
 /// sample count; throws (naming the file) when bound.csv is unreadable.
-std::size_t write_pcrb(const std::string& run_dir, const Scenario& scenario);
+std::size_t write_pcrb(const std::string& run_dir, const std::string& scenario_name, PcrbModel model);
 
 }  // namespace nr5g::eval

@@ -12,6 +12,7 @@
 
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/common/time.hpp"
+#include "nr5g/robot_sim/config.hpp"
 
 namespace nr5g::eval {
 
@@ -22,9 +23,9 @@ struct Segments {
   std::string source;          // where the split came from (file or config)
 };
 
-/// The scenario's split, from its robot_sim configuration.
-/// Throws config::ConfigError like robot_sim does on a bad trajectory.
-Segments segments_of(const Scenario& scenario);
+/// The scenario's split, from its robot_sim configuration (parsed once by
+/// the caller: pipeline::RunConfig::sim).
+Segments segments_of(const std::string& scenario_name, const sim::RobotSimConfig& sim);
 
 /// <scenario>/segments.json: {"schema", "split_ns", "split_s", "barn_x_min_m", "rule"}.
 /// Written through NAME.part and renamed; throws std::runtime_error.
@@ -32,8 +33,8 @@ void write_segments_json(const std::string& path, const Segments& segments);
 /// Throws std::runtime_error naming the file on a missing or malformed key.
 Segments read_segments_json(const std::string& path);
 
-/// segments_of(scenario) into <run>/<scenario>/segments.json: one call for
-/// the evaluator service and the batch runner.
-void write_segments(const std::string& run_dir, const Scenario& scenario);
+/// segments_of() into <run>/<scenario>/segments.json: one call for the
+/// evaluator service and the batch runner.
+void write_segments(const std::string& run_dir, const Scenario& scenario, const sim::RobotSimConfig& sim);
 
 }  // namespace nr5g::eval

@@ -1,0 +1,54 @@
+// RunConfig: every section of a scenario parsed once, the facts one stage
+// needs from another resolved in one place.
+#include <cmath>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "nr5g/pipeline/run_config.hpp"
+
+namespace {
+
+using nr5g::pipeline::load_run_config;
+
+std::string error_of(const std::string& path) {
+  try {
+    load_run_config(path, "default");
+  } catch (const nr5g::config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(RunConfig, EveryShippedScenarioParsesInBothProfiles) {
+  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2"})
+    for (const char* profile : {"default", "paper"}) {
+      const auto run = load_run_config(name, profile);
+      EXPECT_EQ(run.scenario.name, name);
+      EXPECT_EQ(run.cells.size(), 5u) << name;
+      EXPECT_EQ(run.smoother.coupling == nr5g::factor_graph::Coupling::Loose, std::string(profile) == "paper")
+          << name << " " << profile;
+    }
+}
+
+TEST(RunConfig, ResolvesWhatOneStageNeedsFromAnother) {
+  const auto fr2 = load_run_config("paper_fr2", "default");
+  EXPECT_EQ(fr2.epoch_ns(), static_cast<nr5g::time::Ns>(std::llround(1e9 / 35.0))) << "radio.epoch_hz: 35";
+  EXPECT_FALSE(fr2.tdoa()) << "ue_receiver.multilateration.mode: toa";
+  // The antenna lever arm (ue.lever_arm_m) reaches both estimators.
+  EXPECT_EQ(fr2.ekf.p_AinB, fr2.scenario.p_AinB);
+  EXPECT_EQ(fr2.smoother.p_AinB, fr2.scenario.p_AinB);
+  EXPECT_EQ(fr2.scenario.p_AinB.z(), 1.0);
+}
+
+// Every process parses every section: a typo in one stage's section stops
+// all of them at start, naming file and key.
+TEST(RunConfig, ATypoInAnySectionIsReportedByName) {
+  const std::string path = testing::TempDir() + "/run_config_typo.yaml";
+  std::ofstream(path) << "base: " << nr5g::scenario_path("smoke") << "\nrem_mapper: {resolutoin_m: 5}\n";
+  const std::string e = error_of(path);
+  EXPECT_NE(e.find("rem_mapper.resolutoin_m"), std::string::npos) << e;
+  EXPECT_NE(e.find("run_config_typo.yaml"), std::string::npos) << e;
+}
