@@ -1,4 +1,4 @@
-#include "nr5g/factor_graph/smoother.hpp"
+#include "nr5g/factor_graph/smoother_config.hpp"
 
 namespace nr5g::factor_graph {
 
