@@ -7,9 +7,12 @@
 
 namespace {
 
+// smoke with one section changed: every process parses the whole scenario
+// (pipeline::RunConfig), so the rest must be a complete one.
 std::string scenario_with(const std::string& name, const std::string& extra) {
   const std::string path = testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(path) << "name: " << name << "\n" << extra;
+  std::ofstream(path) << "base: " << NR5G_SOURCE_DIR << "/config/scenarios/smoke.yaml\nname: " << name << "\n"
+                      << extra;
   return path;
 }
 
@@ -28,6 +31,14 @@ TEST(ServiceConfig, RobotSimRejectsUnknownKeyNamingIt) {
   const auto [code, out] = nr5g::test::run({nr5g::test::bin("robot_sim"), "--scenario", path, "--domain", "123"});
   EXPECT_EQ(code, 2) << out;
   EXPECT_NE(out.find("wheel_odom.rate_hzz"), std::string::npos) << out;
+}
+
+// A typo in another stage's section stops this process too, naming it.
+TEST(ServiceConfig, RobotSimRejectsATypoInTheReceiversSection) {
+  const auto path = scenario_with("bad_rx_key", "ue_receiver:\n  min_gnbz: 3\n");
+  const auto [code, out] = nr5g::test::run({nr5g::test::bin("robot_sim"), "--scenario", path, "--domain", "123"});
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_NE(out.find("ue_receiver.min_gnbz"), std::string::npos) << out;
 }
 
 TEST(ServiceConfig, MissingScenarioFileIsNamed) {

@@ -2,9 +2,11 @@
 // needs from another resolved in one place.
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "nr5g/pipeline/key_reference.hpp"
 #include "nr5g/pipeline/run_config.hpp"
 
 namespace {
@@ -51,4 +53,17 @@ TEST(RunConfig, ATypoInAnySectionIsReportedByName) {
   const std::string e = error_of(path);
   EXPECT_NE(e.find("rem_mapper.resolutoin_m"), std::string::npos) << e;
   EXPECT_NE(e.find("run_config_typo.yaml"), std::string::npos) << e;
+}
+
+// docs/configuration-keys.md is what the parsers read, regenerated.
+TEST(KeyReference, TheCheckedInReferenceIsCurrent) {
+  const std::string ref = nr5g::pipeline::key_reference(std::string(NR5G_SOURCE_DIR) + "/config/scenarios");
+  for (const char* key : {"`ue_receiver.toa.oversample` | integer", "`cells[].position_m` | numbers[2]",
+                          "`channel.seed` | integer", "`factor_graph.coupling` | choice", "`ue.lever_arm_m`"})
+    EXPECT_NE(ref.find(key), std::string::npos) << key << "\n" << ref;
+  std::ifstream in(std::string(NR5G_SOURCE_DIR) + "/docs/configuration-keys.md");
+  std::stringstream doc;
+  doc << in.rdbuf();
+  EXPECT_EQ(doc.str(), ref) << "docs/configuration-keys.md is stale: build/bin/nr5g_config_keys > "
+                               "docs/configuration-keys.md";
 }

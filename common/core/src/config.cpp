@@ -1,5 +1,7 @@
 #include "nr5g/common/config.hpp"
 
+#include <regex>
+
 #include <cmath>
 #include <sstream>
 
@@ -30,7 +32,22 @@ YAML::Node deep_merge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
+std::map<std::string, KeyUse>* g_keys = nullptr;
+
+std::string range_text(double lo, double hi) { return "[" + fmt_num(lo) + ", " + fmt_num(hi) + "]"; }
+
 }  // namespace
+
+void record_keys(std::map<std::string, KeyUse>* into) { g_keys = into; }
+
+void Node::note(const std::string& key, const char* type, std::string allowed, const char* unit,
+                const std::string* fallback) const {
+  if (!g_keys) return;
+  static const std::regex index("\\[[0-9]+\\]");
+  const std::string path = std::regex_replace(full(key), index, "[]");
+  KeyUse u{type, std::move(allowed), unit ? unit : "", fallback ? *fallback : "", fallback == nullptr};
+  g_keys->emplace(path, std::move(u));  // the first reading names it (a default before a required read)
+}
 
 Node::Node(YAML::Node node, std::shared_ptr<const std::string> source, std::string path)
     : node_(std::move(node)),
@@ -133,6 +150,7 @@ std::vector<std::string> Node::keys() const {
 }
 
 double Node::number(const std::string& key, double lo, double hi, const char* unit) const {
+  note(key, "number", range_text(lo, hi), unit, nullptr);
   YAML::Node n = get_required(key);
   double v = 0.0;
   try {
@@ -150,6 +168,8 @@ double Node::number(const std::string& key, double lo, double hi, const char* un
 
 double Node::number(const std::string& key, double lo, double hi, double fallback,
                     const char* unit) const {
+  const std::string d = fmt_num(fallback);
+  note(key, "number", range_text(lo, hi), unit, &d);
   if (!has(key)) {
     used_->insert(key);
     return fallback;
@@ -158,6 +178,7 @@ double Node::number(const std::string& key, double lo, double hi, double fallbac
 }
 
 int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi) const {
+  note(key, "integer", "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "", nullptr);
   YAML::Node n = get_required(key);
   int64_t v = 0;
   try {
@@ -173,6 +194,8 @@ int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi) const {
 }
 
 int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi, int64_t fallback) const {
+  const std::string d = std::to_string(fallback);
+  note(key, "integer", "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "", &d);
   if (!has(key)) {
     used_->insert(key);
     return fallback;
@@ -181,6 +204,7 @@ int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi, int64_t fa
 }
 
 bool Node::flag(const std::string& key) const {
+  note(key, "flag", "true, false", "", nullptr);
   YAML::Node n = get_required(key);
   try {
     if (!n.IsScalar()) throw YAML::Exception(YAML::Mark(), "");
@@ -191,6 +215,8 @@ bool Node::flag(const std::string& key) const {
 }
 
 bool Node::flag(const std::string& key, bool fallback) const {
+  const std::string d = fallback ? "true" : "false";
+  note(key, "flag", "true, false", "", &d);
   if (!has(key)) {
     used_->insert(key);
     return fallback;
@@ -199,12 +225,14 @@ bool Node::flag(const std::string& key, bool fallback) const {
 }
 
 std::string Node::text(const std::string& key) const {
+  note(key, "text", "", "", nullptr);
   YAML::Node n = get_required(key);
   if (!n.IsScalar()) fail(key, "must be a string, got " + describe(n));
   return n.Scalar();
 }
 
 std::string Node::text(const std::string& key, const std::string& fallback) const {
+  note(key, "text", "", "", &fallback);
   if (!has(key)) {
     used_->insert(key);
     return fallback;
@@ -213,6 +241,9 @@ std::string Node::text(const std::string& key, const std::string& fallback) cons
 }
 
 std::string Node::choice(const std::string& key, std::initializer_list<const char*> allowed) const {
+  std::string all;
+  for (const char* a : allowed) all += (all.empty() ? "" : ", ") + std::string(a);
+  note(key, "choice", all, "", nullptr);
   const std::string v = text(key);
   std::string list;
   for (const char* a : allowed) {
@@ -224,6 +255,9 @@ std::string Node::choice(const std::string& key, std::initializer_list<const cha
 
 std::string Node::choice(const std::string& key, std::initializer_list<const char*> allowed,
                          const std::string& fallback) const {
+  std::string all;
+  for (const char* a : allowed) all += (all.empty() ? "" : ", ") + std::string(a);
+  note(key, "choice", all, "", &fallback);
   if (!has(key)) {
     used_->insert(key);
     return fallback;
@@ -233,6 +267,7 @@ std::string Node::choice(const std::string& key, std::initializer_list<const cha
 
 std::vector<double> Node::numbers(const std::string& key, std::size_t size, double lo, double hi,
                                   const char* unit) const {
+  note(key, size ? ("numbers[" + std::to_string(size) + "]").c_str() : "numbers", range_text(lo, hi), unit, nullptr);
   YAML::Node n = get_required(key);
   if (!n.IsSequence()) fail(key, "must be a list of numbers, got " + describe(n));
   if (size != 0 && n.size() != size)
@@ -258,6 +293,7 @@ std::vector<double> Node::numbers(const std::string& key, std::size_t size, doub
 }
 
 std::vector<std::string> Node::texts(const std::string& key) const {
+  note(key, "texts", "", "", nullptr);
   YAML::Node n = get_required(key);
   if (!n.IsSequence()) fail(key, "must be a list of strings, got " + describe(n));
   std::vector<std::string> out;

@@ -31,8 +31,8 @@ config::Node load_layered(const std::string& path, std::vector<std::string>& cha
   if (chain.size() >= 4) throw config::ConfigError(path + ": `base:` chain deeper than 4 files");
   chain.push_back(canonical);
   config::Node file = config::Node::load_file(path);
-  if (!file.has("base")) return file;
-  const std::string rel = file.text("base");
+  const std::string rel = file.text("base", "");  // optional: a file this one stands on
+  if (rel.empty()) return file;
   const std::string base_path = (fs::path(path).parent_path() / rel).string();
   if (!fs::exists(base_path)) throw config::ConfigError(file.where("base") + ": no such file " + base_path);
   return file.layered_over(load_layered(base_path, chain));

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <initializer_list>
 #include <memory>
 #include <set>
@@ -23,6 +24,20 @@ class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// One key a parser read, for the generated key reference
+/// (docs/configuration-keys.md, nr5g_config_keys).
+struct KeyUse {
+  std::string type;      ///< number, integer, flag, text, choice, numbers, texts, map, list
+  std::string allowed;   ///< range or choices, as the error messages state them
+  std::string unit;
+  std::string fallback;  ///< the default when absent; empty: required
+  bool required = false;
+};
+/// While set (non-null), every accessor records the key it reads under its
+/// path with list indices as [] (e.g. cells[].position_m). Tools only: not
+/// thread safe.
+void record_keys(std::map<std::string, KeyUse>* into);
 
 class Node {
  public:
@@ -81,6 +96,8 @@ class Node {
   YAML::Node get_required(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   std::string full(const std::string& key) const;
+  void note(const std::string& key, const char* type, std::string allowed, const char* unit,
+            const std::string* fallback) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> source_;
