@@ -17,6 +17,12 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(NR5G_WERROR "Treat warnings in our code as errors" OFF)
+# ASan + UBSan for every target (./nr5g sanitize: the unit tests in build-asan/).
+option(NR5G_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(NR5G_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Every dependency comes from Debian's packages (./nr5g setup installs them).
 find_package(fastcdr REQUIRED)
