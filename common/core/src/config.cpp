@@ -1,7 +1,5 @@
 #include "nr5g/common/config.hpp"
 
-#include <regex>
-
 #include <cmath>
 #include <sstream>
 
@@ -43,8 +41,14 @@ void record_keys(std::map<std::string, KeyUse>* into) { g_keys = into; }
 void Node::note(const std::string& key, const char* type, std::string allowed, const char* unit,
                 const std::string* fallback) const {
   if (!g_keys) return;
-  static const std::regex index("\\[[0-9]+\\]");
-  const std::string path = std::regex_replace(full(key), index, "[]");
+  // cells[3].id -> cells[].id
+  const std::string p = full(key);
+  std::string path;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    path += p[i];
+    if (p[i] == '[')
+      while (i + 1 < p.size() && p[i + 1] >= '0' && p[i + 1] <= '9') ++i;
+  }
   KeyUse u{type, std::move(allowed), unit ? unit : "", fallback ? *fallback : "", fallback == nullptr};
   g_keys->emplace(path, std::move(u));  // the first reading names it (a default before a required read)
 }
