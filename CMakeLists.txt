@@ -20,7 +20,10 @@ option(NR5G_WERROR "Treat warnings in our code as errors" OFF)
 # ASan + UBSan for every target (./nr5g sanitize: the unit tests in build-asan/).
 option(NR5G_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(NR5G_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports maybe-uninitialized falsely under the sanitizers
+  # (std::variant of fully initialised structs, <regex>): off in this build.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
