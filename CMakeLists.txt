@@ -22,8 +22,12 @@ option(NR5G_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 if(NR5G_SANITIZE)
   # GCC 12 reports maybe-uninitialized falsely under the sanitizers
   # (std::variant of fully initialised structs, <regex>): off in this build.
+  # Eigen switches to its hand-made aligned malloc under ASan; memory that
+  # Ceres (not instrumented) allocated with plain malloc and we free would
+  # then be reported as a heap-buffer-overflow: keep glibc's 16-byte
+  # aligned malloc on both sides.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-                      -Wno-maybe-uninitialized)
+                      -Wno-maybe-uninitialized -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

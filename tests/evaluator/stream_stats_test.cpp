@@ -47,7 +47,7 @@ TEST(StreamStats, JsonListsEveryTopic) {
   m.at("nr5g/imu").add(0, 0, 0, 0);
   m.at("nr5g/imu").add(2, 10'000'000, 0, 0);
   m.at("nr5g/localization").add(0, 0, 0, 2'000'000);
-  const auto j = nlohmann::json::parse(nr5g::eval::streams_json(m, {"smoke", "default", 1.5, {}}));
+  const auto j = nlohmann::json::parse(nr5g::eval::streams_json(m, {"smoke", "default", 1.5, {}, {}, {}}));
   EXPECT_EQ(j["topics"]["nr5g/imu"]["seq_gaps"], 1);
   EXPECT_TRUE(j["topics"]["nr5g/imu"]["recorded_as"].is_null());
   EXPECT_FALSE(j["topics"]["nr5g/imu"].contains("latency_ms"));
@@ -71,7 +71,7 @@ TEST(StreamStats, PoseFlagsAreCountedPerNamedBit) {
   EXPECT_EQ(loc.flagged(), 5u);
   EXPECT_EQ(loc.flag_count(0), 3u);
   EXPECT_EQ(loc.flag_count(1), 2u);
-  const auto j = nlohmann::json::parse(nr5g::eval::streams_json(m, {"smoke", "default", 1.0, {}}));
+  const auto j = nlohmann::json::parse(nr5g::eval::streams_json(m, {"smoke", "default", 1.0, {}, {}, {}}));
   const auto& f = j["topics"]["nr5g/localization"]["flags"];
   EXPECT_EQ(f["any"], 5);
   EXPECT_EQ(f["no_radio"], 3);
