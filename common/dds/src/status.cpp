@@ -56,7 +56,20 @@ void StatusPublisher::set_scenario_time(time::Ns t) {
   cv_.notify_all();
 }
 
-void StatusPublisher::ready() { write_progress(-1); }
+void StatusPublisher::ready() {
+  // The ready sample alone lists the topics this process reads: a source
+  // waits until its writers have matched every reader a paced process
+  // announces (robot_sim --start-with). The later, frequent samples stay
+  // small.
+  msg::Progress m = progress_msg_;
+  m.header().stamp_ns(-1);
+  for (const auto& c : participant_.counters())
+    if (!c->is_writer() && c->topic() != topic::kProgress.name && c->topic() != topic::kStatus.name &&
+        m.inputs().size() < msg::MAX_STATUS_TOPICS &&
+        std::find(m.inputs().begin(), m.inputs().end(), c->topic()) == m.inputs().end())
+      m.inputs().push_back(c->topic().substr(0, 64));
+  progress_writer_->write(m);
+}
 
 void StatusPublisher::write_progress(time::Ns t) {
   // No lock of ours is held while DDS writes: the sample may be delivered
@@ -64,13 +77,6 @@ void StatusPublisher::write_progress(time::Ns t) {
   // waits for the callback mutex, whose holder may be in set_scenario_time.
   msg::Progress m = progress_msg_;
   m.header().stamp_ns(t);
-  // The topics this process reads: a source waits until its writers have
-  // matched every reader a paced process announces (robot_sim --start-with).
-  for (const auto& c : participant_.counters())
-    if (!c->is_writer() && c->topic() != topic::kProgress.name && c->topic() != topic::kStatus.name &&
-        m.inputs().size() < msg::MAX_STATUS_TOPICS &&
-        std::find(m.inputs().begin(), m.inputs().end(), c->topic()) == m.inputs().end())
-      m.inputs().push_back(c->topic().substr(0, 64));
   progress_writer_->write(m);
 }
 

@@ -16,14 +16,7 @@ void OutputPropagator::reset(time::Ns t, const nav::NavState& x, const nav::Mat1
   P_ = P;
   stamp_ns_ = t;
   imu_ = imu.at(t);
-  for (const nav::ImuSample& s : imu) {
-    if (s.stamp_ns <= t) continue;
-    const double dt = time::to_sec(s.stamp_ns - stamp_ns_);
-    nav::propagate(x_, &P_, imu_.f_B, imu_.w_B, s.f_B, s.w_B, dt,
-                   cfg_.imu, dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
-    stamp_ns_ = s.stamp_ns;
-    imu_ = s;
-  }
+  for (const nav::ImuSample& s : imu) propagate(s);  // the buffered samples after t
 }
 
 PoseWithCov OutputPropagator::pose() const {
