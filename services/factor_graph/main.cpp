@@ -176,7 +176,10 @@ int main(int argc, char** argv) {
     const std::string producers =
         std::string(loose ? "pose_fusion" : "ue_receiver") + (hold_rssi ? " or rem_mapper" : "");
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500)))
-      nr5g::time::tick_hold(hold, participant.callback_mutex(), producers, release);
+      nr5g::time::tick_hold(hold, participant.callback_mutex(), producers, release, [&] {
+        return fmt::format("radio progress {:.3f} s, rem_mapper's {:.3f} s", nr5g::time::to_sec(radio_mark),
+                           nr5g::time::to_sec(rssi_mark));
+      });
     imu_r.reset();
     odom_r.reset();
     progress_r.reset();

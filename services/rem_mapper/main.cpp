@@ -142,8 +142,7 @@ int main(int argc, char** argv) {
     auto publish = [&]() {
       std::vector<rm::TileView> views;
       uint64_t version = 0;
-      std::string save_error;
-      bool save_failed = false;
+      std::string save_error, bytes;
       {
         std::lock_guard<std::mutex> lock(participant.callback_mutex());
         // Tiles stay dirty while nobody listens (building a kriged tile costs
@@ -154,14 +153,17 @@ int main(int argc, char** argv) {
         views.reserve(keys.size());
         for (const auto& [gnb, index] : keys) views.push_back(mapper.map().tile(gnb, index));
         version = mapper.map().version();
-        if (!map_path.empty() && version != saved_version) {
-          if (mapper.map().save(map_path, &save_error))
-            saved_version = version;
-          else
-            save_failed = true;
-        }
+        if (!map_path.empty() && version != saved_version) bytes = mapper.map().serialize();
       }
-      if (save_failed) spdlog::error("cannot save the map to {}: {}", map_path, save_error);
+      // Written and synced outside the callback lock: an fsync on a busy
+      // disk took seconds, and the lockstep inputs (factor_graph's progress)
+      // waited behind it until the stall rule let everything through.
+      if (!bytes.empty()) {
+        if (rm::write_map_file(map_path, bytes, &save_error))
+          saved_version = version;
+        else
+          spdlog::error("cannot save the map to {}: {}", map_path, save_error);
+      }
       // Written outside the callback lock: the 200 Hz inputs never wait for the map.
       for (const auto& v : views) {
         fill_tile(grid, v, version, scenario.robot_id, last_epoch_ns.load(), tile_msg);
@@ -282,7 +284,10 @@ int main(int argc, char** argv) {
     const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) {
-      nr5g::time::tick_hold(hold, participant.callback_mutex(), "factor_graph", release);
+      nr5g::time::tick_hold(hold, participant.callback_mutex(), "factor_graph", release, [&] {
+        return fmt::format("ue_receiver's progress {:.3f} s, reported {:.3f} s", nr5g::time::to_sec(receiver_ns),
+                           nr5g::time::to_sec(hold.released_through(receiver_ns)));
+      });
       publish();
     }
     meas_r.reset();

@@ -181,8 +181,8 @@ int main(int argc, char** argv) {
       gate_wait_ns += nr5g::time::steady_now_ns() - w0;
       if (gate.stalls() > stalls0)
         spdlog::info("lockstep: at t = {:.2f} s a process made no progress for {:.1f} s: not waiting for it until "
-                     "it reports again (stalls so far: {})",
-                     nr5g::time::to_sec(t), stall_s, gate.stall_summary());
+                     "it reports again (stalls so far: {}; progress: {})",
+                     nr5g::time::to_sec(t), stall_s, gate.stall_summary(), gate.progress_summary());
     };
 
     nr5g::time::Pacer pacer(rate, static_cast<nr5g::time::Ns>(burst_ms * 1e6));

@@ -203,18 +203,14 @@ TEST_F(E2e, LoadedMachineGivesTheSameEstimatesAndLosesNothing) {
         << topic << ": not as many samples as on the quiet machine";
   }
   EXPECT_EQ(loaded_log_.find("sample(s) lost"), std::string::npos) << "DDS reported lost samples under load";
-  // The radio chain (ue_fix, ue_pose) is identical under load. factor_graph
-  // is not yet, on rare loaded runs: its start-up still depends on whether
-  // a ue_measurements sample arrives before the IMU that ue_receiver's
-  // progress released, and a sample that DDS had to resend (a full
-  // shared-memory port while the reader was busy) arrives after that
-  // progress. Measured on such runs (CI, clean clones beside a build and
-  // two busy loops): localization -1.07 % / -0.56 %, smoothed -1.57 % /
-  // -0.73 % (0 of 13 runs beside four busy loops alone). The fix, progress
-  // that names how many samples it covers, is open (issue 14 note); until
-  // then these two are held to 2 %, the measured worst plus a margin.
+  // Every estimate is the same under load: a consumer applies a producer's
+  // progress only once it has the samples that progress covers (Progress.
+  // written, WatermarkFollower), so no input order depends on scheduling.
+  // Before that, a ue_measurements sample that DDS had to resend arrived
+  // after the progress that released the IMU past it: localization -1.07 %
+  // and smoothed -1.57 % on such runs (CI, beside a build and busy loops).
   const std::pair<const char*, double> tolerance[] = {
-      {"ue_fix", 1e-9}, {"ue_pose", 1e-6}, {"localization", 0.02}, {"localization_smoothed", 0.02}};
+      {"ue_fix", 1e-9}, {"ue_pose", 1e-6}, {"localization", 1e-6}, {"localization_smoothed", 1e-6}};
   for (const auto& [est, tol] : tolerance) {
     const double q = rmse(dds_, est), l = rmse(loaded_, est);
     std::printf("%-22s quiet %.5f mm, loaded %.5f mm (%+.3f %%)\n", est, 1e3 * q, 1e3 * l, 100.0 * (l - q) / q);

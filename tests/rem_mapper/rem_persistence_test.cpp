@@ -72,6 +72,27 @@ TEST(RemPersistence, RoundTripReproducesEveryTileBitForBit) {
   }
 }
 
+// The service takes the bytes under its lock and writes them outside it:
+// the same file as save(), and a snapshot (later mapping does not change it).
+TEST(RemPersistence, SerializedBytesWrittenLaterAreTheSnapshotSaveWouldWrite) {
+  test::Scene s = test::small_setup();
+  RadioMap a(s.cfg, s.radio, s.cells);
+  fill(a, s, 3, 200);
+  const std::string bytes = a.serialize();
+  std::string err;
+  ASSERT_TRUE(a.save(tmp("map_saved.rem"), &err)) << err;
+  fill(a, s, 5, 100);  // the map moves on before the snapshot is written
+  ASSERT_TRUE(nr5g::rem_mapper::write_map_file(tmp("map_snapshot.rem"), bytes, &err)) << err;
+  std::ifstream saved(tmp("map_saved.rem"), std::ios::binary), snap(tmp("map_snapshot.rem"), std::ios::binary);
+  const std::string a_bytes((std::istreambuf_iterator<char>(saved)), std::istreambuf_iterator<char>());
+  const std::string b_bytes((std::istreambuf_iterator<char>(snap)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(a_bytes, bytes);
+  EXPECT_EQ(b_bytes, bytes);
+  RadioMap b(s.cfg, s.radio, s.cells);
+  ASSERT_TRUE(b.load(tmp("map_snapshot.rem"), &err)) << err;
+  EXPECT_LT(b.measured_cells(), a.measured_cells());  // the state at serialize(), not after
+}
+
 TEST(RemPersistence, RefusesAFileOfAnotherGridCellsOrConfig) {
   const test::Scene s = test::small_setup();
   RadioMap a(s.cfg, s.radio, s.cells);

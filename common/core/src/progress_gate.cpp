@@ -1,6 +1,7 @@
 #include "nr5g/common/progress_gate.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -91,6 +92,19 @@ std::string ProgressGate::stall_summary() const {
   for (const auto& [n, p] : procs_)
     if (p.stalls) out += (out.empty() ? "" : " ") + n + "=" + std::to_string(p.stalls);
   return out.empty() ? "none" : out;
+}
+
+std::string ProgressGate::progress_summary() const {
+  std::string out;
+  char buf[32];
+  for (const auto& [n, p] : procs_) {
+    if (!p.reported)
+      std::snprintf(buf, sizeof buf, "none");
+    else
+      std::snprintf(buf, sizeof buf, "%.3f", to_sec(p.t));
+    out += (out.empty() ? "" : " ") + n + "=" + buf + (p.idle ? "(idle)" : p.rejoining ? "(rejoining)" : "");
+  }
+  return out;
 }
 
 }  // namespace nr5g::time

@@ -13,7 +13,29 @@ double percentile(std::vector<double>& v, double q) {
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
+std::array<uint8_t, 16> guid_floor(const std::array<uint8_t, 12>& prefix) {
+  std::array<uint8_t, 16> g{};
+  std::copy(prefix.begin(), prefix.end(), g.begin());
+  return g;
+}
 }  // namespace
+
+bool EndpointCounters::note_writer(const std::array<uint8_t, 16>& guid, uint32_t seq) {
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  auto [it, first] = writer_next_.try_emplace(guid, seq + 1);
+  if (!first) it->second = std::max(it->second, seq + 1);
+  return first;
+}
+
+uint32_t EndpointCounters::received_from(const std::array<uint8_t, 12>& prefix) const {
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  uint32_t n = 0;
+  for (auto it = writer_next_.lower_bound(guid_floor(prefix)); it != writer_next_.end(); ++it) {
+    if (!std::equal(prefix.begin(), prefix.end(), it->first.begin())) break;
+    n = std::max(n, it->second);
+  }
+  return n;
+}
 
 void EndpointCounters::add_latency_us(double us) {
   std::lock_guard<std::mutex> lock(latency_mutex_);

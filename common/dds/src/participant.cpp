@@ -113,14 +113,20 @@ void ReaderListenerBase::note_writer(const fdds::SampleInfo& info, uint32_t seq)
   std::array<uint8_t, 16> key{};
   const eprosima::fastrtps::rtps::octet* h = info.publication_handle.value;
   std::copy(h, h + key.size(), key.begin());
-  {
-    std::lock_guard<std::mutex> lock(writers_mutex_);
-    if (!writers_.insert(key).second) return;
-  }
-  if (seq == 0) return;
+  if (!c_->note_writer(key, seq) || seq == 0) return;
   c_->joined_late.fetch_add(seq);
   spdlog::warn("{}: matched a writer after it had sent {} message(s): they never reached this reader", c_->topic(),
                seq);
+}
+
+void AfterSample::add(std::weak_ptr<std::function<void()>> hook) {
+  hooks_.erase(std::remove_if(hooks_.begin(), hooks_.end(), [](const auto& w) { return w.expired(); }), hooks_.end());
+  hooks_.push_back(std::move(hook));
+}
+
+void AfterSample::run() {
+  for (const auto& w : hooks_)
+    if (auto f = w.lock()) (*f)();
 }
 
 void ReaderListenerBase::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) {
@@ -183,6 +189,15 @@ std::shared_ptr<EndpointCounters> Participant::make_counters(const std::string& 
 std::vector<std::shared_ptr<EndpointCounters>> Participant::counters() const {
   std::lock_guard<std::mutex> lock(counters_mutex_);
   return counters_;
+}
+
+std::optional<uint32_t> Participant::received(const std::string& topic, const ParticipantPrefix& source) const {
+  std::lock_guard<std::mutex> lock(counters_mutex_);
+  std::optional<uint32_t> out;
+  for (const auto& c : counters_)
+    if (!c->is_writer() && c->tracks_writers && c->live && c->topic() == topic)
+      out = std::max(out.value_or(0), c->received_from(source));
+  return out;
 }
 
 fdds::Topic* Participant::find_topic(const std::string& name) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "nr5g/common/watermark.hpp"
+
 namespace nr5g::dds {
 
 uint32_t process_key(const std::string& process) {
@@ -17,9 +19,38 @@ uint32_t process_key(const std::string& process) {
 
 std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant, const std::string& process,
                                                        std::function<void(time::Ns)> cb) {
+  // The producer's report waits in `follower` until this participant has
+  // received what the producer had written by then (WatermarkFollower);
+  // checked on each report and after every stream sample.
+  struct State {
+    time::WatermarkFollower follower;
+    ParticipantPrefix source{};
+    bool known = false;
+  };
+  auto state = std::make_shared<State>();
+  auto check = std::make_shared<std::function<void()>>([&participant, state, cb = std::move(cb)] {
+    const auto t = state->follower.advance(
+        [&](const std::string& topic) { return participant.received(topic, state->source); });
+    if (t) cb(*t);
+  });
+  {
+    std::lock_guard<std::mutex> lock(participant.callback_mutex());
+    participant.after_each_sample(check);
+  }
+  // The reader's handler owns the check: it goes with the reader.
   return participant.reader<msg::Progress>(
-      topic::kProgress, [process, cb = std::move(cb)](const msg::Progress& m, const ReceiveInfo&) {
-        if (m.process().to_string() == process) cb(m.header().stamp_ns());
+      topic::kProgress, [process, state, check](const msg::Progress& m, const ReceiveInfo& info) {
+        if (m.process().to_string() != process) return;
+        if (!state->known || info.source != state->source) {  // a new process (a restart): new writers
+          state->follower.reset();
+          state->source = info.source;
+          state->known = true;
+        }
+        std::vector<time::Written> written;
+        written.reserve(m.written().size());
+        for (const auto& w : m.written()) written.push_back({w.topic().to_string(), w.next_seq()});
+        state->follower.report(m.header().stamp_ns(), std::move(written));
+        (*check)();
       });
 }
 
@@ -77,6 +108,17 @@ void StatusPublisher::write_progress(time::Ns t) {
   // waits for the callback mutex, whose holder may be in set_scenario_time.
   msg::Progress m = progress_msg_;
   m.header().stamp_ns(t);
+  // What this process had written by now (at least everything before t's
+  // report was due): a consumer applies t only once it has all of it.
+  for (const auto& c : participant_.counters()) {
+    if (!c->is_writer() || c->topic() == topic::kProgress.name || c->topic() == topic::kStatus.name) continue;
+    const uint32_t n = c->next_seq.load(std::memory_order_acquire);
+    if (n == 0 || m.written().size() >= msg::MAX_STATUS_TOPICS) continue;
+    msg::WrittenCount w;
+    w.topic(c->topic().substr(0, 64));
+    w.next_seq(n);
+    m.written().push_back(w);
+  }
   progress_writer_->write(m);
 }
 

@@ -94,6 +94,10 @@ bool fail(std::string* error, const std::string& msg) {
 }  // namespace
 
 bool RadioMap::save(const std::string& path, std::string* error) const {
+  return write_map_file(path, serialize(), error);
+}
+
+std::string RadioMap::serialize() const {
   const Impl& m = *impl_;
   Writer w;
   w.buf.append(kMagic, sizeof kMagic);
@@ -125,14 +129,17 @@ bool RadioMap::save(const std::string& path, std::string* error) const {
     }
   }
   w.put(fnv1a(w.buf, w.buf.size()));
+  return std::move(w.buf);
+}
 
+bool write_map_file(const std::string& path, const std::string& bytes, std::string* error) {
   // Atomic: path.part, fsync, rename, fsync the directory.
   const std::string part = path + ".part";
   const int fd = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return fail(error, "rem_mapper: cannot create " + part + ": " + std::strerror(errno));
   std::size_t done = 0;
-  while (done < w.buf.size()) {
-    const ssize_t n = ::write(fd, w.buf.data() + done, w.buf.size() - done);
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const std::string e = std::strerror(errno);

@@ -105,6 +105,10 @@ class HoldQueue {
     }
   }
   std::size_t size() const { return q_.size(); }
+  /// The oldest held stamp (INT64_MIN when nothing is held), for logs.
+  Ns oldest_held() const { return q_.empty() ? kNone : q_.front().stamp; }
+  /// The newest stamp pushed so far (INT64_MIN before).
+  Ns newest() const { return newest_; }
   /// Everything with a stamp <= this has been released: just before the
   /// oldest held sample, or when nothing is held the newest stamp pushed
   /// (or `upstream`, the producer's own progress, if later: it has handed

@@ -5,6 +5,7 @@
 
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include "nr5g/common/hold_queue.hpp"
 #include "nr5g/common/log.hpp"
@@ -17,15 +18,26 @@ inline constexpr double kHoldStallS = 3.0;
 
 /// From the service's main loop (every few hundred ms): under `mutex` (the
 /// callbacks' lock), lets the stall rule see the wall clock, logs a stall
-/// of `producer`, and calls release() for what it let go.
-template <class T, class Release>
-void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& producer, Release&& release) {
+/// of `producer` (with detail(), the service's own state, if given), and
+/// calls release() for what it let go.
+template <class T, class Release, class Detail>
+void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& producer, Release&& release,
+               Detail&& detail) {
   if (!hold.enabled()) return;
   std::lock_guard<std::mutex> lock(mutex);
-  if (hold.tick(steady_now_ns()))
-    spdlog::warn("lockstep: no progress from {} for {:.0f} s at t = {:.2f} s: no longer held until it moves",
-                 producer, to_sec(hold.stall()), to_sec(hold.watermark()));
+  if (hold.tick(steady_now_ns())) {
+    const std::string d = detail();
+    spdlog::warn("lockstep: no progress from {} for {:.0f} s at t = {:.3f} s: no longer held until it moves "
+                 "({} held, {:.3f} .. {:.3f} s{}{})",
+                 producer, to_sec(hold.stall()), to_sec(hold.watermark()), hold.size(), to_sec(hold.oldest_held()),
+                 to_sec(hold.newest()), d.empty() ? "" : "; ", d);
+  }
   release();
+}
+
+template <class T, class Release>
+void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& producer, Release&& release) {
+  tick_hold(hold, mutex, producer, std::forward<Release>(release), [] { return std::string(); });
 }
 
 /// At the end: how many `what` went through before `producer` had got

@@ -2,8 +2,10 @@
 // (rejects), read by the status publisher once per second.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -26,6 +28,20 @@ class EndpointCounters {
   std::atomic<uint64_t> deadline_missed{0};
   std::atomic<uint64_t> incompatible_qos{0};
   std::atomic<int32_t> matched{0};
+  /// Writers: messages written so far (the next header.seq).
+  std::atomic<uint32_t> next_seq{0};
+  /// Readers of a stream: the next header.seq of each writer (by its 16-byte
+  /// GUID) is recorded, so received_from() can say how far this reader has
+  /// got with a producer (WatermarkFollower). Set by Participant::reader().
+  bool tracks_writers = false;
+  /// False once the reader is destroyed (its counters live on for the status).
+  std::atomic<bool> live{true};
+  /// A message with header.seq `seq` from writer `guid`; returns true if
+  /// it is the first one from that writer.
+  bool note_writer(const std::array<uint8_t, 16>& guid, uint32_t seq);
+  /// The next header.seq received from the writer(s) of the participant
+  /// with GUID prefix `prefix` (0 if none yet).
+  uint32_t received_from(const std::array<uint8_t, 12>& prefix) const;
 
   /// Records one delivery latency (source timestamp to reception), in us.
   void add_latency_us(double us);
@@ -45,6 +61,8 @@ class EndpointCounters {
   std::mutex latency_mutex_;
   std::vector<double> latencies_us_;
   uint64_t samples_at_last_snapshot_ = 0;
+  mutable std::mutex writers_mutex_;
+  std::map<std::array<uint8_t, 16>, uint32_t> writer_next_;
 };
 
 }  // namespace nr5g::dds

@@ -13,9 +13,9 @@
 
 #include <array>
 #include <functional>
-#include <set>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -90,20 +90,35 @@ class ReaderListenerBase : public fdds::DataReaderListener {
   /// missed of it (its header.seq, counted from 0): counted as joined_late
   /// and logged. Called from the receive thread only.
   void note_writer(const fdds::SampleInfo& info, uint32_t seq);
-  std::mutex writers_mutex_;
-  std::set<std::array<uint8_t, 16>> writers_;
   std::shared_ptr<EndpointCounters> c_;
   log::RateLimiter deadline_log_;
   log::RateLimiter lost_log_;
 };
 
+/// What runs after every sample handler of a participant, under its
+/// callback mutex: the exact-watermark checks of progress_reader (a
+/// producer's report is applied once the data it promises is in).
+class AfterSample {
+ public:
+  /// Registered under the callback mutex; dropped once the hook is gone.
+  void add(std::weak_ptr<std::function<void()>> hook);
+  void run();
+
+ private:
+  std::vector<std::weak_ptr<std::function<void()>>> hooks_;
+};
+
 }  // namespace detail
+
+/// The GUID prefix of a DDS participant (the first 12 bytes of its endpoints' GUIDs).
+using ParticipantPrefix = std::array<uint8_t, 12>;
 
 /// Where a sample came from and when it arrived (for latency accounting).
 struct ReceiveInfo {
   time::Ns source_wall_ns;   // writer's DDS source timestamp (system clock)
   time::Ns receive_wall_ns;  // when our callback took it (system clock)
   EndpointCounters* counters;  // this reader's counters
+  ParticipantPrefix source;    // the writer's participant
   /// Counts a sample the service refused (bad input); shows in nr5g/status.
   void reject() const { counters->rejected.fetch_add(1, std::memory_order_relaxed); }
 };
@@ -116,6 +131,7 @@ class Writer {
   bool write(T& sample) {
     sample.header().seq(seq_++);
     if (!writer_->write(&sample)) return false;  // DataWriter::write(void*) returns bool in 2.9
+    counters_->next_seq.store(seq_, std::memory_order_release);
     counters_->samples.fetch_add(1, std::memory_order_relaxed);
     return true;
   }
@@ -156,6 +172,7 @@ class Reader {
   /// Counts a sample the service refused (bad input); shows in nr5g/status.
   void reject() { counters_->rejected.fetch_add(1, std::memory_order_relaxed); }
   ~Reader() {
+    counters_->live = false;
     if (alive_.lock() && reader_) const_cast<fdds::Subscriber*>(reader_->get_subscriber())->delete_datareader(reader_);
   }
   Reader(const Reader&) = delete;
@@ -165,15 +182,17 @@ class Reader {
   friend class Participant;
   class Listener : public detail::ReaderListenerBase {
    public:
-    Listener(std::shared_ptr<EndpointCounters> c, Callback cb, std::mutex* m, bool stream)
-        : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m), stream_(stream) {}
+    Listener(std::shared_ptr<EndpointCounters> c, Callback cb, std::mutex* m, detail::AfterSample* after, bool stream)
+        : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m), after_(after), stream_(stream) {}
     void on_data_available(fdds::DataReader* reader) override {
       fdds::SampleInfo info;
       while (reader->take_next_sample(&sample_, &info) ==
              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         if (stream_) note_writer(info, sample_.header().seq());
-        ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns(), c_.get()};
+        ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns(), c_.get(), {}};
+        const eprosima::fastrtps::rtps::octet* guid = info.publication_handle.value;
+        std::copy(guid, guid + ri.source.size(), ri.source.begin());
         c_->samples.fetch_add(1, std::memory_order_relaxed);
         c_->add_latency_us(static_cast<double>(ri.receive_wall_ns - ri.source_wall_ns) * 1e-3);
         std::lock_guard<std::mutex> lock(*mutex_);
@@ -187,6 +206,7 @@ class Reader {
           if (error_log_.allow(suppressed))
             spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", c_->topic(), e.what(), suppressed);
         }
+        if (stream_) after_->run();  // a held-for report may be complete now
       }
     }
 
@@ -194,6 +214,7 @@ class Reader {
     T sample_;
     Callback cb_;
     std::mutex* mutex_;
+    detail::AfterSample* after_;
     bool stream_;
     log::RateLimiter error_log_;
   };
@@ -268,9 +289,10 @@ class Participant {
   template <class T>
   std::unique_ptr<Reader<T>> reader(const TopicSpec& spec, typename Reader<T>::Callback cb) {
     auto counters = make_counters(spec.name, false);
+    counters->tracks_writers = spec.stream();
     std::unique_ptr<Reader<T>> r(new Reader<T>(counters, alive_));
-    r->listener_ =
-        std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_, spec.stream());
+    r->listener_ = std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_,
+                                                                  &after_sample_, spec.stream());
     r->reader_ = create_reader(spec, topic_for<T>(spec.name), r->listener_.get());
     return r;
   }
@@ -315,6 +337,13 @@ class Participant {
   std::mutex& callback_mutex() { return callback_mutex_; }
   /// Every endpoint's counters, for the status publisher.
   std::vector<std::shared_ptr<EndpointCounters>> counters() const;
+  /// How far this participant's live stream readers of `topic` have got
+  /// with the writers of participant `source` (the next header.seq), or
+  /// std::nullopt if it has no live stream reader of `topic`.
+  std::optional<uint32_t> received(const std::string& topic, const ParticipantPrefix& source) const;
+  /// Runs `hook` after every stream sample's handler, under the callback
+  /// mutex, while the hook lives (call under the callback mutex).
+  void after_each_sample(std::weak_ptr<std::function<void()>> hook) { after_sample_.add(std::move(hook)); }
 
  private:
   template <class T>
@@ -339,6 +368,7 @@ class Participant {
   mutable std::mutex counters_mutex_;
   std::vector<std::shared_ptr<EndpointCounters>> counters_;
   std::mutex callback_mutex_;
+  detail::AfterSample after_sample_;  // under callback_mutex_
   std::shared_ptr<void> alive_ = std::make_shared<int>(0);
 };
 

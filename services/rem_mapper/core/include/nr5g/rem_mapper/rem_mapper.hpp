@@ -171,7 +171,12 @@ class RadioMap {
   std::size_t measured_cells() const;
 
   /// Atomic: writes path.part, fsyncs, renames. Only measured cells are stored.
+  /// save() = write_map_file(path, serialize()).
   bool save(const std::string& path, std::string* error) const;
+  /// The file's bytes (fast: a copy of the measured cells). A service takes
+  /// them under its lock and writes them outside it: an fsync can take
+  /// seconds on a busy disk, and nothing may wait for it.
+  std::string serialize() const;
   /// Replaces this map's content with the file's; false + message when the
   /// file does not belong to this grid/cells/config, or is corrupt/truncated
   /// (the map is then unchanged).
@@ -267,5 +272,9 @@ class RemMapper {
 /// rem_global.csv (x_m,y_m,rss_<id1>,...,rss_<idk>: paper Eq. 16) into dir
 /// (created if missing); '#' header lines, numpy.loadtxt(delimiter=',').
 bool write_rem_exports(const RadioMap&, const std::string& dir, std::string* error);
+
+/// Writes `bytes` to `path` atomically (path.part, fsync, rename, fsync the
+/// directory); false + message on any failure (the old file is then intact).
+bool write_map_file(const std::string& path, const std::string& bytes, std::string* error);
 
 }  // namespace nr5g::rem_mapper
