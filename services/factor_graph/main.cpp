@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     // localization at e, so it comes after e's keyframe; the hold makes it
     // arrive before the next keyframe's, always.
     nr5g::time::Ns radio_mark = INT64_MIN, rssi_mark = INT64_MIN;
+    nr5g::time::Ns radio_heard = INT64_MIN, rssi_heard = INT64_MIN;  // wall time of their last report
     auto set_marks = [&] {
       nr5g::time::Ns w = radio_mark;
       if (hold_rssi) w = std::min(w, rssi_mark == INT64_MIN ? INT64_MIN : rssi_mark + epoch_ns / 2);
@@ -150,16 +151,38 @@ int main(int argc, char** argv) {
       spdlog::info("lockstep: IMU held until {}'s progress{} got there (at most {} s)",
                    loose ? "pose_fusion" : "ue_receiver", hold_rssi ? " and rem_mapper's (RSSI poses)" : "",
                    hold_s);
-      progress_r =
-          nr5g::dds::progress_reader(participant, loose ? "pose_fusion" : "ue_receiver", [&](nr5g::time::Ns t) {
-          radio_mark = std::max(radio_mark, t);
-          set_marks();
-        });
+      // Heard: alive. With --hold-rssi the hold waits for both, so it is
+      // heard when both are (the older of the two).
+      auto heard = [&] { hold.heard(hold_rssi ? std::min(radio_heard, rssi_heard) : radio_heard); };
+      progress_r = nr5g::dds::progress_reader(
+          participant, loose ? "pose_fusion" : "ue_receiver",
+          [&](nr5g::time::Ns t) {
+            radio_mark = std::max(radio_mark, t);
+            set_marks();
+          },
+          [&, heard] {
+            radio_heard = nr5g::time::steady_now_ns();
+            heard();
+          },
+          [&] {
+            radio_mark = INT64_MIN;  // it starts again: caught up once it passes what went through
+            hold.rejoin();
+          });
       if (hold_rssi)
-        rem_progress_r = nr5g::dds::progress_reader(participant, "rem_mapper", [&](nr5g::time::Ns t) {
-          rssi_mark = std::max(rssi_mark, t);
-          set_marks();
-        });
+        rem_progress_r = nr5g::dds::progress_reader(
+            participant, "rem_mapper",
+            [&](nr5g::time::Ns t) {
+              rssi_mark = std::max(rssi_mark, t);
+              set_marks();
+            },
+            [&, heard] {
+              rssi_heard = nr5g::time::steady_now_ns();
+              heard();
+            },
+            [&] {
+              rssi_mark = INT64_MIN;
+              hold.rejoin();
+            });
     }
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {

@@ -57,9 +57,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
   cli.add_option("--stall", stall_s,
-                 "lockstep: a process whose progress has not moved for this much wall time is taken as idle (no "
-                 "input, e.g. a radio outage) and not waited for until it reports again, s")
-      ->check(CLI::Range(0.1, 600.0))
+                 "lockstep: a process not heard on nr5g/progress for this much wall time (each one repeats its "
+                 "progress every 0.5 s) is taken as gone and not waited for until it reports again, s")
+      ->check(CLI::Range(1.5, 600.0))
       ->capture_default_str();
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
@@ -176,12 +176,25 @@ int main(int argc, char** argv) {
       std::unique_lock<std::mutex> lock(gate_mutex);
       const auto w0 = nr5g::time::steady_now_ns();
       const uint64_t stalls0 = gate.stalls();
-      while (!gate.open(t, nr5g::time::steady_now_ns()) && !nr5g::shutdown_requested())
+      // A process that is heard but does not move is waited for (it is busy
+      // or starved, not gone); every 10 s of that is logged, with everyone's
+      // progress, so a hang shows (the launcher's --timeout ends it).
+      auto next_note = w0 + nr5g::time::from_sec(10.0);
+      while (!gate.open(t, nr5g::time::steady_now_ns()) && !nr5g::shutdown_requested()) {
         gate_cv.wait_for(lock, std::chrono::milliseconds(50));
+        if (const auto now = nr5g::time::steady_now_ns(); now >= next_note) {
+          next_note = now + nr5g::time::from_sec(10.0);
+          const std::string h = gate.holder(t);
+          spdlog::warn("lockstep: waiting at t = {:.2f} s for {} for {:.0f} s (its progress has not moved for "
+                       "{:.0f} s; it is still heard); progress: {}",
+                       nr5g::time::to_sec(t), h, nr5g::time::to_sec(now - w0),
+                       nr5g::time::to_sec(gate.unmoved_for(h, now)), gate.progress_summary());
+        }
+      }
       gate_wait_ns += nr5g::time::steady_now_ns() - w0;
       if (gate.stalls() > stalls0)
-        spdlog::info("lockstep: at t = {:.2f} s a process made no progress for {:.1f} s: not waiting for it until "
-                     "it reports again (stalls so far: {}; progress: {})",
+        spdlog::warn("lockstep: at t = {:.2f} s a process was not heard for {:.1f} s: gone, not waited for until it "
+                     "reports again (so far: {}; progress: {})",
                      nr5g::time::to_sec(t), stall_s, gate.stall_summary(), gate.progress_summary());
     };
 
@@ -262,7 +275,7 @@ int main(int argc, char** argv) {
     spdlog::info("published {} samples up to t = {:.2f} s{}", published, nr5g::time::to_sec(last_ns),
                  acked ? "" : " (some readers did not acknowledge everything)");
     if (gate.enabled())
-      spdlog::info("lockstep: {:.1f} s waiting for the slowest process; idle processes not waited for: {}; "
+      spdlog::info("lockstep: {:.1f} s waiting for the slowest process; processes gone (not heard) and not waited for: {}; "
                    "restarted processes rejoined: {}",
                    nr5g::time::to_sec(gate_wait_ns), gate.stall_summary(), gate.rejoins());
     return 0;

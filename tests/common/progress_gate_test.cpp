@@ -52,14 +52,14 @@ TEST(ProgressGate, NotYetReportedHoldsOnlyBeyondTheLead) {
   EXPECT_FALSE(g.open(from_sec(0.3), 0));
 }
 
-TEST(ProgressGate, AStalledProcessIsTakenAsIdleUntilItReportsAgain) {
+TEST(ProgressGate, ASilentProcessIsTakenAsGoneUntilItReportsAgain) {
   ProgressGate g({"rx", "pf"}, kLead, kStall);
   const Ns t0 = 0;
   g.report("rx", from_sec(2.0), t0);
   g.report("pf", from_sec(2.9), t0);
-  // rx holds at 3.0 but has not moved for only 0.5 s of wall time: wait.
+  // rx holds at 3.0 but has not been heard for only 0.5 s of wall time: wait.
   EXPECT_FALSE(g.open(from_sec(3.0), t0 + from_sec(0.5)));
-  // After 1 s without moving it is idle (a radio outage: no input).
+  // After 1 s without a report it is gone (killed, stopped).
   EXPECT_TRUE(g.open(from_sec(3.0), t0 + from_sec(1.5)));
   EXPECT_EQ(g.stalls(), 1u);
   EXPECT_EQ(g.stall_summary(), "rx=1");
@@ -94,6 +94,23 @@ TEST(ProgressGate, ARestartedProcessIsPacedAgainOnceItHasCaughtUp) {
   EXPECT_FALSE(g.open(from_sec(11.4), from_sec(0.7)));
   EXPECT_EQ(g.holder(from_sec(11.4)), "fg");
   EXPECT_EQ(g.stalls(), 0u);
+}
+
+TEST(ProgressGate, AProcessThatIsHeardIsWaitedForEvenIfItDoesNotMove) {
+  // Busy or starved of CPU: its heartbeat repeats the same stamp.
+  ProgressGate g({"busy", "b"}, kLead, kStall);
+  Ns wall = 0;
+  for (int i = 0; i < 100; ++i, wall += from_sec(0.5)) {  // 50 s
+    g.report("busy", from_sec(1.0), wall);
+    g.report("b", from_sec(5.0), wall);
+    EXPECT_FALSE(g.open(from_sec(1.5), wall + from_sec(0.4)));
+  }
+  EXPECT_EQ(g.stalls(), 0u);
+  EXPECT_EQ(g.holder(from_sec(1.5)), "busy");
+  EXPECT_EQ(g.unmoved_for("busy", wall), wall);
+  EXPECT_EQ(g.unmoved_for("b", wall), wall);
+  EXPECT_EQ(g.unmoved_for("nobody", wall), 0);
+  EXPECT_EQ(g.progress_summary(), "b=5.000 busy=1.000");
 }
 
 TEST(ProgressGate, AMovingProcessIsNeverTakenAsIdle) {
@@ -179,21 +196,23 @@ TEST(HoldQueue, ReleasedThroughIsJustBeforeTheOldestHeldSample) {
   EXPECT_EQ(q.released_through(from_sec(0.2)), from_sec(0.4));
 }
 
-TEST(HoldQueue, AGoneProducerOpensTheQueueAfterTheStallUntilItMovesAgain) {
+TEST(HoldQueue, AProducerNotHeardOpensTheQueueAfterTheStallUntilItIsHeardAgain) {
   HoldQueue<int> q(from_sec(0.5));
   q.set_stall(from_sec(3.0));
   std::vector<int> out;
   auto take = [&](int v) { out.push_back(v); };
   q.set_watermark(from_sec(0.0));
+  q.heard(from_sec(90.0));
   EXPECT_FALSE(q.tick(from_sec(100.0)));  // nothing held: no stall
   q.push(from_sec(0.1), 1);
   q.push(from_sec(0.2), 2);
-  EXPECT_FALSE(q.tick(from_sec(101.0)));
-  EXPECT_FALSE(q.tick(from_sec(103.0)));  // 3 s since the last tick with nothing held: not yet
+  q.heard(from_sec(101.0));
+  EXPECT_FALSE(q.tick(from_sec(103.0)));
+  EXPECT_FALSE(q.tick(from_sec(104.0)));  // 3 s since it was heard: not yet
   q.release(take);
   EXPECT_TRUE(out.empty());
-  EXPECT_TRUE(q.tick(from_sec(103.5)));
-  EXPECT_FALSE(q.tick(from_sec(104.0))) << "opens once per stall";
+  EXPECT_TRUE(q.tick(from_sec(104.5)));
+  EXPECT_FALSE(q.tick(from_sec(105.0))) << "opens once per stall";
   EXPECT_TRUE(q.open());
   q.release(take);
   EXPECT_EQ(out, (std::vector<int>{1, 2}));
@@ -202,23 +221,69 @@ TEST(HoldQueue, AGoneProducerOpensTheQueueAfterTheStallUntilItMovesAgain) {
   EXPECT_EQ(out.size(), 3u);
   EXPECT_EQ(q.released_by_stall(), 3u);
   EXPECT_EQ(q.released_by_horizon(), 0u);
-  q.set_watermark(from_sec(0.35));  // the producer is back: held again
+  q.heard(from_sec(106.0));  // the producer is back: held again
   EXPECT_FALSE(q.open());
   q.push(from_sec(0.4), 4);
   q.release(take);
   EXPECT_EQ(out.size(), 3u);
+  EXPECT_FALSE(q.tick(from_sec(107.0)));
   EXPECT_EQ(q.stalls(), 1u);
 }
 
-TEST(HoldQueue, AMovingWatermarkNeverStalls) {
+TEST(HoldQueue, AProducerThatIsHeardIsWaitedForHoweverLongItDoesNotMove) {
+  // Busy or starved of CPU: its heartbeat comes, its progress does not.
   HoldQueue<int> q(from_sec(0.5));
   q.set_stall(from_sec(3.0));
-  for (int i = 1; i <= 100; ++i) {  // 100 s of wall time, one held sample, the producer slow but moving
-    q.push(from_sec(1.0 * i), i);
-    q.set_watermark(from_sec(1.0 * i - 0.5));
-    EXPECT_FALSE(q.tick(from_sec(1.0 * i)));
+  q.set_watermark(from_sec(1.0));
+  q.push(from_sec(1.1), 1);
+  std::vector<int> out;
+  for (int i = 0; i < 200; ++i) {  // 100 s of wall time
+    q.heard(from_sec(0.5 * i));
+    EXPECT_FALSE(q.tick(from_sec(0.5 * i + 0.25)));
+    q.release([&](int v) { out.push_back(v); });
   }
+  EXPECT_TRUE(out.empty());
   EXPECT_EQ(q.stalls(), 0u);
+}
+
+TEST(HoldQueue, ARestartedProducerIsNotWaitedForUntilItHasCaughtUp) {
+  // rem_mapper and factor_graph wait for each other: a restarted one starts
+  // from nothing, and waiting for it would wait for ever.
+  HoldQueue<int> q(from_sec(0.5));
+  q.set_stall(from_sec(3.0));
+  std::vector<int> out;
+  auto take = [&](int v) { out.push_back(v); };
+  q.set_watermark(from_sec(1.0));
+  q.push(from_sec(0.9), 1);
+  q.push(from_sec(1.1), 2);
+  q.release(take);
+  EXPECT_EQ(out, (std::vector<int>{1}));
+  q.rejoin();
+  q.heard(from_sec(10.0));  // heard, but restarted: still open
+  EXPECT_TRUE(q.open());
+  q.release(take);
+  EXPECT_EQ(out, (std::vector<int>{1, 2}));
+  q.set_watermark(-1);  // its "ready"
+  q.push(from_sec(1.2), 3);
+  q.release(take);
+  EXPECT_EQ(out.size(), 3u) << "not caught up yet: goes at once";
+  q.set_watermark(from_sec(1.2));  // it has got to what went through: held again
+  EXPECT_FALSE(q.open());
+  q.push(from_sec(1.3), 4);
+  q.release(take);
+  EXPECT_EQ(out.size(), 3u);
+  q.set_watermark(from_sec(1.3));
+  q.release(take);
+  EXPECT_EQ(out, (std::vector<int>{1, 2, 3, 4}));
+}
+
+TEST(HoldQueue, AProducerNeverHeardStartsTheClockAtTheFirstHeldSample) {
+  HoldQueue<int> q(from_sec(0.5));
+  q.set_stall(from_sec(3.0));
+  q.push(from_sec(0.1), 1);
+  EXPECT_FALSE(q.tick(from_sec(50.0)));
+  EXPECT_FALSE(q.tick(from_sec(53.0)));
+  EXPECT_TRUE(q.tick(from_sec(53.5)));
 }
 
 TEST(HoldQueue, TwoStreamsComeOutInStampOrderWhateverTheirArrival) {

@@ -198,3 +198,31 @@ TEST(BatchTopics, SamplesArriveInOrderAndAThrowingSampleCostsOnlyItself) {
   EXPECT_EQ(batch_ends, (std::vector<std::size_t>{5, 5 + nr5g::msg::MAX_BATCH - 1, static_cast<std::size_t>(n - 1)}));
   EXPECT_EQ(message_seqs, (std::vector<uint32_t>{0, 1, 2}));
 }
+
+// Exact watermarks: a consumer applies a producer's progress only once it
+// has the outputs that progress covers (Progress.written), and hears the
+// producer's heartbeat while its progress does not move.
+TEST(Progress, AReportIsAppliedOnlyOnceTheOutputsItCoversHaveArrived) {
+  const int d = 147;
+  nr5g::dds::Participant producer("producer", domain(d));
+  nr5g::dds::Participant consumer("consumer", domain(d));
+  auto out = producer.writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
+  nr5g::dds::StatusPublisher status(producer, 1.0, 0.0);
+  nr5g::msg::ImuBatch m;
+  for (int i = 0; i < 5; ++i) out->write(m);  // before the consumer reads: it never gets these
+  std::atomic<int> got{0}, heard{0};
+  std::atomic<int64_t> applied{INT64_MIN};
+  auto data = consumer.reader<nr5g::msg::ImuBatch>(
+      nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) { ++got; });
+  auto progress = nr5g::dds::progress_reader(
+      consumer, "producer", [&](nr5g::time::Ns t) { applied = t; }, [&] { ++heard; });
+  ASSERT_TRUE(nr5g::test::eventually([&] { return out->matched() >= 1; }, std::chrono::seconds(10)));
+  status.set_scenario_time(42);  // "I have written 5 messages by t = 42"
+  // Heard (the report and its heartbeats every 0.5 s) but not applied: the
+  // consumer has none of the 5 messages the report covers.
+  ASSERT_TRUE(nr5g::test::eventually([&] { return heard.load() >= 3; }, std::chrono::seconds(10)));
+  EXPECT_EQ(applied.load(), INT64_MIN) << "applied before the data it covers";
+  out->write(m);  // message 5: the consumer now has everything up to it
+  ASSERT_TRUE(nr5g::test::eventually([&] { return applied.load() == 42; }, std::chrono::seconds(10)));
+  EXPECT_EQ(got.load(), 1);
+}

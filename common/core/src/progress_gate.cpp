@@ -24,12 +24,11 @@ bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now, std::ve
     p.rejoining = true;
     ++rejoins_;
   }
-  if (!p.reported || t != p.t) {
-    // A restarted process reports from where its new input starts; an older
-    // stamp than before is taken as it comes (it is that process's truth).
-    p.moved_wall = wall_now;
-    p.idle = false;
-  }
+  // A restarted process reports from where its new input starts; an older
+  // stamp than before is taken as it comes (it is that process's truth).
+  if (!p.reported || t != p.t) p.moved_wall = wall_now;
+  p.heard_wall = wall_now;
+  p.idle = false;  // heard: alive, waited for again
   p.reported = true;
   p.t = t;
   if (!inputs.empty()) p.inputs = std::move(inputs);
@@ -48,7 +47,7 @@ bool ProgressGate::open(Ns t, Ns wall_now) {
   for (auto& [name, p] : procs_) {
     if (p.rejoining && p.t >= t - lead_) p.rejoining = false;  // caught up: paced again
     if (!holds(p, t)) continue;
-    if (p.reported && wall_now - p.moved_wall > stall_) {
+    if (p.reported && wall_now - p.heard_wall > stall_) {
       p.idle = true;
       ++p.stalls;
       ++stalls_;
@@ -72,6 +71,11 @@ std::string ProgressGate::holder(Ns t) const {
       name = n;
     }
   return name;
+}
+
+Ns ProgressGate::unmoved_for(const std::string& process, Ns wall_now) const {
+  const auto it = procs_.find(process);
+  return it == procs_.end() || !it->second.reported ? 0 : wall_now - it->second.moved_wall;
 }
 
 std::string ProgressGate::missing() const {
@@ -102,7 +106,7 @@ std::string ProgressGate::progress_summary() const {
       std::snprintf(buf, sizeof buf, "none");
     else
       std::snprintf(buf, sizeof buf, "%.3f", to_sec(p.t));
-    out += (out.empty() ? "" : " ") + n + "=" + buf + (p.idle ? "(idle)" : p.rejoining ? "(rejoining)" : "");
+    out += (out.empty() ? "" : " ") + n + "=" + buf + (p.idle ? "(gone)" : p.rejoining ? "(rejoining)" : "");
   }
   return out;
 }

@@ -18,7 +18,8 @@ uint32_t process_key(const std::string& process) {
 }
 
 std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant, const std::string& process,
-                                                       std::function<void(time::Ns)> cb) {
+                                                       std::function<void(time::Ns)> cb, std::function<void()> heard,
+                                                       std::function<void()> restarted) {
   // The producer's report waits in `follower` until this participant has
   // received what the producer had written by then (WatermarkFollower);
   // checked on each report and after every stream sample.
@@ -39,13 +40,20 @@ std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant,
   }
   // The reader's handler owns the check: it goes with the reader.
   return participant.reader<msg::Progress>(
-      topic::kProgress, [process, state, check](const msg::Progress& m, const ReceiveInfo& info) {
+      topic::kProgress, [process, state, check, heard = std::move(heard), restarted = std::move(restarted)](
+                            const msg::Progress& m, const ReceiveInfo& info) {
         if (m.process().to_string() != process) return;
-        if (!state->known || info.source != state->source) {  // a new process (a restart): new writers
+        if (state->known && info.source != state->source) {
+          // A new participant of that process: a restart (its writers are
+          // new; what the old one promised will not come).
           state->follower.reset();
+          state->source = info.source;
+          if (restarted) restarted();
+        } else if (!state->known) {
           state->source = info.source;
           state->known = true;
         }
+        if (heard) heard();
         std::vector<time::Written> written;
         written.reserve(m.written().size());
         for (const auto& w : m.written()) written.push_back({w.topic().to_string(), w.next_seq()});
@@ -100,6 +108,8 @@ void StatusPublisher::ready() {
         std::find(m.inputs().begin(), m.inputs().end(), c->topic()) == m.inputs().end())
       m.inputs().push_back(c->topic().substr(0, 64));
   progress_writer_->write(m);
+  written_wall_ns_ = time::steady_now_ns();
+  written_ns_ = -1;
 }
 
 void StatusPublisher::write_progress(time::Ns t) {
@@ -120,6 +130,8 @@ void StatusPublisher::write_progress(time::Ns t) {
     m.written().push_back(w);
   }
   progress_writer_->write(m);
+  written_wall_ns_ = time::steady_now_ns();
+  written_ns_ = t;
 }
 
 StatusPublisher::~StatusPublisher() {
@@ -166,6 +178,13 @@ void StatusPublisher::run() {
       progress_due_ = false;
       lock.unlock();
       write_progress(scenario_ns_.load(std::memory_order_relaxed));
+      lock.lock();
+    } else if (const time::Ns last = written_ns_.load(); last != INT64_MIN &&
+               time::steady_now_ns() - written_wall_ns_.load() >= time::from_sec(kProgressHeartbeatS)) {
+      // The heartbeat: the same stamp again (never a newer one than was
+      // reported), so those who wait for this process know it is alive.
+      lock.unlock();
+      write_progress(last);
       lock.lock();
     }
     if (std::chrono::steady_clock::now() >= next) {

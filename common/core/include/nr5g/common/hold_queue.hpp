@@ -12,10 +12,12 @@
 //
 // The horizon is scenario time, so it only ends a hold while newer input
 // comes. When the consumer's own progress paces its input (robot_sim's gate
-// waits for it), a producer that is gone (killed, or starved by a radio
-// outage) would stop both: the stall rule (set_stall, tick) then opens the
-// queue after `stall` of wall time without a watermark move while samples
-// are held, until the watermark moves again, as robot_sim's gate does.
+// waits for it), a producer that is gone (killed, stopped) would stop both:
+// the stall rule (set_stall, heard, tick) then opens the queue after
+// `stall` of wall time in which the producer was not heard (every process
+// repeats its progress every 0.5 s, moving or not) while samples are held,
+// until it is heard again, as robot_sim's gate does. A producer that is
+// heard but slow (busy, starved of CPU) is waited for: it is not gone.
 // Pure logic, no DDS, no threads: the caller passes the wall time.
 #pragma once
 
@@ -50,32 +52,44 @@ class HoldQueue {
   }
   /// The upstream producer has handled its input up to `t` (never goes back).
   void set_watermark(Ns t) {
-    if (t > watermark_) {
-      watermark_ = t;
-      moved_ = true;
-      open_ = false;  // the producer is back
+    watermark_ = std::max(watermark_, t);
+    if (rejoining_ && t >= last_released_) {  // the restarted producer has caught up: held again
+      rejoining_ = false;
+      open_ = false;
     }
   }
-  /// Wall time without a watermark move, while samples are held, after
+  /// The producer restarted: it missed the input in between, and its
+  /// progress starts again from nothing, so a consumer that waited for it
+  /// could wait for ever (rem_mapper and factor_graph wait for each other).
+  /// Open until a watermark reaches what has been released already.
+  void rejoin() {
+    rejoining_ = true;
+    open_ = true;
+  }
+  /// Wall time without hearing the producer, while samples are held, after
   /// which the queue opens (0: never).
   void set_stall(Ns stall) { stall_ = stall; }
   Ns stall() const { return stall_; }
   Ns horizon() const { return horizon_; }
+  /// The producer (every one, for several) was heard at wall time `wall`:
+  /// it is alive; a queue open for a stall holds again.
+  void heard(Ns wall) {
+    if (wall > last_heard_wall_) {
+      last_heard_wall_ = wall;
+      if (!rejoining_) open_ = false;
+    }
+  }
   /// The wall clock, now and then (every few hundred ms); true when the
   /// queue has just opened for a stall.
   bool tick(Ns wall_now) {
-    if (stall_ <= 0 || !enabled()) return false;
-    if (moved_ || q_.empty() || last_move_wall_ == kNone) {
-      moved_ = false;
-      last_move_wall_ = wall_now;
-      return false;
-    }
-    if (open_ || wall_now - last_move_wall_ <= stall_) return false;
+    if (stall_ <= 0 || !enabled() || q_.empty()) return false;
+    if (last_heard_wall_ == kNone) last_heard_wall_ = wall_now;  // never heard yet: the clock starts
+    if (open_ || wall_now - last_heard_wall_ <= stall_) return false;
     open_ = true;
     ++stalls_;
     return true;
   }
-  /// Open for a stall: everything goes at once until the watermark moves.
+  /// Open for a stall: everything goes at once until the producer is heard.
   bool open() const { return open_; }
   uint64_t stalls() const { return stalls_; }
   Ns watermark() const { return watermark_; }
@@ -136,9 +150,9 @@ class HoldQueue {
   uint64_t by_horizon_ = 0;
   uint64_t by_stall_ = 0;
   Ns stall_ = 0;
-  Ns last_move_wall_ = kNone;
-  bool moved_ = false;
+  Ns last_heard_wall_ = kNone;
   bool open_ = false;
+  bool rejoining_ = false;
   uint64_t stalls_ = 0;
   struct Held {
     Ns stamp;

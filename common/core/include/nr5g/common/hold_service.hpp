@@ -12,8 +12,9 @@
 
 namespace nr5g::time {
 
-/// Wall time without progress after which a held-for producer is taken as
-/// gone (HoldQueue::set_stall), as robot_sim's --stall default.
+/// Wall time without hearing a held-for producer after which it is taken as
+/// gone (HoldQueue::set_stall), as robot_sim's --stall default; every
+/// process repeats its progress every 0.5 s (StatusPublisher's heartbeat).
 inline constexpr double kHoldStallS = 3.0;
 
 /// From the service's main loop (every few hundred ms): under `mutex` (the
@@ -27,7 +28,7 @@ void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& produce
   std::lock_guard<std::mutex> lock(mutex);
   if (hold.tick(steady_now_ns())) {
     const std::string d = detail();
-    spdlog::warn("lockstep: no progress from {} for {:.0f} s at t = {:.3f} s: no longer held until it moves "
+    spdlog::warn("lockstep: nothing heard from {} for {:.0f} s at t = {:.3f} s: gone, no longer held until it is back "
                  "({} held, {:.3f} .. {:.3f} s{}{})",
                  producer, to_sec(hold.stall()), to_sec(hold.watermark()), hold.size(), to_sec(hold.oldest_held()),
                  to_sec(hold.newest()), d.empty() ? "" : "; ", d);

@@ -7,10 +7,13 @@
 // more than `lead` of data, and nothing is dropped because a consumer is
 // busy: a slow or loaded machine runs the same experiment, only slower.
 //
-// A process whose progress has not moved for `stall_s` of wall time while it
-// holds the gate is taken as idle (it has no input: a radio outage starves
-// ue_receiver and rem_mapper of PRS) and is not waited for until it reports
-// again; the stall is counted and reported. A process that reports "ready"
+// Every process repeats its progress at least every 0.5 s of wall time (the
+// heartbeat of StatusPublisher), moving or not. A process not heard for
+// `stall` of wall time while it holds the gate is taken as gone (killed,
+// stopped, cut off) and is not waited for until it reports again; the stall
+// is counted and reported. A process that is heard is waited for however
+// long it takes: a busy or starved one is slow, not gone, and skipping it
+// would overflow its queues. A process that reports "ready"
 // (stamp -1) after it had got further (a restart) has missed the data in
 // between anyway: it is not waited for until it has caught up to within the
 // lead of the source. Pure logic, no DDS, no threads:
@@ -30,7 +33,7 @@ class ProgressGate {
  public:
   /// `processes`: the names to wait for (empty: the gate is always open).
   /// `lead`: how far (scenario time) the source may run ahead of the slowest.
-  /// `stall`: wall time after which an unmoving process is taken as idle.
+  /// `stall`: wall time after which a process not heard is taken as gone.
   ProgressGate(std::vector<std::string> processes, Ns lead, Ns stall);
 
   /// A progress report: `process` has handled its input up to scenario time `t`.
@@ -48,13 +51,15 @@ class ProgressGate {
 
   /// The process holding the gate at `t` (empty if open), for logs.
   std::string holder(Ns t) const;
+  /// Wall time since `process`'s progress last moved (0 if unknown), for logs.
+  Ns unmoved_for(const std::string& process, Ns wall_now) const;
   /// Names that have not reported yet, comma-separated (for the start-up error).
   std::string missing() const;
   /// The slowest reported progress (INT64_MAX if none are listed).
   Ns slowest() const;
   uint64_t stalls() const { return stalls_; }
   uint64_t rejoins() const { return rejoins_; }
-  /// Per process: how many times it was taken as idle.
+  /// Per process: how many times it was taken as gone.
   std::string stall_summary() const;
   /// Every process's latest progress (s; "idle"/"rejoining" marked), for logs.
   std::string progress_summary() const;
@@ -66,7 +71,8 @@ class ProgressGate {
     bool reported = false;
     Ns t = -1;            ///< latest reported scenario time
     Ns moved_wall = 0;    ///< wall time of the last change of t
-    bool idle = false;    ///< stalled: not waited for until it reports again
+    Ns heard_wall = 0;    ///< wall time of the last report
+    bool idle = false;    ///< not heard for the stall: not waited for until it reports again
     bool rejoining = false;  ///< restarted: not waited for until it has caught up
     uint64_t stalls = 0;
     std::vector<std::string> inputs;

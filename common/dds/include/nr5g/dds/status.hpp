@@ -21,10 +21,21 @@ namespace nr5g::dds {
 /// FNV-1a of the process name: the ProcessStatus key.
 uint32_t process_key(const std::string& process);
 
+/// Every process repeats its latest nr5g/progress this often, moving or
+/// not: who is not heard for a few of these is gone (robot_sim --stall).
+inline constexpr double kProgressHeartbeatS = 0.5;
+
 /// Reads nr5g/progress of one process (by name): cb(t) for each of its
-/// reports, under the participant's callback mutex like every reader.
+/// reports once this participant has received the outputs the report
+/// covers (Progress.written; WatermarkFollower), and heard() for every
+/// report as it arrives (the process is alive), and restarted() when the
+/// reports come from a new participant after an earlier one (the process
+/// was restarted: its progress starts again), all under the participant's
+/// callback mutex like every reader.
 std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant, const std::string& process,
-                                                       std::function<void(time::Ns)> cb);
+                                                       std::function<void(time::Ns)> cb,
+                                                       std::function<void()> heard = {},
+                                                       std::function<void()> restarted = {});
 
 class StatusPublisher {
  public:
@@ -59,6 +70,11 @@ class StatusPublisher {
   time::Ns progress_sent_ns_ = INT64_MIN;  ///< stamp of the last nr5g/progress sample
   bool progress_due_ = false;              ///< the status thread writes it (under mutex_)
   msg::Progress progress_msg_;
+  /// The stamp of the last nr5g/progress written (INT64_MIN: none yet) and
+  /// when: the heartbeat repeats it every kHeartbeat, so a process that is
+  /// slow is still heard (ProgressGate, HoldQueue: not heard = gone).
+  std::atomic<time::Ns> written_ns_{INT64_MIN};
+  std::atomic<time::Ns> written_wall_ns_{0};
   void write_progress(time::Ns t);
   std::mutex mutex_;
   std::condition_variable cv_;
