@@ -211,22 +211,24 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
-    <!-- nr5g/progress (lockstep flow control): reliable, transient-local (a late robot_sim sees
-         every process), keep-last 64 per process so that a busy reader is never short of the latest
-         report and nothing shows as lost; every ~50 ms of scenario time per process -->
+    <!-- nr5g/progress (lockstep flow control): best-effort, volatile, keep-last 64 per process.
+         Every process repeats its latest report every 0.5 s (StatusPublisher's heartbeat), so a
+         lost or missed report costs at most that, and a late robot_sim hears everyone within it.
+         Reliable/transient-local was tried first: with Fast DDS 2.9 a change that stayed in a
+         progress writer's history made it send GAPs from that sequence number on, every reader
+         processed each GAP in time linear in its range (a syscall per number), and after a few
+         minutes every process of a paper_fr2 stack spent its receive thread on them (the
+         lockstep crawled, then everyone looked gone; rmw_fastrtps issue 789 reports the same). -->
     <data_writer profile_name="progress">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-      <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
-      </times>
     </data_writer>
     <data_reader profile_name="progress">
       <topic>
@@ -234,8 +236,8 @@
         <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

@@ -107,6 +107,10 @@ void StatusPublisher::ready() {
         m.inputs().size() < msg::MAX_STATUS_TOPICS &&
         std::find(m.inputs().begin(), m.inputs().end(), c->topic()) == m.inputs().end())
       m.inputs().push_back(c->topic().substr(0, 64));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ready_msg_ = m;  // the heartbeat repeats it, inputs and all, until there is progress
+  }
   progress_writer_->write(m);
   written_wall_ns_ = time::steady_now_ns();
   written_ns_ = -1;
@@ -182,9 +186,17 @@ void StatusPublisher::run() {
     } else if (const time::Ns last = written_ns_.load(); last != INT64_MIN &&
                time::steady_now_ns() - written_wall_ns_.load() >= time::from_sec(kProgressHeartbeatS)) {
       // The heartbeat: the same stamp again (never a newer one than was
-      // reported), so those who wait for this process know it is alive.
-      lock.unlock();
-      write_progress(last);
+      // reported), so those who wait for this process know it is alive;
+      // nr5g/progress is best-effort, so it also stands in for a lost report.
+      if (last == -1) {
+        msg::Progress m = ready_msg_;
+        lock.unlock();
+        progress_writer_->write(m);
+        written_wall_ns_ = time::steady_now_ns();
+      } else {
+        lock.unlock();
+        write_progress(last);
+      }
       lock.lock();
     }
     if (std::chrono::steady_clock::now() >= next) {
