@@ -104,7 +104,9 @@ int main(int argc, char** argv) {
               const auto now = nr5g::time::steady_now_ns();
               std::vector<std::string> inputs;
               for (const auto& t : m.inputs()) inputs.emplace_back(t);
-              const bool used = start_gate.report(m.process().to_string(), m.header().stamp_ns(), now, inputs);
+              std::vector<uint32_t> matched(m.inputs_matched().begin(), m.inputs_matched().end());
+              const bool used =
+                  start_gate.report(m.process().to_string(), m.header().stamp_ns(), now, inputs, matched);
               if (!gate.report(m.process().to_string(), m.header().stamp_ns(), now) && !used) return;
             }
             gate_cv.notify_all();
@@ -139,6 +141,9 @@ int main(int argc, char** argv) {
           const std::size_t want = start_gate.readers_of(topic);
           if (static_cast<std::size_t>(w) < want)
             out += fmt::format("{}{} ({} of {} readers)", out.empty() ? "" : ", ", topic, w, want);
+          // ... and each of those readers has matched our writer (their ready heartbeat says).
+          if (const std::string n = start_gate.not_matching(topic); !n.empty())
+            out += fmt::format("{}{} (not yet matched by {})", out.empty() ? "" : ", ", topic, n);
         }
         return out;
       };

@@ -338,3 +338,21 @@ TEST(HoldQueue, DisabledReleasesAtOnce) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ProgressGate, NamesTheReadersThatHaveNotMatchedAWriterYet) {
+  ProgressGate g({"a", "b"}, kLead, kStall);
+  g.report("a", -1, 0, {"nr5g/imu", "nr5g/prs"}, {0, 1});
+  g.report("b", -1, 0, {"nr5g/imu"}, {1});
+  EXPECT_EQ(g.readers_of("nr5g/imu"), 2u);
+  EXPECT_EQ(g.not_matching("nr5g/imu"), "a");
+  EXPECT_EQ(g.not_matching("nr5g/prs"), "");
+  g.report("a", -1, 1, {"nr5g/imu", "nr5g/prs"}, {1, 1});  // its ready heartbeat: matched now
+  EXPECT_EQ(g.not_matching("nr5g/imu"), "");
+  g.report("a", from_sec(1.0), 2);  // later reports list no inputs: the last ones stay
+  EXPECT_EQ(g.not_matching("nr5g/imu"), "");
+  EXPECT_EQ(g.readers_of("nr5g/imu"), 2u);
+}
+
+}  // namespace

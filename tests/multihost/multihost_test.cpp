@@ -123,6 +123,11 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
                                       "--set", "rate=5",
                                       // the probes: nr5g/imu on the MEC, nr5g/localization on the robot
                                       "--set", "imu_readers=3",
+                                      // robot_sim starts once the MEC's probe has matched it too, like
+                                      // the services (its reader, not only robot_sim's writer)
+                                      "--set",
+                                      std::string("start_with=ue_receiver,pose_fusion,factor_graph,gnb_emulator,") +
+                                          (have_rem_mapper ? "rem_mapper," : "") + "evaluator,mec_probe",
                                       "--set", std::string("localization_readers=") + (have_rem_mapper ? "3" : "2")};
   mec_args.insert(mec_args.end(), common.begin(), common.end());
   robot_args.insert(robot_args.end(), common.begin(), common.end());
@@ -133,9 +138,9 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
   }
   const std::string mec_xml = mec_dir + "/logs/run/dds_mec.xml";
   const std::string robot_xml = robot_dir + "/logs/run/dds_robot.xml";
-  auto probe_args = [&](const std::string& xml, std::vector<std::string> topics) {
+  auto probe_args = [&](const std::string& xml, std::vector<std::string> topics, const std::string& name) {
     std::vector<std::string> v{nr5g::test::bin("nr5g_topic_probe"), "--dds-profiles", xml, "--dds-participant",
-                               "nr5g_multihost", "--domain", dom};
+                               "nr5g_multihost", "--domain", dom, "--name", name};
     for (auto& t : topics) v.insert(v.end(), {"--topic", t});
     return v;
   };
@@ -145,7 +150,8 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
   ASSERT_TRUE(nr5g::test::eventually([&] { return fs::exists(mec_xml) || !mec.running(); }, std::chrono::seconds(10)))
       << mec.output();
   ASSERT_TRUE(mec.running()) << mec.output();
-  Process mec_probe(in_ns(h.mec_ns, probe_args(mec_xml, {"nr5g/imu", "nr5g/radio_map", "nr5g/ground_truth"})));
+  Process mec_probe(
+      in_ns(h.mec_ns, probe_args(mec_xml, {"nr5g/imu", "nr5g/radio_map", "nr5g/ground_truth"}, "mec_probe")));
   ASSERT_TRUE(nr5g::test::eventually([&] { return mec_probe.output().find("probe ready") != std::string::npos; },
                                      std::chrono::seconds(10)))
       << mec_probe.output();
@@ -154,7 +160,7 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
   Process robot(in_ns(h.robot_ns, robot_args));
   ASSERT_TRUE(nr5g::test::eventually([&] { return fs::exists(robot_xml) || !robot.running(); }, std::chrono::seconds(10)))
       << robot.output();
-  Process robot_probe(in_ns(h.robot_ns, probe_args(robot_xml, {"nr5g/localization"})));
+  Process robot_probe(in_ns(h.robot_ns, probe_args(robot_xml, {"nr5g/localization"}, "robot_probe")));
 
   // Discovery: robot_sim reports each --wait as satisfied; the last one
   // (wheel_odom) means every reader on both hosts matched.

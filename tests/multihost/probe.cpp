@@ -16,6 +16,7 @@
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/participant.hpp"
+#include "nr5g/dds/status.hpp"
 
 namespace {
 
@@ -43,13 +44,17 @@ int main(int argc, char** argv) {
   app.add_option("--dds-profiles", dds.profiles_file, "transport profile file");
   app.add_option("--dds-participant", dds.participant_profile, "participant profile");
   app.add_option("--domain", dds.domain, "DDS domain");
+  std::string name = "probe";
+  app.add_option("--name", name,
+                 "process name: with it the probe says ready on nr5g/progress (as a service does), so robot_sim "
+                 "--start-with NAME waits for its readers too");
   CLI11_PARSE(app, argc, argv);
   nr5g::log::init("probe", "info");
   nr5g::install_shutdown_handlers();
 
   std::map<std::string, Count> counts;
   try {
-    nr5g::dds::Participant participant("probe", dds);
+    nr5g::dds::Participant participant(name, dds);
     std::vector<std::shared_ptr<void>> readers;
     using nr5g::dds::ReceiveInfo;
     namespace topic = nr5g::dds::topic;
@@ -76,6 +81,11 @@ int main(int argc, char** argv) {
         std::cerr << "nr5g_topic_probe: topic " << name << " not supported\n";
         return 2;
       }
+    }
+    std::unique_ptr<nr5g::dds::StatusPublisher> status;
+    if (name != "probe") {
+      status = std::make_unique<nr5g::dds::StatusPublisher>(participant);
+      status->ready();
     }
     std::cout << "probe ready" << std::endl;
     if (duration_s > 0)

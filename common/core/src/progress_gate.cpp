@@ -16,7 +16,8 @@ ProgressGate::ProgressGate(std::vector<std::string> processes, Ns lead, Ns stall
   }
 }
 
-bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now, std::vector<std::string> inputs) {
+bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now, std::vector<std::string> inputs,
+                          std::vector<uint32_t> matched) {
   auto it = procs_.find(process);
   if (it == procs_.end()) return false;
   Proc& p = it->second;
@@ -31,8 +32,22 @@ bool ProgressGate::report(const std::string& process, Ns t, Ns wall_now, std::ve
   p.idle = false;  // heard: alive, waited for again
   p.reported = true;
   p.t = t;
-  if (!inputs.empty()) p.inputs = std::move(inputs);
+  if (!inputs.empty()) {
+    p.inputs = std::move(inputs);
+    p.matched = std::move(matched);
+  }
   return true;
+}
+
+std::string ProgressGate::not_matching(const std::string& topic) const {
+  std::string out;
+  for (const auto& [n, p] : procs_) {
+    const auto it = std::find(p.inputs.begin(), p.inputs.end(), topic);
+    if (it == p.inputs.end()) continue;
+    const auto i = static_cast<std::size_t>(it - p.inputs.begin());
+    if (i < p.matched.size() && p.matched[i] == 0) out += (out.empty() ? "" : ",") + n;
+  }
+  return out;
 }
 
 std::size_t ProgressGate::readers_of(const std::string& topic) const {

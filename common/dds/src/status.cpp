@@ -95,22 +95,31 @@ void StatusPublisher::set_scenario_time(time::Ns t) {
   cv_.notify_all();
 }
 
-void StatusPublisher::ready() {
-  // The ready sample alone lists the topics this process reads: a source
-  // waits until its writers have matched every reader a paced process
-  // announces (robot_sim --start-with). The later, frequent samples stay
-  // small.
+msg::Progress StatusPublisher::ready_sample() const {
+  // The ready sample alone lists the topics this process reads, and how
+  // many writers of each its reader has matched: a source waits until its
+  // writers have matched every reader a paced process announces and each
+  // of those readers has matched it (robot_sim --start-with). The later,
+  // frequent samples stay small.
   msg::Progress m = progress_msg_;
   m.header().stamp_ns(-1);
-  for (const auto& c : participant_.counters())
-    if (!c->is_writer() && c->topic() != topic::kProgress.name && c->topic() != topic::kStatus.name &&
-        m.inputs().size() < msg::MAX_STATUS_TOPICS &&
-        std::find(m.inputs().begin(), m.inputs().end(), c->topic()) == m.inputs().end())
+  for (const auto& c : participant_.counters()) {
+    if (c->is_writer() || c->topic() == topic::kProgress.name || c->topic() == topic::kStatus.name) continue;
+    const auto it = std::find(m.inputs().begin(), m.inputs().end(), c->topic());
+    const auto matched = static_cast<uint32_t>(std::max(0, c->matched.load()));
+    if (it != m.inputs().end()) {
+      auto& n = m.inputs_matched()[static_cast<std::size_t>(it - m.inputs().begin())];
+      n = std::max(n, matched);
+    } else if (m.inputs().size() < msg::MAX_STATUS_TOPICS) {
       m.inputs().push_back(c->topic().substr(0, 64));
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ready_msg_ = m;  // the heartbeat repeats it, inputs and all, until there is progress
+      m.inputs_matched().push_back(matched);
+    }
   }
+  return m;
+}
+
+void StatusPublisher::ready() {
+  msg::Progress m = ready_sample();
   progress_writer_->write(m);
   written_wall_ns_ = time::steady_now_ns();
   written_ns_ = -1;
@@ -188,9 +197,9 @@ void StatusPublisher::run() {
       // The heartbeat: the same stamp again (never a newer one than was
       // reported), so those who wait for this process know it is alive;
       // nr5g/progress is best-effort, so it also stands in for a lost report.
-      if (last == -1) {
-        msg::Progress m = ready_msg_;
+      if (last == -1) {  // ready, nothing handled yet: the ready sample, matches as they are now
         lock.unlock();
+        msg::Progress m = ready_sample();
         progress_writer_->write(m);
         written_wall_ns_ = time::steady_now_ns();
       } else {

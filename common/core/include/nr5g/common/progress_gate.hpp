@@ -38,8 +38,10 @@ class ProgressGate {
 
   /// A progress report: `process` has handled its input up to scenario time `t`.
   /// Reports from processes not in the list are ignored; returns whether it was used.
-  /// `inputs`: the topics it reads (its nr5g/progress says), kept for readers_of().
-  bool report(const std::string& process, Ns t, Ns wall_now, std::vector<std::string> inputs = {});
+  /// `inputs`: the topics it reads (its nr5g/progress says), kept for
+  /// readers_of(); `matched`: per input, the writers its reader has matched.
+  bool report(const std::string& process, Ns t, Ns wall_now, std::vector<std::string> inputs = {},
+              std::vector<uint32_t> matched = {});
   /// True when the sample stamped `t` may be released at wall time `wall_now`.
   /// Marks processes as stalled (see above) as a side effect.
   bool open(Ns t, Ns wall_now);
@@ -48,6 +50,12 @@ class ProgressGate {
   /// How many listed processes read `topic` (their latest report's inputs):
   /// the readers a writer of it must have matched before its first sample.
   std::size_t readers_of(const std::string& topic) const;
+  /// The listed processes that read `topic` but whose reader has not yet
+  /// matched a writer of it (comma-separated; empty: none). A writer that
+  /// has matched a reader is not yet a writer that reader has matched: a
+  /// sample sent in between is dropped by the reader (across hosts, with
+  /// a lost discovery packet, for a second or more).
+  std::string not_matching(const std::string& topic) const;
 
   /// The process holding the gate at `t` (empty if open), for logs.
   std::string holder(Ns t) const;
@@ -76,6 +84,7 @@ class ProgressGate {
     bool rejoining = false;  ///< restarted: not waited for until it has caught up
     uint64_t stalls = 0;
     std::vector<std::string> inputs;
+    std::vector<uint32_t> matched;  ///< per input (empty: not reported)
   };
   bool holds(const Proc& p, Ns t) const { return !p.idle && !p.rejoining && p.t < t - lead_; }
   std::map<std::string, Proc> procs_;

@@ -70,7 +70,7 @@ class StatusPublisher {
   time::Ns progress_sent_ns_ = INT64_MIN;  ///< stamp of the last nr5g/progress sample
   bool progress_due_ = false;              ///< the status thread writes it (under mutex_)
   msg::Progress progress_msg_;
-  msg::Progress ready_msg_;  ///< the ready sample (inputs listed), under mutex_
+  msg::Progress ready_sample() const;
   /// The stamp of the last nr5g/progress written (INT64_MIN: none yet) and
   /// when: the heartbeat repeats it every kHeartbeat, so a process that is
   /// slow is still heard (ProgressGate, HoldQueue: not heard = gone).
