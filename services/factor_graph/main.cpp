@@ -151,38 +151,28 @@ int main(int argc, char** argv) {
       spdlog::info("lockstep: IMU held until {}'s progress{} got there (at most {} s)",
                    loose ? "pose_fusion" : "ue_receiver", hold_rssi ? " and rem_mapper's (RSSI poses)" : "",
                    hold_s);
-      // Heard: alive. With --hold-rssi the hold waits for both, so it is
-      // heard when both are (the older of the two).
-      auto heard = [&] { hold.heard(hold_rssi ? std::min(radio_heard, rssi_heard) : radio_heard); };
-      progress_r = nr5g::dds::progress_reader(
-          participant, loose ? "pose_fusion" : "ue_receiver",
-          [&](nr5g::time::Ns t) {
-            radio_mark = std::max(radio_mark, t);
-            set_marks();
-          },
-          [&, heard] {
-            radio_heard = nr5g::time::steady_now_ns();
-            heard();
-          },
-          [&] {
-            radio_mark = INT64_MIN;  // it starts again: caught up once it passes what went through
-            hold.rejoin();
-          });
-      if (hold_rssi)
-        rem_progress_r = nr5g::dds::progress_reader(
-            participant, "rem_mapper",
-            [&](nr5g::time::Ns t) {
-              rssi_mark = std::max(rssi_mark, t);
+      // One progress follower per producer: its mark, and when it was last
+      // heard. With --hold-rssi the hold waits for both, so it is heard when
+      // both are (the older of the two); a restarted one starts again from
+      // nothing and is caught up once it passes what went through.
+      auto follow = [&](const std::string& producer, nr5g::time::Ns* mark, nr5g::time::Ns* heard_at) {
+        return nr5g::dds::progress_reader(
+            participant, producer,
+            [&, mark](nr5g::time::Ns t) {
+              *mark = std::max(*mark, t);
               set_marks();
             },
-            [&, heard] {
-              rssi_heard = nr5g::time::steady_now_ns();
-              heard();
+            [&, heard_at] {
+              *heard_at = nr5g::time::steady_now_ns();
+              hold.heard(hold_rssi ? std::min(radio_heard, rssi_heard) : radio_heard);
             },
-            [&] {
-              rssi_mark = INT64_MIN;
+            [&, mark] {
+              *mark = INT64_MIN;
               hold.rejoin();
             });
+      };
+      progress_r = follow(loose ? "pose_fusion" : "ue_receiver", &radio_mark, &radio_heard);
+      if (hold_rssi) rem_progress_r = follow("rem_mapper", &rssi_mark, &rssi_heard);
     }
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {

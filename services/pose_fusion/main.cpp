@@ -90,13 +90,7 @@ int main(int argc, char** argv) {
     };
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
     if (hold.enabled())
-      progress_r = nr5g::dds::progress_reader(
-          participant, "ue_receiver",
-          [&](nr5g::time::Ns t) {
-            hold.set_watermark(t);
-            release();
-          },
-          [&] { hold.heard(nr5g::time::steady_now_ns()); }, [&] { hold.rejoin(); });
+      progress_r = nr5g::dds::hold_for(participant, "ue_receiver", hold, release);
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp

@@ -240,13 +240,7 @@ int main(int argc, char** argv) {
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> feb_progress_r, rx_progress_r;
     if (hold.enabled()) {
-      feb_progress_r = nr5g::dds::progress_reader(
-          participant, "factor_graph",
-          [&](nr5g::time::Ns t) {
-            hold.set_watermark(t);
-            release();
-          },
-          [&] { hold.heard(nr5g::time::steady_now_ns()); }, [&] { hold.rejoin(); });
+      feb_progress_r = nr5g::dds::hold_for(participant, "factor_graph", hold, release);
       rx_progress_r = nr5g::dds::progress_reader(participant, "ue_receiver", [&](nr5g::time::Ns t) {
         receiver_ns = std::max(receiver_ns, t);
         release();

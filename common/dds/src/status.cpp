@@ -104,7 +104,8 @@ msg::Progress StatusPublisher::ready_sample() const {
   msg::Progress m = progress_msg_;
   m.header().stamp_ns(-1);
   for (const auto& c : participant_.counters()) {
-    if (c->is_writer() || c->topic() == topic::kProgress.name || c->topic() == topic::kStatus.name) continue;
+    if (c->is_writer() || !c->live || c->topic() == topic::kProgress.name || c->topic() == topic::kStatus.name)
+      continue;
     const auto it = std::find(m.inputs().begin(), m.inputs().end(), c->topic());
     const auto matched = static_cast<uint32_t>(std::max(0, c->matched.load()));
     if (it != m.inputs().end()) {

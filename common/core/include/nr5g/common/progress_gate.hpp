@@ -69,7 +69,7 @@ class ProgressGate {
   uint64_t rejoins() const { return rejoins_; }
   /// Per process: how many times it was taken as gone.
   std::string stall_summary() const;
-  /// Every process's latest progress (s; "idle"/"rejoining" marked), for logs.
+  /// Every process's latest progress (s; "gone"/"rejoining" marked), for logs.
   std::string progress_summary() const;
   Ns lead() const { return lead_; }
   bool enabled() const { return !procs_.empty(); }

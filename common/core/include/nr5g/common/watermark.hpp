@@ -45,18 +45,16 @@ class WatermarkFollower {
   /// and all older ones. `received(topic)` is the number of messages (next
   /// header.seq) received from the producer on `topic`, or std::nullopt if
   /// this process does not read it (no wait for it).
+  /// Reports come in write order and a producer's counts only grow, so
+  /// the met ones are the oldest: the scan stops at the first unmet one
+  /// (this runs after every stream sample, while a report waits).
   template <class Received>
   std::optional<Ns> advance(Received&& received) {
     std::optional<Ns> out;
-    std::size_t met = 0;
-    for (std::size_t i = pending_.size(); i-- > 0;) {
-      if (is_met(pending_[i], received)) {
-        out = pending_[i].t;
-        met = i + 1;
-        break;
-      }
+    while (!pending_.empty() && is_met(pending_.front(), received)) {
+      out = pending_.front().t;
+      pending_.pop_front();
     }
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(met));
     return out;
   }
   /// Reports received but not yet applied.
@@ -65,8 +63,8 @@ class WatermarkFollower {
   Ns oldest_waiting() const { return pending_.empty() ? INT64_MIN : pending_.front().t; }
 
  private:
-  // Counts only grow, so a met report means every older one is met too:
-  // far more than this many unmet reports only repeat the newest ones.
+  // Counts only grow, so the newest reports say everything older ones do:
+  // beyond this many unmet ones, the oldest are dropped.
   static constexpr std::size_t kMaxPending = 4096;
   struct Report {
     Ns t;

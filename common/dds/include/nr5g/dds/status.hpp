@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "nr5g/common/hold_queue.hpp"
 #include "nr5g/dds/participant.hpp"
 
 namespace nr5g::dds {
@@ -36,6 +37,21 @@ std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant,
                                                        std::function<void(time::Ns)> cb,
                                                        std::function<void()> heard = {},
                                                        std::function<void()> restarted = {});
+
+/// A HoldQueue held for `producer`'s nr5g/progress (pose_fusion,
+/// rem_mapper): each applied report is the watermark, then release() runs;
+/// each report heard keeps the stall rule off; a restart rejoins.
+template <class T, class Release>
+std::unique_ptr<Reader<msg::Progress>> hold_for(Participant& participant, const std::string& producer,
+                                                time::HoldQueue<T>& hold, Release release) {
+  return progress_reader(
+      participant, producer,
+      [&hold, release](time::Ns t) {
+        hold.set_watermark(t);
+        release();
+      },
+      [&hold] { hold.heard(time::steady_now_ns()); }, [&hold] { hold.rejoin(); });
+}
 
 class StatusPublisher {
  public:
