@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <variant>
 
 #include <CLI/CLI.hpp>
@@ -18,16 +19,15 @@
 #include "nr5g/evaluator/results.hpp"
 #include "nr5g/evaluator/segments.hpp"
 #include "nr5g/evaluator/tum.hpp"
+#include "nr5g/factor_graph/factor_graph_node.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
-#include "nr5g/gnb_emulator/epoch_scheduler.hpp"
-#include "nr5g/gnb_emulator/gnb_emulator.hpp"
+#include "nr5g/gnb_emulator/gnb_node.hpp"
+#include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/pose_fusion/pose_fusion_node.hpp"
+#include "nr5g/rem_mapper/rem_node.hpp"
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
-#include "nr5g/factor_graph/smoother.hpp"
-#include "nr5g/nav/replay_ekf.hpp"
-#include "nr5g/pipeline/run_config.hpp"
-#include "nr5g/rem_mapper/rem_mapper.hpp"
-#include "nr5g/ue_receiver/ue_receiver.hpp"
+#include "nr5g/ue_receiver/receiver_node.hpp"
 
 namespace {
 
@@ -97,34 +97,36 @@ struct SolverComparison {
 
 Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, double duration_s,
                const std::string& export_csv, bool compare_rssi) {
+  namespace nav = nr5g::nav;
   const nr5g::Scenario& scenario = run.scenario;
-  const auto& sim_cfg = run.sim;
-  const auto& cells = run.cells;
-  nr5g::gnb_emulator::GnbEmulator emulator(run.radio, cells, run.channel);
-  nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
-  nr5g::ue_receiver::UeReceiver receiver(run.radio, cells, run.rx);
-  const bool tdoa = run.tdoa();
-  nr5g::nav::ReplayEkf ekf(run.ekf);  // the same late-input handling as the pose_fusion service
-  const bool loose = run.smoother.coupling == nr5g::factor_graph::Coupling::Loose;
-  nr5g::factor_graph::FixedLagSmoother smoother(run.smoother);
-  const auto& rem_cfg = run.rem;
-  nr5g::rem_mapper::RemMapper rem(rem_cfg, run.radio, cells, run.ekf, scenario.p_AinB, scenario.seed);
-  SolverComparison cmp;
-
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
   nr5g::eval::write_segments(out, scenario, run.sim);  // the prior/post split, as the evaluator service writes it
   const double limit_s = duration_s > 0 ? duration_s : scenario.duration_s;
   const nr5g::time::Ns end_ns = limit_s > 0 ? nr5g::time::from_sec(limit_s) : INT64_MAX;
-  CutSource source(nr5g::sim::make_sim_source(sim_cfg), end_ns);
+  CutSource source(nr5g::sim::make_sim_source(run.sim), end_ns);
   nr5g::eval::TumWriter gt(layout.ground_truth_tum());
   nr5g::eval::TumWriter gt_antenna(layout.scenario_dir() + "/ground_truth_antenna.tum");
-  nr5g::gnb_emulator::BoundWriter bound(layout.scenario_dir() + "/bound.csv", cells);
+  nr5g::gnb_emulator::BoundWriter bound(layout.scenario_dir() + "/bound.csv", run.cells);
   LazyTum fix_tum{layout.estimate_tum("ue_fix"), nullptr};
   LazyTum pose_tum{layout.estimate_tum("ue_pose"), nullptr};
   LazyTum loc_tum{layout.estimate_tum("localization"), nullptr};
   LazyTum rssi_tum{layout.estimate_tum("rssi_pose"), nullptr};
   Counts n;
-  nr5g::time::Ns next_fix_ns = 0;
+  SolverComparison cmp;
+
+  // The nodes of every service, wired as the DDS topics wire the processes
+  // (docs/architecture.md), in the order the lockstep DDS run delivers.
+  nr5g::factor_graph::FactorGraphNode::Sink fg_sink;
+  nr5g::rem_mapper::RemNode::Sink rem_sink;
+  nr5g::pose_fusion::PoseFusionNode::Sink pf_sink;
+  nr5g::ue_receiver::ReceiverNode::Sink rx_sink;
+  nr5g::gnb_emulator::GnbNode::Sink gnb_sink;
+  // Built once their sinks are wired (the RSSI cycle makes the graph circular).
+  std::optional<nr5g::factor_graph::FactorGraphNode> fg;
+  std::optional<nr5g::rem_mapper::RemNode> rem;
+  std::optional<nr5g::pose_fusion::PoseFusionNode> pf;
+  std::optional<nr5g::ue_receiver::ReceiverNode> rx;
+
   // The BEB answers an epoch once the FEB has taken its IMU up to the
   // epoch's stamp (rem_mapper holds it for factor_graph's progress), so its
   // RSSI pose reaches the smoother after the epoch's keyframe and before
@@ -132,114 +134,119 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   // tracker has its IMU and odometry up to there): the order of the
   // lockstep DDS run.
   struct RssEpoch {
-    nr5g::rem_mapper::RssiEpoch rss;
+    nr5g::radio::MeasurementEpoch meas;
     Eigen::Vector2d p_AinW_true;
   };
   std::deque<RssEpoch> rss_held;
-  nr5g::time::Ns feb_ns = INT64_MIN;  // the smoother's latest IMU stamp
-  auto answer = [&](const RssEpoch& h) {
-    if (compare_rssi) {
-      const auto l = smoother.latest();
-      if (l.valid)
-        cmp.add(rem.map(), h.rss.rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), h.p_AinW_true, rem_cfg);
-    }
-    if (const auto rf = rem.add_epoch(h.rss); rf && rf->ok) {
-      rssi_tum.write(rf->stamp_ns, rf->p_BinW, Eigen::Quaterniond::Identity());
-      ++n.rssi_poses;
-      nr5g::nav::PositionFix f;
-      f.stamp_ns = rf->stamp_ns;
-      f.p_inW = rf->p_BinW;
-      f.cov = rf->cov;
-      f.point = nr5g::nav::FixPoint::Base;
-      smoother.add_rssi_pose(f);
-    }
-  };
+  nr5g::time::Ns feb_ns = INT64_MIN;  // factor_graph's progress: its latest IMU stamp
+  Eigen::Vector2d p_AinW_true = Eigen::Vector2d::Zero();  // of the epoch being received
   auto answer_up_to = [&](nr5g::time::Ns t) {
-    while (!rss_held.empty() && rss_held.front().rss.stamp_ns <= t) {
-      answer(rss_held.front());
+    while (!rss_held.empty() && rss_held.front().meas.stamp_ns <= t) {
+      const RssEpoch& h = rss_held.front();
+      if (compare_rssi) {
+        const auto l = fg->smoother().latest();
+        std::vector<nr5g::rem_mapper::RssiSample> rss;
+        for (const auto& g : h.meas.gnbs)
+          if (g.flags & nr5g::radio::kMeasRssiValid) rss.push_back({g.gnb_id, g.rssi_dbm});
+        if (l.valid)
+          cmp.add(rem->mapper().map(), rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), h.p_AinW_true,
+                  run.rem);
+      }
+      rem->measurements(h.meas);
       rss_held.pop_front();
     }
   };
+  // nr5g/rssi_pose -> factor_graph.
+  rem_sink.rssi_pose = [&](const nr5g::rem_mapper::RssiFix& rf) {
+    rssi_tum.write(rf.stamp_ns, rf.p_BinW, Eigen::Quaterniond::Identity());
+    ++n.rssi_poses;
+    nav::PositionFix f;
+    f.stamp_ns = rf.stamp_ns;
+    f.p_inW = rf.p_BinW;
+    f.cov = rf.cov;
+    f.point = nav::FixPoint::Base;
+    fg->rssi_pose(f);
+  };
+  // nr5g/localization -> rem_mapper, the results.
+  fg_sink.localization = [&](const nav::PoseWithCov& l) {
+    rem->localization(l.stamp_ns, l.p_BinW, l.q_BtoW);
+    loc_tum.write(l.stamp_ns, l.p_BinW, l.q_BtoW);
+    ++n.localizations;
+  };
+  // nr5g/ue_pose -> factor_graph (loose coupling).
+  pf_sink.pose = [&](const nav::PoseWithCov& p) {
+    pose_tum.write(p.stamp_ns, p.p_BinW, p.q_BtoW);
+    ++n.poses;
+    nav::PositionFix f;
+    f.stamp_ns = p.stamp_ns;
+    f.p_inW = p.p_BinW;
+    f.cov = p.cov_p_theta.topLeftCorner<3, 3>();
+    f.point = nav::FixPoint::Base;
+    fg->ue_pose(f);
+  };
+  // nr5g/ue_measurements -> factor_graph (tight) and rem_mapper (held for
+  // the FEB); nr5g/ue_fix -> pose_fusion.
+  rx_sink.epoch = [&](const nr5g::ue_receiver::ReceiverEpoch& e) {
+    fg->measurements(e.measurements);
+    rss_held.push_back({e.measurements, p_AinW_true});
+    if (!e.has_fix()) return;
+    fix_tum.write(e.stamp_ns, e.result.fix.p_UinW, Eigen::Quaterniond::Identity());
+    ++n.fixes;
+    nav::PositionFix f;
+    f.stamp_ns = e.stamp_ns;
+    f.p_inW = e.result.fix.p_UinW;
+    f.cov = e.result.fix.cov_p_m2;
+    f.point = nav::FixPoint::Antenna;
+    pf->fix(f);
+  };
+  // nr5g/prs -> ue_receiver, each epoch closed once it is out (--follow).
+  gnb_sink.epoch = [&](const nr5g::gnb_emulator::NetworkEpoch& e) {
+    ++n.epochs;
+    bound.write(e.bound);
+    p_AinW_true = e.pose.p_AinW.head<2>();
+    for (const auto& o : e.observations) rx->prs(o);
+    rx->close_through(e.pose.epoch_index);
+  };
+
+  fg.emplace(run.smoother, run.epoch_ns(), run.tdoa(), fg_sink);
+  rem.emplace(run.rem, run.radio, run.cells, run.ekf, scenario.p_AinB, scenario.seed, 0, rem_sink);
+  pf.emplace(run.ekf, pf_sink);
+  rx.emplace(run.radio, run.rx, run.epoch_ns(), run.tdoa(), rx_sink);
+  nr5g::gnb_emulator::GnbNode gnb(run.radio, run.cells, run.channel, scenario.p_AinB, gnb_sink);
+  for (const auto& c : gnb.cells()) {  // nr5g/cell_info
+    rx->cell(c, static_cast<uint32_t>(gnb.cells().size()));
+    fg->cell(c.gnb_id, c.p_GinW);
+  }
+
   while (auto ev = source.next()) {
     answer_up_to(std::min(feb_ns, nr5g::sim::stamp_of(*ev) - 1));
     if (const auto* s = std::get_if<nr5g::sim::TruthSample>(&*ev)) {
       ++n.truth;
       gt.write({s->stamp_ns, s->p_BinW, s->q_BtoW});
       gt_antenna.write({s->stamp_ns, s->p_BinW + s->q_BtoW * scenario.p_AinB, s->q_BtoW});
-      for (const auto& e : scheduler.feed({s->stamp_ns, s->p_BinW, s->q_BtoW})) {
-        ++n.epochs;
-        const auto obs = emulator.epoch(e.epoch_index, e.stamp_ns, e.p_AinW);
-        bound.write(nr5g::gnb_emulator::epoch_bound(e, obs, cells));
-        if (obs.empty()) continue;  // every gNB in outage
-        const auto r = receiver.process_epoch(obs, e.stamp_ns, e.stamp_ns);
-        if (!loose) {
-          // Tight coupling: the usable ranges straight into the graph (ue_measurements).
-          nr5g::nav::RangeEpoch re;
-          re.stamp_ns = e.stamp_ns;
-          re.tdoa = tdoa;
-          for (const auto& m : r.ranges)
-            if (m.reason == nr5g::ue_receiver::RejectReason::None)
-              for (const auto& c : cells)
-                if (c.gnb_id == m.gnb_id) re.ranges.push_back({m.gnb_id, c.p_GinW, m.range_m, m.sigma_m});
-          if (!re.ranges.empty()) smoother.add_range_epoch(re);
-        }
-        // The BEB: this epoch's RSSI vector, positioned around the FEB's
-        // pose at its stamp (answered once the FEB has got there).
-        RssEpoch h{{e.stamp_ns, {}}, e.p_AinW.head<2>()};
-        for (const auto& m : r.ranges)
-          if (std::isfinite(m.rssi_dbm)) h.rss.rss.push_back({m.gnb_id, m.rssi_dbm});
-        rss_held.push_back(std::move(h));
-        if (r.reason != nr5g::ue_receiver::RejectReason::None) continue;
-        fix_tum.write(e.stamp_ns, r.fix.p_UinW, Eigen::Quaterniond::Identity());
-        ++n.fixes;
-        nr5g::nav::PositionFix f;
-        f.stamp_ns = e.stamp_ns;
-        f.p_inW = r.fix.p_UinW;
-        f.cov = r.fix.cov_p_m2;
-        f.point = nr5g::nav::FixPoint::Antenna;
-        ekf.process_fix(f);
-      }
-    } else if (const auto* imu = std::get_if<nr5g::nav::ImuSample>(&*ev)) {
+      gnb.ground_truth({s->stamp_ns, s->p_BinW, s->q_BtoW});
+    } else if (const auto* imu = std::get_if<nav::ImuSample>(&*ev)) {
       ++n.imu;
-      ekf.process_imu(*imu);
-      smoother.add_imu(*imu);
-      rem.add_imu(*imu);
-      const auto p = ekf.state();
-      if (p.valid) {
-        pose_tum.write(p.stamp_ns, p.p_BinW, p.q_BtoW);
-        ++n.poses;
-        // Loose coupling (the paper's NR5G factor): the EKF pose once per 5G epoch.
-        if (loose && p.stamp_ns >= next_fix_ns) {
-          next_fix_ns = (p.stamp_ns / emulator.epoch_period_ns() + 1) * emulator.epoch_period_ns();
-          nr5g::nav::PositionFix f;
-          f.stamp_ns = p.stamp_ns;
-          f.p_inW = p.p_BinW;
-          f.cov = p.cov_p_theta.topLeftCorner<3, 3>();
-          f.point = nr5g::nav::FixPoint::Base;
-          smoother.add_position_fix(f);
-        }
-      }
-      const auto l = smoother.latest();
-      if (l.valid) {
-        rem.add_localization(l.stamp_ns, l.p_BinW, l.q_BtoW);
-        loc_tum.write(l.stamp_ns, l.p_BinW, l.q_BtoW);
-        ++n.localizations;
-      }
+      pf->imu(*imu);
+      fg->imu(*imu);
+      if (rem->tracks()) rem->imu(*imu);
       feb_ns = imu->stamp_ns;
-    } else if (const auto* odom = std::get_if<nr5g::nav::OdomSample>(&*ev)) {
+    } else if (const auto* odom = std::get_if<nav::OdomSample>(&*ev)) {
       ++n.odom;
-      ekf.process_odom(*odom);
-      smoother.add_odom(*odom);
-      rem.add_odom(*odom);
+      pf->odom(*odom);
+      fg->odom(*odom);
+      if (rem->tracks()) rem->odom(*odom);
     }
   }
   answer_up_to(INT64_MAX);  // end of input
+  rx->flush();
+  answer_up_to(INT64_MAX);
+  rem->drain();
   gt.close();
   gt_antenna.close();
   bound.close();
   try {  // the radio-inertial bound of this trajectory (docs/evaluation.md, "PCRB")
-    const std::size_t k =
-        nr5g::eval::write_pcrb(out, scenario.name, nr5g::pipeline::pcrb_model(run));
+    const std::size_t k = nr5g::eval::write_pcrb(out, scenario.name, nr5g::pipeline::pcrb_model(run));
     spdlog::info("pcrb.csv: {} samples", k);
   } catch (const std::exception& e) {
     spdlog::error("pcrb.csv not written: {}", e.what());
@@ -250,13 +257,14 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   rssi_tum.close();
   std::filesystem::create_directories(layout.profile_dir());
   std::string rem_error;
-  if (!nr5g::rem_mapper::write_rem_exports(rem.map(), layout.profile_dir() + "/rem", &rem_error))
+  if (!nr5g::rem_mapper::write_rem_exports(rem->mapper().map(), layout.profile_dir() + "/rem", &rem_error))
     spdlog::error("cannot export the REMs: {}", rem_error);
-  spdlog::info("rem_mapper: {} measured cells; {}", rem.map().measured_cells(), rem.counters().summary());
+  spdlog::info("rem_mapper: {} measured cells; {}", rem->mapper().map().measured_cells(),
+               rem->mapper().counters().summary());
   cmp.report(scenario.name + " / " + scenario.profile);
-  smoother.write_tum(layout.estimate_tum("localization_smoothed"));
+  fg->smoother().write_tum(layout.estimate_tum("localization_smoothed"));
   if (!export_csv.empty()) {
-    CutSource src(nr5g::sim::make_sim_source(sim_cfg), end_ns);
+    CutSource src(nr5g::sim::make_sim_source(run.sim), end_ns);
     nr5g::sim::write_csv(export_csv + "/" + scenario.name, src);
     spdlog::info("sensor streams exported to {}/{}", export_csv, scenario.name);
   }

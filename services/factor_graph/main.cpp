@@ -16,8 +16,9 @@
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
-#include "nr5g/factor_graph/smoother.hpp"
+#include "nr5g/factor_graph/factor_graph_node.hpp"
 #include "nr5g/nav_msg/convert.hpp"
+#include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/pipeline/run_config.hpp"
 
 int main(int argc, char** argv) {
@@ -42,9 +43,7 @@ int main(int argc, char** argv) {
     const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
     const auto& cfg = run.smoother;
     const bool loose = cfg.coupling == nr5g::factor_graph::Coupling::Loose;
-    const bool tdoa = run.tdoa();
     const int64_t epoch_ns = run.epoch_ns();
-    nr5g::factor_graph::FixedLagSmoother smoother(cfg);
 
     nr5g::dds::Participant participant("factor_graph", service.args().dds);
     // Held: the progress is what the smoother has taken, reported at every
@@ -57,31 +56,24 @@ int main(int argc, char** argv) {
                  loose ? "the paper's NR5G factor from nr5g/ue_pose" : "ranges from nr5g/ue_measurements",
                  cfg.window_size);
 
-    std::map<uint32_t, Eigen::Vector3d> gnbs;
     nr5g::msg::PoseEstimate msg_out;
-    uint64_t published = 0;
-    int64_t next_fix_ns = 0;
-    bool coasting = false;
-    // One localization sample per IMU sample.
-    auto on_imu = [&](const nr5g::msg::Imu& m) {
-      smoother.add_imu(nr5g::nav_msg::from_msg(m));
-      const auto s = smoother.latest();
-      if (!s.valid) return;
-      if (s.coasting != coasting) {
-        coasting = s.coasting;
-        if (coasting) {
-          spdlog::warn("no radio at t = {:.2f} s: coasting on IMU and wheel odometry", nr5g::time::to_sec(s.stamp_ns));
-          status.set_state("degraded", "no radio: coasting on IMU and wheel odometry");
-        } else {
-          spdlog::info("radio back at t = {:.2f} s", nr5g::time::to_sec(s.stamp_ns));
-          status.set_state("running");
-        }
-      }
+    nr5g::factor_graph::FactorGraphNode::Sink sink;
+    // One localization sample per IMU sample, batched.
+    sink.localization = [&](const nr5g::nav::PoseWithCov& s) {
       nr5g::nav_msg::to_msg(s, scenario.robot_id, msg_out);
       loc_w->add(msg_out);
-      ++published;
       if (loc_w->pending() + 1 >= nr5g::msg::MAX_BATCH) loc_w->publish();
     };
+    sink.coasting = [&](bool coasting, nr5g::time::Ns t) {
+      if (coasting) {
+        spdlog::warn("no radio at t = {:.2f} s: coasting on IMU and wheel odometry", nr5g::time::to_sec(t));
+        status.set_state("degraded", "no radio: coasting on IMU and wheel odometry");
+      } else {
+        spdlog::info("radio back at t = {:.2f} s", nr5g::time::to_sec(t));
+        status.set_state("running");
+      }
+    };
+    nr5g::factor_graph::FactorGraphNode node(cfg, epoch_ns, run.tdoa(), sink);
     // IMU and odometry in stamp order through the hold (lockstep: until the
     // radio input has got there, so the smoother sees both in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
@@ -89,8 +81,8 @@ int main(int argc, char** argv) {
     hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // a gone producer: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
-        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
-        else smoother.add_odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) node.imu(nr5g::nav_msg::from_msg(*i));
+        else node.odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       loc_w->publish();
       // Its localization is written: the lockstep progress, the newest IMU
@@ -113,36 +105,27 @@ int main(int argc, char** argv) {
     };
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
         nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
-          gnbs[m.gnb_id()] = Eigen::Vector3d(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z());
+          node.cell(m.gnb_id(), Eigen::Vector3d(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z()));
         });
+    // The radio input of the coupling: the EKF pose (loose) or the ranges.
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::UeMeasurements>> meas_r;
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimateBatch>> ue_pose_r;
     if (loose) {
-      // The paper's NR5G factor: the EKF pose, one per 5G epoch.
       ue_pose_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
           nr5g::dds::topic::kUePose, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() != scenario.robot_id) return;
-            if (m.header().stamp_ns() >= next_fix_ns) {
-              next_fix_ns = (m.header().stamp_ns() / epoch_ns + 1) * epoch_ns;
-              smoother.add_position_fix(nr5g::nav_msg::position_of(m));
-            }
+            if (m.robot_id() == scenario.robot_id) node.ue_pose(nr5g::nav_msg::position_of(m));
           });
     } else {
       meas_r = participant.reader<nr5g::msg::UeMeasurements>(
           nr5g::dds::topic::kUeMeasurements,
           [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
             if (m.robot_id() != scenario.robot_id) return;
-            const auto e = nr5g::nav_msg::from_msg(m, gnbs, tdoa);
-            if (e.ranges.empty()) {
-              info.reject();  // nothing usable (unknown gNBs or no valid range)
-              return;
-            }
-            smoother.add_range_epoch(e);
+            if (!node.measurements(nr5g::radio_msg::from_msg(m))) info.reject();  // nothing usable
           });
     }
     auto rssi_r = participant.reader<nr5g::msg::RssiPose>(
         nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) smoother.add_rssi_pose(nr5g::nav_msg::from_msg(m));
+          if (m.robot_id() == scenario.robot_id) node.rssi_pose(nr5g::nav_msg::from_msg(m));
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r, rem_progress_r;
     if (hold.enabled()) {
@@ -214,9 +197,9 @@ int main(int argc, char** argv) {
       const std::string dir = out + "/" + scenario.name + "/" + scenario.profile;
       std::filesystem::create_directories(dir);
       const std::string path = dir + "/localization_smoothed.tum";
-      if (!smoother.write_tum(path)) spdlog::error("cannot write {}", path);
+      if (!node.smoother().write_tum(path)) spdlog::error("cannot write {}", path);
     }
-    spdlog::info("published {} localization samples; {}{}", published, smoother.counters().summary(),
+    spdlog::info("published {} localization samples; {}{}", node.published(), node.smoother().counters().summary(),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

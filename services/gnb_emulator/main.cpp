@@ -9,8 +9,7 @@
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
-#include "nr5g/gnb_emulator/epoch_scheduler.hpp"
-#include "nr5g/gnb_emulator/gnb_emulator.hpp"
+#include "nr5g/gnb_emulator/gnb_node.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/pipeline/run_config.hpp"
 
@@ -23,8 +22,6 @@ int main(int argc, char** argv) {
     const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
     const auto& radio = run.radio;
     const auto& cells = run.cells;
-    nr5g::gnb_emulator::GnbEmulator emulator(radio, cells, run.channel);
-    nr5g::gnb_emulator::EpochScheduler scheduler(emulator.epoch_period_ns(), scenario.p_AinB);
     std::unique_ptr<nr5g::gnb_emulator::BoundWriter> bound;
     if (!out.empty()) bound = std::make_unique<nr5g::gnb_emulator::BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);
 
@@ -44,23 +41,19 @@ int main(int argc, char** argv) {
     status.set_state("running");
 
     nr5g::msg::PrsObservation m;
-    uint64_t epochs = 0;
+    nr5g::gnb_emulator::GnbNode::Sink sink;
+    sink.epoch = [&](const nr5g::gnb_emulator::NetworkEpoch& e) {
+      for (const auto& o : e.observations) {
+        nr5g::radio_msg::to_msg(o, scenario.robot_id, m);
+        prs_w->write(m);
+      }
+      if (bound) bound->write(e.bound);
+    };
+    nr5g::gnb_emulator::GnbNode node(radio, cells, run.channel, scenario.p_AinB, sink);
     auto gt_r = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
         nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo&) {
           if (g.robot_id() != scenario.robot_id) return;
-          nr5g::gnb_emulator::BasePose pose;
-          pose.stamp_ns = g.header().stamp_ns();
-          pose.p_BinW = nr5g::dds::to_eigen(g.p_BinW());
-          pose.q_BtoW = nr5g::dds::to_eigen(g.q_BtoW());
-          for (const auto& e : scheduler.feed(pose)) {
-            const auto observations = emulator.epoch(e.epoch_index, e.stamp_ns, e.p_AinW);
-            for (const auto& o : observations) {
-              nr5g::radio_msg::to_msg(o, scenario.robot_id, m);
-              prs_w->write(m);
-            }
-            if (bound) bound->write(nr5g::gnb_emulator::epoch_bound(e, observations, cells));
-            ++epochs;
-          }
+          node.ground_truth({g.header().stamp_ns(), nr5g::dds::to_eigen(g.p_BinW()), nr5g::dds::to_eigen(g.q_BtoW())});
           // Every epoch up to this stamp is written (ue_receiver closes them on it).
           status.set_scenario_time(g.header().stamp_ns());
         });
@@ -72,7 +65,7 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(participant.callback_mutex());
     if (bound) bound->close();
     const bool acked = prs_w->flush(5.0);
-    spdlog::info("emulated {} PRS epochs{}", epochs, acked ? "" : " (some readers did not acknowledge everything)");
+    spdlog::info("emulated {} PRS epochs{}", node.epochs(), acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });
 }

@@ -11,9 +11,9 @@
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
-#include "nr5g/nav/replay_ekf.hpp"
 #include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/pose_fusion/pose_fusion_node.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("pose_fusion", "nr5g-sam pose_fusion: EKF of IMU, wheel odometry and 5G fixes (UEB)");
@@ -27,9 +27,6 @@ int main(int argc, char** argv) {
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
-    const auto& cfg = run.ekf;
-    nr5g::nav::ReplayEkf ekf(cfg);
-
     nr5g::dds::Participant participant("pose_fusion", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
     auto pose_w = participant.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kUePose);
@@ -37,42 +34,29 @@ int main(int argc, char** argv) {
     status.set_state("running");
 
     nr5g::msg::PoseEstimate out;
-    uint64_t published = 0, withheld = 0;
     using nr5g::nav::EkfHealth;
-    EkfHealth health = EkfHealth::Initialising;
+    nr5g::pose_fusion::PoseFusionNode::Sink sink;
+    // One pose per IMU sample, batched.
+    sink.pose = [&](const nr5g::nav::PoseWithCov& s) {
+      nr5g::nav_msg::to_msg(s, scenario.robot_id, out);
+      pose_w->add(out);
+      if (pose_w->pending() + 1 >= nr5g::msg::MAX_BATCH) pose_w->publish();
+    };
     // Health changes: logged, and the process state (degraded while
-    // coasting or diverged). Called from the IMU callback only.
-    auto track_health = [&] {
-      const EkfHealth h = ekf.health();
-      if (h == health) return;
-      const std::string why = ekf.health_reason();
-      spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}", nr5g::nav::to_string(health),
-                   nr5g::nav::to_string(h), nr5g::time::to_sec(ekf.stamp_ns()), why.empty() ? "" : ": ",
-                   why);
-      health = h;
+    // coasting or diverged).
+    sink.health = [&](EkfHealth from, EkfHealth h, const std::string& why, nr5g::time::Ns t) {
+      spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}", nr5g::nav::to_string(from), nr5g::nav::to_string(h),
+                   nr5g::time::to_sec(t), why.empty() ? "" : ": ", why);
       if (h == EkfHealth::Coasting || h == EkfHealth::Diverged)
         status.set_state("degraded", why);
       else
         status.set_state("running", h == EkfHealth::Initialising ? why : "");
     };
+    nr5g::pose_fusion::PoseFusionNode node(run.ekf, sink);
     auto fix_r = participant.reader<nr5g::msg::UeFix>(
         nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) ekf.process_fix(nr5g::nav_msg::from_msg(m));
+          if (m.robot_id() == scenario.robot_id) node.fix(nr5g::nav_msg::from_msg(m));
         });
-    // One pose per IMU sample.
-    auto on_imu = [&](const nr5g::msg::Imu& m) {
-      ekf.process_imu(nr5g::nav_msg::from_msg(m));
-      track_health();
-      const auto s = ekf.state();
-      if (!s.valid) {  // initialising, or diverged: not published
-        if (ekf.initialised()) ++withheld;
-        return;
-      }
-      nr5g::nav_msg::to_msg(s, scenario.robot_id, out);
-      pose_w->add(out);
-      ++published;
-      if (pose_w->pending() + 1 >= nr5g::msg::MAX_BATCH) pose_w->publish();
-    };
     // IMU and odometry in stamp order through the hold (lockstep: until
     // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
@@ -80,8 +64,8 @@ int main(int argc, char** argv) {
     hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // ue_receiver gone or starved: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
-        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) on_imu(*i);
-        else ekf.process_odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) node.imu(nr5g::nav_msg::from_msg(*i));
+        else node.odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       pose_w->publish();
       // Its poses are written: the lockstep progress (factor_graph, loose,
@@ -117,10 +101,11 @@ int main(int argc, char** argv) {
     fix_r.reset();
     status.set_state("stopping");
     const bool acked = pose_w->flush(5.0);
+    const auto& ekf = node.ekf();
     const auto& rs = ekf.replay_stats();
     spdlog::info("published {} poses ({} withheld as diverged); {}; {} replays ({} IMU, {} inputs re-run); "
                  "health {}{}",
-                 published, withheld, ekf.counters().summary(), rs.replays, rs.replayed_imu,
+                 node.published(), node.withheld(), ekf.counters().summary(), rs.replays, rs.replayed_imu,
                  rs.replayed_measurements, nr5g::nav::to_string(ekf.health()),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;

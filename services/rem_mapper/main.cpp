@@ -12,9 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <thread>
-#include <variant>
 
 #include "nr5g/common/hold_service.hpp"
 #include "nr5g/common/log.hpp"
@@ -24,7 +21,7 @@
 #include "nr5g/dds/status.hpp"
 #include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/radio_msg/convert.hpp"
-#include "nr5g/rem_mapper/rem_mapper.hpp"
+#include "nr5g/rem_mapper/rem_node.hpp"
 #include "nr5g/pipeline/run_config.hpp"
 
 namespace {
@@ -79,7 +76,6 @@ int main(int argc, char** argv) {
     const std::string rem_dir = out.empty() ? "" : out + "/" + scenario.name + "/" + scenario.profile + "/rem";
     if (map_path.empty() && !rem_dir.empty()) map_path = rem_dir + "/radio_map.rem";
     if (map_path == "none") map_path.clear();
-    const bool paper = cfg.profile == rm::Profile::Paper;
 
     nr5g::dds::Participant participant("rem_mapper", service.args().dds);
     // Held: the progress is the epochs answered (RSSI pose written),
@@ -90,39 +86,42 @@ int main(int argc, char** argv) {
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
 
     // Cells first (as ue_receiver): the grid and the prior depend on them.
-    std::map<uint32_t, nr5g::radio::CellConfig> cells;
-    std::atomic<uint32_t> announced{0};
+    nr5g::radio::CellTable cells;
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
         nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
-          cells[m.gnb_id()] = nr5g::radio_msg::from_msg(m);
-          announced = m.n_cells();
+          cells.learn(nr5g::radio_msg::from_msg(m), m.n_cells());
         });
     status.set_state("waiting", "waiting for nr5g/cell_info");
-    const auto t_cells = nr5g::time::steady_now_ns();
-    std::vector<nr5g::radio::CellConfig> cell_list;
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(participant.callback_mutex());
-        if (announced.load() > 0 && cells.size() >= announced.load()) {
-          for (const auto& [id, c] : cells) cell_list.push_back(c);
-          break;
-        }
-      }
+    if (!service.wait_until(participant, [&] { return cells.complete(); })) {
       if (nr5g::shutdown_requested()) return 0;
-      if (nr5g::time::to_sec(nr5g::time::steady_now_ns() - t_cells) > service.args().wait_timeout_s) {
-        spdlog::error("no complete nr5g/cell_info after {:.0f} s ({} of {} cells): cannot build the map",
-                      service.args().wait_timeout_s, cells.size(), announced.load());
-        return 4;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      spdlog::error("no complete nr5g/cell_info after {:.0f} s ({} of {} cells): cannot build the map",
+                    service.args().wait_timeout_s, cells.known(), cells.announced());
+      return 4;
     }
     cell_r.reset();  // the grid is fixed from here on
+    const std::vector<nr5g::radio::CellConfig> cell_list = cells.list();
 
-    rm::RemMapper mapper(cfg, radio, cell_list, ekf_cfg, scenario.p_AinB, scenario.seed);
+    nr5g::msg::RssiPose pose_msg;
+    rm::RemNode::Sink sink;
+    sink.rssi_pose = [&](const rm::RssiFix& fix) {
+      pose_msg.robot_id(scenario.robot_id);
+      pose_msg.header().stamp_ns(fix.stamp_ns);
+      pose_msg.p_BinW(nr5g::dds::to_msg(fix.p_BinW));
+      for (int i = 0; i < 9; ++i) pose_msg.cov()[static_cast<std::size_t>(i)] = fix.cov(i / 3, i % 3);
+      pose_msg.fitness_db(fix.fitness_db);
+      pose_msg.n_gnbs(fix.n_gnbs);
+      pose_w->write(pose_msg);
+    };
+    // The paper's tracker: its IMU and odometry held up to each epoch's
+    // stamp before the epoch (lockstep), or in as they come (real time).
+    rm::RemNode node(cfg, radio, cell_list, ekf_cfg, scenario.p_AinB, scenario.seed, nr5g::time::from_sec(hold_s),
+                     sink);
+    rm::RemMapper& mapper = node.mapper();
     const rm::GridSpec grid = mapper.map().grid();
     spdlog::info("{} REM layers of {}x{} cells at {} m ({} tiles each), {} interpolation, {} RSSI solver", cell_list.size(),
                  grid.width, grid.height, grid.resolution_m, grid.n_tiles(), rm::to_string(cfg.interpolator),
-                 paper ? "GA + EKF (paper)" : "disc posterior (default)");
+                 node.tracks() ? "GA + EKF (paper)" : "disc posterior (default)");
     if (!map_path.empty() && std::filesystem::exists(map_path)) {
       std::string error;
       if (!mapper.map().load(map_path, &error)) {
@@ -138,7 +137,7 @@ int main(int argc, char** argv) {
     // from this thread, never from a 200 Hz callback.
     nr5g::msg::RadioMapTile tile_msg;
     std::atomic<int64_t> last_epoch_ns{0};
-    uint64_t tiles_sent = 0, saved_version = mapper.map().version(), poses = 0;
+    uint64_t tiles_sent = 0, saved_version = mapper.map().version();
     auto publish = [&]() {
       std::vector<rm::TileView> views;
       uint64_t version = 0;
@@ -174,36 +173,15 @@ int main(int argc, char** argv) {
     publish();  // construction and reload leave every tile dirty
     status.set_state("running");
 
-    nr5g::msg::RssiPose pose_msg;
     nr5g::dds::EndpointCounters* meas_counters = nullptr;  // set by the first epoch
-    // One 5G epoch: its RSSI vector into the map and the RSSI pose.
+    // One 5G epoch: its RSSI vector into the map and the RSSI pose. A
+    // sample the map refused marks the epoch rejected.
     auto on_epoch = [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo* info) {
-      rm::RssiEpoch e;
-      e.stamp_ns = m.header().stamp_ns();
-      for (const auto& g : m.gnbs())
-        if (g.flags() & nr5g::msg::MEAS_RSSI_VALID) e.rss.push_back({g.gnb_id(), g.rssi_dbm()});
-      auto refused = [&] {
-        const auto& c = mapper.counters();
-        return c.not_finite + c.out_of_range + c.unknown_gnb + c.outside_area;
-      };
-      const uint64_t refused_before = refused();
-      const auto fix = mapper.add_epoch(e);
-      // A sample the map refused (NaN, out of range, unknown gNB, outside
-      // the area) marks the epoch rejected; one without a FEB pose yet
-      // (counted as no_pose) is not bad input.
-      if (refused() > refused_before) {
+      if (!node.measurements(nr5g::radio_msg::from_msg(m))) {
         if (info) info->reject();
         else meas_counters->rejected.fetch_add(1, std::memory_order_relaxed);
       }
-      if (e.stamp_ns > last_epoch_ns.load()) last_epoch_ns = e.stamp_ns;
-      if (!fix || !fix->ok) return;
-      pose_msg.robot_id(scenario.robot_id);
-      pose_msg.header().stamp_ns(fix->stamp_ns);
-      pose_msg.p_BinW(nr5g::dds::to_msg(fix->p_BinW));
-      for (int i = 0; i < 9; ++i) pose_msg.cov()[static_cast<std::size_t>(i)] = fix->cov(i / 3, i % 3);
-      pose_msg.fitness_db(fix->fitness_db);
-      pose_msg.n_gnbs(fix->n_gnbs);
-      if (pose_w->write(pose_msg)) ++poses;
+      if (m.header().stamp_ns() > last_epoch_ns.load()) last_epoch_ns = m.header().stamp_ns();
     };
     // Lockstep: an epoch waits until factor_graph has taken its IMU up to
     // the epoch's stamp (its progress comes after its localization). The
@@ -212,22 +190,7 @@ int main(int argc, char** argv) {
     // sent every epoch up to there).
     nr5g::time::HoldQueue<nr5g::msg::UeMeasurements> hold(nr5g::time::from_sec(hold_s));
     hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // factor_graph gone: as robot_sim's --stall
-    // The paper's tracker: its IMU and odometry in stamp order and up to
-    // each epoch's stamp before the epoch (so its fix never needs a replay).
-    using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
-    nr5g::time::HoldQueue<Clock> clocks(nr5g::time::from_sec(hold_s));
-    auto feed = [&](const Clock& c) {
-      if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) mapper.add_imu(nr5g::nav_msg::from_msg(*i));
-      else mapper.add_odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
-    };
-    auto feed_clocks = [&](nr5g::time::Ns up_to) {
-      clocks.set_watermark(up_to);
-      clocks.release(feed);
-    };
-    auto epoch_in_order = [&](const nr5g::msg::UeMeasurements& m) {
-      feed_clocks(m.header().stamp_ns());
-      on_epoch(m, nullptr);
-    };
+    auto epoch_in_order = [&](const nr5g::msg::UeMeasurements& m) { on_epoch(m, nullptr); };
     nr5g::time::Ns receiver_ns = INT64_MIN;
     auto release = [&] {
       hold.release(epoch_in_order);
@@ -236,7 +199,7 @@ int main(int argc, char** argv) {
     auto loc_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() != scenario.robot_id) return;
-          mapper.add_localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
+          node.localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> feb_progress_r, rx_progress_r;
     if (hold.enabled()) {
@@ -259,22 +222,17 @@ int main(int argc, char** argv) {
           hold.push(m.header().stamp_ns(), m);
           release();
         });
-    // With no hold, the tracker's samples go in as they come.
-    auto push_clock = [&](nr5g::time::Ns stamp, Clock c, int rank) {
-      clocks.push(stamp, std::move(c), rank);
-      if (!clocks.enabled()) feed_clocks(stamp);
-    };
     // The paper's BEB smooths the GA fixes with the UEB's EKF (IMU + odometry).
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::ImuBatch>> imu_r;
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::WheelOdomBatch>> odom_r;
-    if (paper) {
+    if (node.tracks()) {
       imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
           nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) push_clock(m.header().stamp_ns(), m, 0);
+            if (m.robot_id() == scenario.robot_id) node.imu(nr5g::nav_msg::from_msg(m));
           });
       odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
           nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) push_clock(m.header().stamp_ns(), m, 1);  // after IMU
+            if (m.robot_id() == scenario.robot_id) node.odom(nr5g::nav_msg::from_msg(m));
           });
     }
 
@@ -296,7 +254,7 @@ int main(int argc, char** argv) {
     {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());
       hold.drain(epoch_in_order);  // end of input
-      clocks.drain(feed);
+      node.drain();
       nr5g::time::log_hold_account(hold, "epochs", "factor_graph");
     }
     status.set_state("stopping");
@@ -307,7 +265,7 @@ int main(int argc, char** argv) {
       std::string error;
       if (!rm::write_rem_exports(mapper.map(), rem_dir, &error)) spdlog::error("cannot export the REMs: {}", error);
     }
-    spdlog::info("{} RSSI poses, {} map tiles published, {} measured cells; {}{}", poses, tiles_sent,
+    spdlog::info("{} RSSI poses, {} map tiles published, {} measured cells; {}{}", node.poses(), tiles_sent,
                  mapper.map().measured_cells(), mapper.counters().summary(),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;

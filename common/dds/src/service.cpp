@@ -31,6 +31,20 @@ Service::Service(std::string name, std::string description)
       ->capture_default_str();
 }
 
+bool Service::wait_until(Participant& participant, const std::function<bool()>& done) const {
+  const time::Ns start = time::steady_now_ns();
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      if (done()) return true;
+    }
+    if (shutdown_requested() || time::to_sec(time::steady_now_ns() - start) > args_.wait_timeout_s) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::lock_guard<std::mutex> lock(participant.callback_mutex());
+  return done();
+}
+
 bool Service::wait_for_readers(const Participant& participant) const {
   struct Spec {
     std::string topic;

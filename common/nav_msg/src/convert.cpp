@@ -54,20 +54,6 @@ nav::PositionFix from_msg(const msg::RssiPose& m) {
   return f;
 }
 
-nav::RangeEpoch from_msg(const msg::UeMeasurements& m, const std::map<uint32_t, Eigen::Vector3d>& p_GinW,
-                                 bool tdoa) {
-  nav::RangeEpoch e;
-  e.stamp_ns = m.header().stamp_ns();
-  e.tdoa = tdoa;
-  for (const auto& g : m.gnbs()) {
-    if (!(g.flags() & msg::MEAS_RANGE_VALID)) continue;
-    const auto it = p_GinW.find(g.gnb_id());
-    if (it == p_GinW.end()) continue;
-    e.ranges.push_back({g.gnb_id(), it->second, g.range_m(), g.range_sigma_m()});
-  }
-  return e;
-}
-
 void to_msg(const nav::PoseWithCov& s, uint32_t robot_id, msg::PoseEstimate& out) {
   out.robot_id(robot_id);
   out.header().stamp_ns(s.stamp_ns);

@@ -5,6 +5,13 @@
 
 namespace nr5g::radio {
 
+void CellTable::learn(const CellConfig& c, uint32_t announced) {
+  cells_[c.gnb_id] = c;
+  announced_ = announced;
+  list_.clear();
+  for (const auto& [id, known] : cells_) list_.push_back(known);
+}
+
 void band_limits_hz(const std::string& band, double& lo, double& hi) {
   struct Band {
     const char* name;

@@ -84,4 +84,39 @@ radio::PrsObservation from_msg(const msg::PrsObservation& m) {
   return o;
 }
 
+static_assert(radio::kMeasValid == msg::MEAS_VALID && radio::kMeasRangeValid == msg::MEAS_RANGE_VALID &&
+                  radio::kMeasRssiValid == msg::MEAS_RSSI_VALID && radio::kMeasLowSnr == msg::MEAS_LOW_SNR,
+              "radio::MeasurementFlag must match the IDL's MEAS_* bits");
+
+void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurements& out) {
+  out.robot_id(robot_id);
+  out.header().stamp_ns(e.stamp_ns);
+  out.epoch(e.epoch);
+  out.gnbs().clear();
+  for (const auto& g : e.gnbs) {
+    if (out.gnbs().size() >= msg::MAX_GNB) break;
+    msg::GnbMeasurement m;
+    m.gnb_id(g.gnb_id);
+    m.range_m(g.range_m);
+    m.range_sigma_m(g.range_sigma_m);
+    m.rssi_dbm(g.rssi_dbm);
+    m.snr_db(g.snr_db);
+    m.range_crlb_m(g.range_crlb_m);
+    m.flags(g.flags);
+    m.reject_reason(g.reject_reason);
+    out.gnbs().push_back(m);
+  }
+}
+
+radio::MeasurementEpoch from_msg(const msg::UeMeasurements& m) {
+  radio::MeasurementEpoch e;
+  e.stamp_ns = m.header().stamp_ns();
+  e.epoch = m.epoch();
+  e.gnbs.reserve(m.gnbs().size());
+  for (const auto& g : m.gnbs())
+    e.gnbs.push_back({g.gnb_id(), g.range_m(), g.range_sigma_m(), g.rssi_dbm(), g.snr_db(), g.range_crlb_m(),
+                      static_cast<uint32_t>(g.flags()), g.reject_reason()});
+  return e;
+}
+
 }  // namespace nr5g::radio_msg

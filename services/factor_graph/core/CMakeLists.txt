@@ -17,9 +17,10 @@ add_library(nr5g_factor_graph_core
   src/smoother.cpp
   src/smoother_config.cpp
   src/so3_manifold.cpp
-  src/startup_initialiser.cpp)
+  src/startup_initialiser.cpp
+  src/factor_graph_node.cpp)
 add_library(nr5g::factor_graph_core ALIAS nr5g_factor_graph_core)
 target_include_directories(nr5g_factor_graph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_factor_graph_core
-  PUBLIC nr5g::common nr5g::nav Ceres::ceres
+  PUBLIC nr5g::common nr5g::nav nr5g::radio Ceres::ceres
   PRIVATE nr5g_warnings)

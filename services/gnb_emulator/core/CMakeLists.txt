@@ -4,7 +4,8 @@ add_library(nr5g_gnb_emulator_core
   src/shadow_field.cpp
   src/gnb_emulator.cpp
   src/epoch_scheduler.cpp
-  src/bound_writer.cpp)
+  src/bound_writer.cpp
+  src/gnb_node.cpp)
 add_library(nr5g::gnb_emulator_core ALIAS nr5g_gnb_emulator_core)
 target_include_directories(nr5g_gnb_emulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Boost.Random (header-only): the ziggurat normal for the per-RE noise.

@@ -6,7 +6,8 @@ add_library(nr5g_rem_mapper_core
   src/persistence.cpp
   src/solvers.cpp
   src/rem_mapper.cpp
-  src/exports.cpp)
+  src/exports.cpp
+  src/rem_node.cpp)
 add_library(nr5g::rem_mapper_core ALIAS nr5g_rem_mapper_core)
 target_include_directories(nr5g_rem_mapper_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_rem_mapper_core

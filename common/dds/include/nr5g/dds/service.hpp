@@ -42,6 +42,11 @@ class Service {
   /// config::ConfigError for a malformed spec or a topic it does not write.
   bool wait_for_readers(const Participant& participant) const;
 
+  /// Polls `done()` under the participant's callback lock (every 10 ms)
+  /// until it holds, shutdown is requested or --wait-timeout passes;
+  /// returns its last value (e.g. every announced cell learnt).
+  bool wait_until(Participant& participant, const std::function<bool()>& done) const;
+
  private:
   std::string name_;
   CLI::App app_;

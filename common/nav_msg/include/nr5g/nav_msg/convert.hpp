@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 
 #include "nr5g/nav/measurements.hpp"
 #include "nr5g/nav/samples.hpp"
@@ -18,9 +17,6 @@ nav::PositionFix from_msg(const msg::UeFix& m);
 nav::PositionFix position_of(const msg::PoseEstimate& m);
 /// A BEB RSSI pose of the base; planar when its z variance is not finite or <= 0.
 nav::PositionFix from_msg(const msg::RssiPose& m);
-/// The usable ranges of an epoch (MEAS_RANGE_VALID) whose gNB position is known.
-nav::RangeEpoch from_msg(const msg::UeMeasurements& m, const std::map<uint32_t, Eigen::Vector3d>& p_GinW,
-                                 bool tdoa);
 /// Fills `out`; the covariance is rotated from the estimator's body-frame
 /// attitude error to the wire's world-frame one (docs/conventions.md).
 void to_msg(const nav::PoseWithCov& s, uint32_t robot_id, msg::PoseEstimate& out);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,25 @@ struct CellConfig {
   uint32_t slot_offset = 0;       // PRS slot within the epoch (others muted in it)
   double tx_power_dbm = 46.0;
   double antenna_gain_dbi = 15.0;
+};
+
+/// The cells a receiver has learnt from the network's announcements
+/// (nr5g/cell_info: each cell with how many the network announces in all).
+class CellTable {
+ public:
+  /// Learns (or updates) one cell; `announced` is the network's total.
+  void learn(const CellConfig& c, uint32_t announced);
+  /// Every announced cell is known.
+  bool complete() const { return announced_ > 0 && cells_.size() >= announced_; }
+  std::size_t known() const { return cells_.size(); }
+  uint32_t announced() const { return announced_; }
+  /// The known cells, by gNB id.
+  const std::vector<CellConfig>& list() const { return list_; }
+
+ private:
+  std::map<uint32_t, CellConfig> cells_;
+  std::vector<CellConfig> list_;
+  uint32_t announced_ = 0;
 };
 
 /// Reads `radio:` from the scenario root; validates numerology, band and PRS

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "nr5g/radio/cells.hpp"
+#include "nr5g/radio/measurements.hpp"
 #include "nr5g/radio/observation.hpp"
 #include "nr5g_msg.h"
 
@@ -18,5 +19,9 @@ radio::CellConfig from_msg(const msg::CellInfo& m);
 /// observation has more REs than the wire type's bound.
 void to_msg(const radio::PrsObservation& obs, uint32_t robot_id, msg::PrsObservation& out);
 radio::PrsObservation from_msg(const msg::PrsObservation& m);
+
+/// Fills `out`; gNBs beyond the wire type's bound (MAX_GNB) are dropped.
+void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurements& out);
+radio::MeasurementEpoch from_msg(const msg::UeMeasurements& m);
 
 }  // namespace nr5g::radio_msg

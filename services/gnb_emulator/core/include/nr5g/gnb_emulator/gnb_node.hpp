@@ -1,0 +1,47 @@
+// The gnb_emulator node: the network, for the DDS shell and the batch
+// runner alike. It announces its cells (nr5g/cell_info) and, driven by the
+// ground truth, hands out each PRS epoch whose stamp the truth has passed:
+// the true antenna pose and every gNB's observation at the UE (nr5g/prs;
+// none for a gNB in outage), with the epoch's ranging and position bounds.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "nr5g/gnb_emulator/epoch_scheduler.hpp"
+#include "nr5g/gnb_emulator/gnb_emulator.hpp"
+
+namespace nr5g::gnb_emulator {
+
+struct NetworkEpoch {
+  EpochPose pose;                               ///< where the UE antenna truly was
+  std::vector<radio::PrsObservation> observations;
+  EpochBound bound;                             ///< bound.csv's row
+};
+
+class GnbNode {
+ public:
+  struct Sink {
+    std::function<void(const NetworkEpoch&)> epoch;
+  };
+
+  GnbNode(const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells,
+          const ChannelConfig& channel, const Eigen::Vector3d& p_AinB, Sink sink);
+
+  /// The cells the network announces (each with their number, cells().size()).
+  const std::vector<radio::CellConfig>& cells() const { return cells_; }
+  int64_t epoch_period_ns() const { return emulator_.epoch_period_ns(); }
+  /// One ground-truth sample: every epoch up to its stamp is handed out.
+  void ground_truth(const BasePose& pose);
+  uint64_t epochs() const { return epochs_; }
+
+ private:
+  std::vector<radio::CellConfig> cells_;
+  GnbEmulator emulator_;
+  EpochScheduler scheduler_;
+  Sink sink_;
+  uint64_t epochs_ = 0;
+};
+
+}  // namespace nr5g::gnb_emulator

@@ -1,0 +1,89 @@
+#include "nr5g/ue_receiver/receiver_node.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace nr5g::ue_receiver {
+
+ReceiverNode::ReceiverNode(const radio::RadioConfig& radio, const UeReceiverConfig& cfg, int64_t epoch_period_ns,
+                           bool tdoa, Sink sink)
+    : cfg_(cfg), period_ns_(epoch_period_ns), tdoa_(tdoa), sink_(std::move(sink)), receiver_(radio, {}, cfg) {}
+
+void ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
+  cells_.learn(c, announced);
+  receiver_.set_cells(cells_.list());
+  assembler_.set_expected(cells_.known());
+}
+
+void ReceiverNode::prs(const radio::PrsObservation& obs) {
+  auto out = assembler_.add(obs);
+  for (const auto& o : out.late) {
+    const int64_t now = clock_ns_ < 0 ? o.stamp_ns : clock_ns_ + period_ns_;
+    const auto r = receiver_.measure(o, now);
+    if (r.reason != RejectReason::None && sink_.reject)
+      sink_.reject(RejectKind::Prs, r.reason, "late PRS of gNB " + std::to_string(o.gnb_id));
+  }
+  out.late.clear();
+  handle(out);
+}
+
+void ReceiverNode::close_through(int64_t epoch_index) { handle(assembler_.close_through(epoch_index)); }
+
+void ReceiverNode::flush() { handle(assembler_.flush()); }
+
+void ReceiverNode::handle(const EpochAssembler::Output& out) {
+  for (const auto& e : out.epochs) process(e);
+}
+
+void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
+  ReceiverEpoch out;
+  out.epoch_index = obs.front().epoch_index;
+  out.stamp_ns = out.epoch_index * period_ns_;
+  // The receiver's clock is network time as the PRS stream tells it: an
+  // epoch heard from at least min_gnbs gNBs is consistent evidence of the
+  // time (it also resynchronises after an outage); a partial epoch must fit
+  // the clock, or its samples are stale / future.
+  std::set<uint32_t> heard;
+  for (const auto& o : obs) heard.insert(o.gnb_id);
+  out.heard.assign(heard.begin(), heard.end());
+  int64_t now = clock_ns_ < 0 ? out.stamp_ns : clock_ns_ + period_ns_;
+  if (static_cast<int>(heard.size()) >= cfg_.min_gnbs) now = std::max(now, out.stamp_ns);
+  out.result = receiver_.process_epoch(obs, now, out.stamp_ns);
+  for (const auto& r : out.result.ranges)
+    if (r.reason == RejectReason::None) clock_ns_ = std::max(clock_ns_, out.stamp_ns);
+  ++epochs_;
+
+  out.measurements.stamp_ns = out.stamp_ns;
+  out.measurements.epoch = static_cast<uint64_t>(out.epoch_index);
+  for (const auto& r : out.result.ranges) {
+    if (r.reason != RejectReason::None) {
+      if (sink_.reject) sink_.reject(RejectKind::Prs, r.reason, "PRS of gNB " + std::to_string(r.gnb_id));
+      if (r.reason == RejectReason::UnknownGnb || r.reason == RejectReason::NonFinite) continue;
+    }
+    radio::GnbMeasurement g;
+    g.gnb_id = r.gnb_id;
+    g.range_m = r.range_m;
+    g.range_sigma_m = r.sigma_m;
+    g.rssi_dbm = r.rssi_dbm;
+    g.snr_db = r.snr_out_db;
+    g.range_crlb_m = r.range_crlb_m;
+    if (r.reason == RejectReason::None) g.flags |= radio::kMeasValid | radio::kMeasRangeValid;
+    if (std::isfinite(r.rssi_dbm)) g.flags |= radio::kMeasRssiValid;
+    if (r.reason == RejectReason::LowSnr) g.flags |= radio::kMeasLowSnr;
+    g.reject_reason = static_cast<uint8_t>(r.reason);
+    out.measurements.gnbs.push_back(g);
+  }
+  if (out.has_fix()) {
+    out.quality = fix_quality(out.result, cells_.list(), tdoa_);
+    ++fixes_;
+  } else if (sink_.reject) {
+    std::string ids;
+    for (const auto id : out.heard) ids += (ids.empty() ? "" : ",") + std::to_string(id);
+    sink_.reject(RejectKind::Fix, out.result.reason,
+                 "fix of epoch " + std::to_string(out.epoch_index) + " (heard gNBs " + ids + ")");
+  }
+  if (sink_.epoch) sink_.epoch(out);
+}
+
+}  // namespace nr5g::ue_receiver
