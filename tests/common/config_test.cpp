@@ -59,6 +59,28 @@ TEST(Config, ChoiceListsAllowedValues) {
   EXPECT_NE(msg.find("{toa, tdoa}"), std::string::npos) << msg;
 }
 
+// pick(): a choice read into an enum, the default given as the enum value.
+TEST(Config, PickMapsChoicesToValuesAndDefaultsToTheGivenValue) {
+  enum class Mode { Toa, Tdoa };
+  const Node root = Node::from_string("a: tdoa\nbad: tdao\n");
+  EXPECT_EQ(root.pick("a", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa), Mode::Tdoa);
+  EXPECT_EQ(root.pick("b", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Tdoa), Mode::Tdoa);
+  EXPECT_EQ(root.pick("c", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa), Mode::Toa);
+  const std::string msg =
+      error_of([&] { root.pick("bad", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa); });
+  EXPECT_NE(msg.find("{toa, tdoa}"), std::string::npos) << msg;
+  // A default the parser cannot name is a programming error, not a config error.
+  EXPECT_THROW(root.pick("c", {{"toa", Mode::Toa}}, Mode::Tdoa), std::logic_error);
+  EXPECT_NO_THROW(root.check_unknown());
+}
+
+TEST(Config, DefaultNodeIsAnEmptyMap) {
+  const Node n;
+  EXPECT_TRUE(n.keys().empty());
+  EXPECT_FALSE(n.has("x"));
+  EXPECT_EQ(n.number("x", 0, 10, 4.0), 4.0);
+}
+
 TEST(Config, UnknownKeysAreReportedWithTheirPath) {
   const Node root = Node::from_string("imu:\n  rate_hz: 200\n  rat_hz: 100\n");
   const Node imu = root.child("imu");

@@ -60,6 +60,9 @@ Node::Node(YAML::Node node, std::shared_ptr<const std::string> source, std::stri
       used_(std::make_shared<std::set<std::string>>()),
       children_(std::make_shared<std::vector<Node>>()) {}
 
+Node::Node()
+    : Node(YAML::Node(YAML::NodeType::Map), std::make_shared<const std::string>("<empty>"), "") {}
+
 Node Node::load_file(const std::string& path) {
   YAML::Node root;
   try {
@@ -244,29 +247,28 @@ std::string Node::text(const std::string& key, const std::string& fallback) cons
   return text(key);
 }
 
-std::string Node::choice(const std::string& key, std::initializer_list<const char*> allowed) const {
+std::string Node::choice_in(const std::string& key, const std::vector<const char*>& allowed,
+                            const std::string* fallback) const {
   std::string all;
   for (const char* a : allowed) all += (all.empty() ? "" : ", ") + std::string(a);
-  note(key, "choice", all, "", nullptr);
-  const std::string v = text(key);
-  std::string list;
-  for (const char* a : allowed) {
-    if (v == a) return v;
-    list += (list.empty() ? "" : ", ") + std::string(a);
+  note(key, "choice", all, "", fallback);
+  if (fallback && !has(key)) {
+    used_->insert(key);
+    return *fallback;
   }
-  fail(key, "= '" + v + "' is not allowed: choose one of {" + list + "}");
+  const std::string v = text(key);
+  for (const char* a : allowed)
+    if (v == a) return v;
+  fail(key, "= '" + v + "' is not allowed: choose one of {" + all + "}");
+}
+
+std::string Node::choice(const std::string& key, std::initializer_list<const char*> allowed) const {
+  return choice_in(key, std::vector<const char*>(allowed), nullptr);
 }
 
 std::string Node::choice(const std::string& key, std::initializer_list<const char*> allowed,
                          const std::string& fallback) const {
-  std::string all;
-  for (const char* a : allowed) all += (all.empty() ? "" : ", ") + std::string(a);
-  note(key, "choice", all, "", &fallback);
-  if (!has(key)) {
-    used_->insert(key);
-    return fallback;
-  }
-  return choice(key, allowed);
+  return choice_in(key, std::vector<const char*>(allowed), &fallback);
 }
 
 std::vector<double> Node::numbers(const std::string& key, std::size_t size, double lo, double hi,

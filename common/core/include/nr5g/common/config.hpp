@@ -14,6 +14,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -41,6 +42,8 @@ void record_keys(std::map<std::string, KeyUse>* into);
 
 class Node {
  public:
+  /// An empty map from no file (e.g. a default-constructed Scenario's root).
+  Node();
   /// Loads a YAML file; throws ConfigError naming the file on I/O or syntax errors.
   static Node load_file(const std::string& path);
   /// Parses YAML text; `source` names it in error messages.
@@ -75,6 +78,13 @@ class Node {
   std::string choice(const std::string& key, std::initializer_list<const char*> allowed) const;
   std::string choice(const std::string& key, std::initializer_list<const char*> allowed,
                      const std::string& fallback) const;
+  /// choice() read straight into an enum: `options` pairs each allowed text
+  /// with its value. Absent, the key takes `fallback` - pass the struct's
+  /// member (`c.x = n.pick("x", {{"a", X::A}, {"b", X::B}}, c.x)`) so that
+  /// the default lives in the struct's initialiser alone.
+  template <typename E>
+  E pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
+         E fallback) const;
   /// A fixed-length list of numbers, each in [lo, hi] (size 0: any length >= 1).
   std::vector<double> numbers(const std::string& key, std::size_t size, double lo, double hi,
                               const char* unit = "") const;
@@ -98,6 +108,9 @@ class Node {
   std::string full(const std::string& key) const;
   void note(const std::string& key, const char* type, std::string allowed, const char* unit,
             const std::string* fallback) const;
+  /// Both choice() forms and pick(); `fallback` null: required.
+  std::string choice_in(const std::string& key, const std::vector<const char*>& allowed,
+                        const std::string* fallback) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> source_;
@@ -106,5 +119,23 @@ class Node {
   std::shared_ptr<std::set<std::string>> used_;
   std::shared_ptr<std::vector<Node>> children_;
 };
+
+template <typename E>
+E Node::pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
+             E fallback) const {
+  std::vector<const char*> names;
+  const char* fallback_name = nullptr;
+  for (const auto& [name, value] : options) {
+    names.push_back(name);
+    if (!fallback_name && value == fallback) fallback_name = name;
+  }
+  if (!fallback_name)
+    throw std::logic_error(full(key) + ": the default is not one of the parser's choices");
+  const std::string fallback_text = fallback_name;
+  const std::string v = choice_in(key, names, &fallback_text);
+  for (const auto& [name, value] : options)
+    if (v == name) return value;
+  return fallback;  // not reached: choice_in returns one of the names
+}
 
 }  // namespace nr5g::config
