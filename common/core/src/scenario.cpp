@@ -67,10 +67,13 @@ Scenario load_scenario(const std::string& file, const std::string& profile) {
     if (std::find(known_sections().begin(), known_sections().end(), k) == known_sections().end())
       throw config::ConfigError(root.where(k) + ": unknown top-level section (misspelt? see "
                                 "docs/configuration.md)");
-  Scenario s{root.text("name"), profile,
-             static_cast<uint32_t>(root.integer("robot_id", 0, 1'000'000, 1)),
-             static_cast<uint64_t>(root.integer("seed", 0, INT64_MAX, 1)),
-             root.number("duration_s", 0.0, 1e6, 0.0, "s"), Eigen::Vector3d(0.0, 0.0, 1.0), root};
+  Scenario s;  // absent keys keep the members' initialisers (scenario.hpp)
+  s.name = root.text("name");
+  s.profile = profile;
+  s.robot_id = static_cast<uint32_t>(root.integer("robot_id", 0, 1'000'000, s.robot_id));
+  s.seed = static_cast<uint64_t>(root.integer("seed", 0, INT64_MAX, static_cast<int64_t>(s.seed)));
+  s.duration_s = root.number("duration_s", 0.0, 1e6, s.duration_s, "s");
+  s.root = root;
   const config::Node ue = root.child_or_empty("ue");
   if (ue.has("lever_arm_m")) {
     const auto v = ue.numbers("lever_arm_m", 3, -10.0, 10.0, "m");

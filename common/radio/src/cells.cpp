@@ -36,13 +36,13 @@ RadioConfig parse_radio(const config::Node& root) {
     throw config::ConfigError(r.where("carrier_hz") + ": outside band " + out.band);
   const int scs = static_cast<int>(r.integer("scs_khz", 15, 240));
   const int n_fft = static_cast<int>(r.integer("fft_size", 128, 8192));
-  out.nonstandard_scs = r.flag("allow_nonstandard_scs", false);
+  out.nonstandard_scs = r.flag("allow_nonstandard_scs", out.nonstandard_scs);
   const config::Node p = r.child("prs");
   out.prs.n_prb = static_cast<int>(p.integer("n_prb", 24, 272));
-  out.prs.comb = static_cast<int>(p.integer("comb", 2, 12, 6));
-  out.prs.n_symbols = static_cast<int>(p.integer("n_symbols", 1, 12, 6));
-  out.prs.l_start = static_cast<int>(p.integer("l_start", 0, 13, 0));
-  out.prs.k_offset = static_cast<int>(p.integer("k_offset", 0, 11, 0));
+  out.prs.comb = static_cast<int>(p.integer("comb", 2, 12, out.prs.comb));
+  out.prs.n_symbols = static_cast<int>(p.integer("n_symbols", 1, 12, out.prs.n_symbols));
+  out.prs.l_start = static_cast<int>(p.integer("l_start", 0, 13, out.prs.l_start));
+  out.prs.k_offset = static_cast<int>(p.integer("k_offset", 0, 11, out.prs.k_offset));
   try {
     out.numerology = make_numerology(scs, n_fft, out.prs.n_prb, carrier_hz, out.nonstandard_scs);
     validate(out.prs);
@@ -55,7 +55,7 @@ RadioConfig parse_radio(const config::Node& root) {
   out.link.tx_antenna_gain_dbi = l.number("gnb_antenna_gain_dbi", -10.0, 40.0, "dBi");
   out.link.rx_antenna_gain_dbi = l.number("ue_antenna_gain_dbi", -10.0, 30.0, "dBi");
   out.link.noise_figure_db = l.number("noise_figure_db", 0.0, 20.0, "dB");
-  out.link.other_losses_db = l.number("other_losses_db", 0.0, 50.0, 0.0, "dB");
+  out.link.other_losses_db = l.number("other_losses_db", 0.0, 50.0, out.link.other_losses_db, "dB");
   // An epoch must hold one PRS slot per cell (checked again in parse_cells).
   if (1.0 / out.epoch_hz < out.numerology.slot_s())
     throw config::ConfigError(r.where("epoch_hz") + ": shorter than one slot");
@@ -73,7 +73,7 @@ std::vector<CellConfig> parse_cells(const config::Node& root, const RadioConfig&
     CellConfig cell;
     cell.gnb_id = static_cast<uint32_t>(c.integer("id", 0, 1 << 30));
     const auto xy = c.numbers("position_m", 2, -1e5, 1e5, "m");
-    const double h = c.number("height_m", 1.0, 300.0, 25.0, "m");
+    const double h = c.number("height_m", 1.0, 300.0, cell.p_GinW.z(), "m");
     cell.p_GinW = Eigen::Vector3d(xy[0], xy[1], h);
     cell.n_id = static_cast<uint32_t>(c.integer("n_id", 0, 4095));
     cell.slot_offset =

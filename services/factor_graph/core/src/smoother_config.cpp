@@ -10,17 +10,15 @@ SmootherConfig parse_smoother_config(const config::Node& root) {
     const auto v = s.numbers("antenna_lever_arm_m", 3, -10.0, 10.0, "m");
     c.p_AinB = Eigen::Vector3d(v[0], v[1], v[2]);
   }
-  c.coupling = s.choice("coupling", {"tight", "loose"}, "tight") == "tight" ? Coupling::Tight
-                                                                             : Coupling::Loose;
-  c.rssi_policy = s.choice("rssi_policy", {"weighted", "swap"}, "weighted") == "weighted"
-                      ? RssiPolicy::Weighted
-                      : RssiPolicy::Swap;
+  c.coupling = s.pick("coupling", {{"tight", Coupling::Tight}, {"loose", Coupling::Loose}}, c.coupling);
+  c.rssi_policy = s.pick("rssi_policy", {{"weighted", RssiPolicy::Weighted}, {"swap", RssiPolicy::Swap}},
+                         c.rssi_policy);
   c.window_size = static_cast<int>(s.integer("window_size", 2, 200, c.window_size));
   c.max_iterations = static_cast<int>(s.integer("max_iterations", 1, 100, c.max_iterations));
-  const std::string loss = s.choice("robust_loss", {"huber", "cauchy", "none"}, "huber");
-  c.robust_loss = loss == "huber" ? RobustLoss::Huber
-                  : loss == "cauchy" ? RobustLoss::Cauchy
-                                     : RobustLoss::None;
+  c.robust_loss = s.pick("robust_loss",
+                         {{"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy},
+                          {"none", RobustLoss::None}},
+                         c.robust_loss);
   c.robust_scale = s.number("robust_scale", 0.1, 100.0, c.robust_scale, "sigma");
   c.use_odometry = s.flag("use_odometry", c.use_odometry);
   c.nonholonomic = s.flag("nonholonomic", c.nonholonomic);

@@ -17,22 +17,22 @@ std::vector<uint32_t> gnb_ids(const config::Node& n) {
 ChannelConfig parse_channel(const config::Node& root) {
   const config::Node c = root.child("channel");
   ChannelConfig out;
-  out.mode = c.choice("mode", {"waveform", "measurement"}, "waveform") == "measurement"
-                 ? EmulationMode::Measurement
-                 : EmulationMode::Waveform;
-  out.seed = static_cast<uint64_t>(c.integer("seed", 0, int64_t{1} << 62, 1));
+  out.mode = c.pick("mode", {{"waveform", EmulationMode::Waveform}, {"measurement", EmulationMode::Measurement}},
+                    out.mode);
+  out.seed = static_cast<uint64_t>(
+      c.integer("seed", 0, int64_t{1} << 62, static_cast<int64_t>(out.seed)));
 
   const config::Node pl = c.child("path_loss");
   out.path_loss = radio::path_loss_model_from_string(
       pl.choice("model", {"eq13", "uma_los", "uma_nlos", "rma_los", "rma_nlos"}));
-  out.rma.building_height_m = pl.number("building_height_m", 5.0, 50.0, 5.0, "m");
-  out.rma.street_width_m = pl.number("street_width_m", 5.0, 50.0, 20.0, "m");
+  out.rma.building_height_m = pl.number("building_height_m", 5.0, 50.0, out.rma.building_height_m, "m");
+  out.rma.street_width_m = pl.number("street_width_m", 5.0, 50.0, out.rma.street_width_m, "m");
 
   const config::Node sf = c.child_or_empty("shadowing");
-  out.shadowing = sf.flag("enabled", false);
-  out.shadow_sigma_db = sf.number("sigma_db", 0.0, 20.0, 0.0, "dB");
-  out.shadow_correlation_m = sf.number("correlation_m", 0.0, 1000.0, 0.0, "m");
-  out.shadow_sinusoids = static_cast<int>(sf.integer("sinusoids", 8, 1024, 64));
+  out.shadowing = sf.flag("enabled", out.shadowing);
+  out.shadow_sigma_db = sf.number("sigma_db", 0.0, 20.0, out.shadow_sigma_db, "dB");
+  out.shadow_correlation_m = sf.number("correlation_m", 0.0, 1000.0, out.shadow_correlation_m, "m");
+  out.shadow_sinusoids = static_cast<int>(sf.integer("sinusoids", 8, 1024, out.shadow_sinusoids));
 
   const config::Node mp = c.child_or_empty("multipath");
   if (mp.has("taps"))
@@ -45,9 +45,10 @@ ChannelConfig parse_channel(const config::Node& root) {
     }
 
   const config::Node se = c.child_or_empty("sync_error");
-  out.sync_static_sigma_ns = se.number("static_sigma_ns", 0.0, 1000.0, 0.0, "ns");
-  out.sync_drift_sigma_ns = se.number("drift_sigma_ns", 0.0, 1000.0, 0.0, "ns");
-  out.sync_drift_time_constant_s = se.number("drift_time_constant_s", 0.1, 1e6, 60.0, "s");
+  out.sync_static_sigma_ns = se.number("static_sigma_ns", 0.0, 1000.0, out.sync_static_sigma_ns, "ns");
+  out.sync_drift_sigma_ns = se.number("drift_sigma_ns", 0.0, 1000.0, out.sync_drift_sigma_ns, "ns");
+  out.sync_drift_time_constant_s =
+      se.number("drift_time_constant_s", 0.1, 1e6, out.sync_drift_time_constant_s, "s");
 
   if (c.has("nlos_zones"))
     for (const config::Node& z : c.list("nlos_zones")) {

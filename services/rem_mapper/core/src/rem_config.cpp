@@ -68,8 +68,8 @@ RemConfig parse_rem_config(const Node& root) {
   RemConfig c;
   const YAML::Node& y = root.yaml();
 
-  // Defaults from the scenario's other sections.
-  std::string model = "eq13";
+  // Defaults from the scenario's other sections (absent there: the members' initialisers).
+  std::string model = radio::to_string(c.path_loss);
   foreign(at(y, {"channel", "path_loss", "model"}), &model);
   double v = 0.0;
   if (foreign(at(y, {"channel", "path_loss", "building_height_m"}), &v)) c.rma.building_height_m = v;
@@ -94,8 +94,7 @@ RemConfig parse_rem_config(const Node& root) {
   }
 
   const Node n = root.child_or_empty("rem_mapper");
-  c.profile = n.choice("profile", {"default", "paper"}, "default") == "paper" ? Profile::Paper
-                                                                               : Profile::Default;
+  c.profile = n.pick("profile", {{"default", Profile::Default}, {"paper", Profile::Paper}}, c.profile);
   if (n.has("area") && n.yaml()["area"].IsSequence()) {
     const std::vector<double> a = n.numbers("area", 4, -1e6, 1e6, "m");
     if (!(a[0] < a[1] && a[2] < a[3]))
@@ -125,9 +124,8 @@ RemConfig parse_rem_config(const Node& root) {
     c.rssi_max_dbm = r[1];
   }
 
-  const std::string interp = n.choice("interpolator", {"idw", "kriging"},
-                                      c.profile == Profile::Paper ? "idw" : "kriging");
-  c.interpolator = interp == "idw" ? Interpolator::Idw : Interpolator::Kriging;
+  c.interpolator = n.pick("interpolator", {{"idw", Interpolator::Idw}, {"kriging", Interpolator::Kriging}},
+                          c.profile == Profile::Paper ? Interpolator::Idw : c.interpolator);
   const Node idw = n.child_or_empty("idw");
   c.idw_power = idw.number("power", 0.5, 6.0, c.idw_power);
   c.idw_radius_m = idw.number("radius_m", 1.0, 1e4, c.idw_radius_m, "m");

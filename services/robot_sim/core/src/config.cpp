@@ -49,8 +49,8 @@ WorldConfig parse_world(const Node& n) {
       TerrainWave tw;
       tw.amplitude_m = wn.number("amplitude_m", 0.0, 10.0, "m");
       tw.wavelength_m = wn.number("wavelength_m", 1.0, 10000.0, "m");
-      tw.direction_deg = wn.number("direction_deg", -360.0, 360.0, 0.0, "deg");
-      tw.phase_deg = wn.number("phase_deg", -360.0, 360.0, 0.0, "deg");
+      tw.direction_deg = wn.number("direction_deg", -360.0, 360.0, tw.direction_deg, "deg");
+      tw.phase_deg = wn.number("phase_deg", -360.0, 360.0, tw.phase_deg, "deg");
       w.terrain_waves.push_back(tw);
     }
   } else {

@@ -29,7 +29,7 @@ struct Scenario {
   /// `ue.lever_arm_m`: the UE antenna in the base frame (default 1 m above B,
   /// paper sec. 4).
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
-  config::Node root;       // profile overlay applied
+  config::Node root;       // profile overlay applied (default: an empty map)
 };
 
 /// Loads `file`, checks `profile`, merges `profiles.<profile>` over the root

@@ -27,7 +27,7 @@ struct RadioConfig {
 
 struct CellConfig {
   uint32_t gnb_id = 0;
-  Eigen::Vector3d p_GinW = Eigen::Vector3d::Zero();  // antenna phase centre in W (z = height)
+  Eigen::Vector3d p_GinW{0.0, 0.0, 25.0};  // antenna phase centre in W (z = height, default 25 m)
   uint32_t n_id = 0;              // PRS sequence ID (TS 38.211 §7.4.1.7.2), 0..4095
   uint32_t slot_offset = 0;       // PRS slot within the epoch (others muted in it)
   double tx_power_dbm = 46.0;
