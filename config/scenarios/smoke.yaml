@@ -58,7 +58,6 @@ channel:
   rssi_noise_db: 2.0
 
 ue_receiver:
-  profile: default
   initial_position_m: [0, 0, 1]
   multilateration:
     z_prior: {mode: fixed, z_m: 1.0, sigma_m: 1.0}   # antenna 1 m above terrain; +-1 m covers the relief
@@ -70,7 +69,7 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
   resolution_m: 5               # REM cell size
   tile_cells: 64                # tile edge (64 x 64 = 4096 = IDL MAX_TILE_CELLS)
   rssi_range_dbm: [-160, 0]     # outside: rejected (counted)
-  # interpolator: kriging       # kriging | idw; default kriging, the paper profile idw
+  # interpolator: kriging       # kriging | idw (the paper overlay below)
   idw: {power: 2, radius_m: 50, prior_distance_m: 25}
   kriging: {sigma_db: 1.0, correlation_m: 37, radius_m: 100, neighbours: 16}   # no shadowing here: 1 dB of model error assumed
   solver: {search_radius_m: 25, grid_step_m: 2.5, min_gnbs: 2}   # R_s around the FEB estimate
@@ -80,6 +79,6 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
 
 profiles:
   paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
-    ue_receiver: {profile: paper}
+    ue_receiver: {toa: {method: whole_sample}, multilateration: {solver: genetic}}
     factor_graph: {coupling: loose, rssi_policy: swap}    # the EKF pose as the NR5G factor; RSSI swapped in
-    rem_mapper: {profile: paper}                         # GA on the REM + smoothing EKF, IDW maps
+    rem_mapper: {profile: paper, interpolator: idw}      # GA on the REM + smoothing EKF, IDW maps

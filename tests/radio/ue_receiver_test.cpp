@@ -119,7 +119,6 @@ TEST(UeReceiverPipeline, PaperFr1StraightLineBothProfiles) {
     gnb_emulator::GnbEmulator emu(fx.radio, fx.cells, fx.channel);
     UeReceiverConfig cfg = fx.rx;
     if (paper) {
-      cfg.profile = Profile::Paper;
       cfg.toa.method = ToaMethod::WholeSamplePeak;
       cfg.solver = Solver::Genetic;
     }

@@ -48,11 +48,11 @@ channel:
   rssi_noise_db: 2.0            # stated RSSI measurement noise (no shadowing here)
 
 ue_receiver:
-  profile: default              # default | paper (whole-sample peak + GA)
   initial_position_m: [0, 0, 1] # the robot starts at the origin, antenna 1 m up
   min_gnbs: 3
   gate: {max_age_ms: 200, max_future_ms: 5}
   toa:
+    # method: first_path        # first_path | whole_sample (the paper overlay below)
     oversample: 2               # IFFT of nextpow2(N_sc)·this; Newton does the sub-sample part
     first_path_rel_db: 10
     first_path_snr_db: 12
@@ -62,6 +62,7 @@ ue_receiver:
     min_snr_db: 10
     range_sigma_floor_m: 0.001       # 1 mm, ~5x the CRLB: at 1 cm the ranges were under-weighted 50x; at 0.1 mm the base tilt is worse (docs/estimation.md)
   multilateration:
+    # solver: least_squares     # least_squares | genetic (the paper overlay below)
     mode: toa                   # toa | tdoa (unknown UE clock)
     z_prior: {mode: fixed, z_m: 1.0, sigma_m: 1.0}   # antenna 1 m above terrain; relief -0.7..+0.1 m: +-1 m covers it
     huber_k: 0                  # 0: plain weighted LS (Huber hurt on field_*: docs/radio.md)
@@ -83,7 +84,7 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
   resolution_m: 5               # REM cell size
   tile_cells: 64                # tile edge (64 x 64 = 4096 = IDL MAX_TILE_CELLS)
   rssi_range_dbm: [-160, 0]     # outside: rejected (counted)
-  # interpolator: kriging       # kriging | idw; default kriging, the paper profile idw
+  # interpolator: kriging       # kriging | idw (the paper overlay below)
   idw: {power: 2, radius_m: 50, prior_distance_m: 25}
   kriging: {sigma_db: 1.0, correlation_m: 37, radius_m: 100, neighbours: 16}   # no shadowing here: 1 dB of model error assumed
   solver: {search_radius_m: 25, grid_step_m: 2.5, min_gnbs: 2}   # R_s around the FEB estimate
@@ -93,6 +94,6 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
 
 profiles:
   paper:                        # what the paper did: whole-sample ToA peak + GA multilateration
-    ue_receiver: {profile: paper}
+    ue_receiver: {toa: {method: whole_sample}, multilateration: {solver: genetic}}
     factor_graph: {coupling: loose, rssi_policy: swap}    # the EKF pose as the NR5G factor; RSSI swapped in
-    rem_mapper: {profile: paper}                         # GA on the REM + smoothing EKF, IDW maps
+    rem_mapper: {profile: paper, interpolator: idw}      # GA on the REM + smoothing EKF, IDW maps

@@ -24,18 +24,14 @@ struct Scenario {
   ue_receiver::UeReceiverConfig rx;
 };
 
+// `paper`: the scenario's paper overlay (whole-sample ToA, GA multilateration).
 Scenario load(const std::string& name, bool paper) {
-  const config::Node root = load_scenario(name, "default").root;
+  const config::Node root = load_scenario(name, paper ? "paper" : "default").root;
   Scenario s;
   s.radio = radio::parse_radio(root);
   s.cells = radio::parse_cells(root, s.radio);
   s.channel = gnb_emulator::parse_channel(root);
   s.rx = ue_receiver::parse_ue_receiver(root);
-  if (paper) {
-    s.rx.profile = ue_receiver::Profile::Paper;
-    s.rx.toa.method = ue_receiver::ToaMethod::WholeSamplePeak;
-    s.rx.solver = ue_receiver::Solver::Genetic;
-  }
   return s;
 }
 

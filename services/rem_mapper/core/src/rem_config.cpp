@@ -94,6 +94,7 @@ RemConfig parse_rem_config(const Node& root) {
   }
 
   const Node n = root.child_or_empty("rem_mapper");
+  // The algorithm (docs/rem_mapper.md); the interpolator is its own key.
   c.profile = n.pick("profile", {{"default", Profile::Default}, {"paper", Profile::Paper}}, c.profile);
   if (n.has("area") && n.yaml()["area"].IsSequence()) {
     const std::vector<double> a = n.numbers("area", 4, -1e6, 1e6, "m");
@@ -125,7 +126,7 @@ RemConfig parse_rem_config(const Node& root) {
   }
 
   c.interpolator = n.pick("interpolator", {{"idw", Interpolator::Idw}, {"kriging", Interpolator::Kriging}},
-                          c.profile == Profile::Paper ? Interpolator::Idw : c.interpolator);
+                          c.interpolator);
   const Node idw = n.child_or_empty("idw");
   c.idw_power = idw.number("power", 0.5, 6.0, c.idw_power);
   c.idw_radius_m = idw.number("radius_m", 1.0, 1e4, c.idw_radius_m, "m");

@@ -10,8 +10,6 @@ namespace nr5g::ue_receiver {
 UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   const config::Node u = root.child("ue_receiver");
   UeReceiverConfig c;
-  c.profile = u.pick("profile", {{"default", Profile::Default}, {"paper", Profile::Paper}}, c.profile);
-  const bool paper = c.profile == Profile::Paper;
   if (u.has("initial_position_m")) {
     const auto p = u.numbers("initial_position_m", 3, -1e5, 1e5, "m");
     c.initial_position_m = Eigen::Vector3d(p[0], p[1], p[2]);
@@ -31,7 +29,7 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   c.toa.method = t.pick("method",
                         {{"first_path", ToaMethod::FirstPathSubsample},
                          {"whole_sample", ToaMethod::WholeSamplePeak}},
-                        paper ? ToaMethod::WholeSamplePeak : c.toa.method);
+                        c.toa.method);
   c.toa.oversample = static_cast<int>(t.integer("oversample", 1, 64, c.toa.oversample));
   c.toa.first_path_rel_db = t.number("first_path_rel_db", 0.0, 40.0, c.toa.first_path_rel_db, "dB");
   c.toa.first_path_snr_db = t.number("first_path_snr_db", 0.0, 40.0, c.toa.first_path_snr_db, "dB");
@@ -46,7 +44,7 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   const config::Node m = u.child_or_empty("multilateration");
   c.solver = m.pick("solver",
                     {{"least_squares", Solver::LeastSquares}, {"genetic", Solver::Genetic}},
-                    paper ? Solver::Genetic : c.solver);
+                    c.solver);
   c.ls.model = m.pick("mode", {{"toa", RangeModel::Toa}, {"tdoa", RangeModel::Tdoa}}, c.ls.model);
   c.ls.huber_k = m.number("huber_k", 0.0, 100.0, c.ls.huber_k);
   c.ls.max_iterations = static_cast<int>(m.integer("max_iterations", 1, 500, c.ls.max_iterations));

@@ -43,6 +43,8 @@ const char* to_string(Interpolator);
 const char* to_string(Profile);
 
 struct RemConfig {
+  /// The RSSI positioning: Default, the disc posterior at every epoch;
+  /// Paper, the GA + smoothing EKF at rssi_pose_hz. Sets no other default.
   Profile profile = Profile::Default;
   // Grid. area_auto: the bounding box of all gNBs and the world field, plus
   // margin_m (the paper's "wider application area including the gNB
@@ -62,7 +64,7 @@ struct RemConfig {
   double rssi_sigma_db = 2.0;          ///< default: channel.rssi_noise_db (floored at 0.5 dB)
   double rssi_min_dbm = -160.0, rssi_max_dbm = 0.0;
   // Residual interpolation (docs/rem_mapper.md)
-  Interpolator interpolator = Interpolator::Kriging;  ///< paper profile: Idw
+  Interpolator interpolator = Interpolator::Kriging;  ///< the scenarios' paper overlay: Idw
   double idw_power = 2.0;
   double idw_radius_m = 50.0;
   double idw_prior_distance_m = 25.0;  ///< the prior acts as a residual-0 sample at this distance

@@ -39,12 +39,10 @@ enum class RejectReason : uint8_t {
 };
 const char* to_string(RejectReason r);
 
-enum class Profile { Default, Paper };
 enum class Solver { LeastSquares, Genetic };
 enum class ZPriorMode { Fixed, LastFix };
 
 struct UeReceiverConfig {
-  Profile profile = Profile::Default;
   Solver solver = Solver::LeastSquares;
   ToaEstimatorConfig toa;
   LeastSquaresConfig ls;
@@ -58,10 +56,11 @@ struct UeReceiverConfig {
   uint64_t seed = 7;             // GA
 };
 
-/// Reads `ue_receiver:` from the scenario root; `profile` (default | paper)
-/// sets the estimator (first_path | whole_sample) and solver
-/// (least_squares | genetic); `toa.method` / `multilateration.solver`
-/// override. Calls check_unknown() on the section.
+/// Reads `ue_receiver:` from the scenario root; an absent key keeps the
+/// member's initialiser above (`toa.method`: first_path,
+/// `multilateration.solver`: least_squares; the `paper` profile's overlay in
+/// the scenario files sets whole_sample and genetic). Calls check_unknown()
+/// on the section.
 UeReceiverConfig parse_ue_receiver(const config::Node& root);
 
 /// One gNB's range for the epoch (or why there is none).
