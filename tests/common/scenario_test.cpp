@@ -92,5 +92,9 @@ TEST(Scenario, PaperScenariosShareTheirBase) {
   EXPECT_EQ(fr2.root.child("channel").integer("seed", 0, 1 << 30), 12);
   EXPECT_EQ(fr1.root.child("channel").child("path_loss").text("model"), "eq13") << "from the base";
   EXPECT_EQ(fr1.root.list("cells").size(), 5u);
-  EXPECT_EQ(nr5g::load_scenario("paper_fr2", "paper").root.child("ue_receiver").text("profile"), "paper");
+  // The base's paper overlay reaches the scenario standing on it.
+  const auto paper = nr5g::load_scenario("paper_fr2", "paper").root;
+  EXPECT_EQ(paper.child("ue_receiver").child("toa").text("method"), "whole_sample");
+  EXPECT_EQ(paper.child("ue_receiver").child("multilateration").text("solver"), "genetic");
+  EXPECT_EQ(paper.child("rem_mapper").text("interpolator"), "idw");
 }
