@@ -108,7 +108,7 @@ factor_graph:                   # the FEB (docs/estimation.md); absent keys take
   robust_loss: none             # Huber (the default) cannot single out the barn's NLoS ranges (3 of 5 biased
                                 # 3.6-7.5 m): localization 2D RMSE prior/post fr1 0.666/0.341 -> 0.468/0.232 m,
                                 # fr2 0.850/0.738 -> 0.658/0.657 m; Cauchy and Huber at 10 sigma worse; the 30 s outage
-                                # drift grows (fr1 0.32 -> 0.45 m), recovery unchanged (docs/estimation.md, "Field scenarios")
+                                # drift grows (fr1 0.32 -> 0.45 m), recovery unchanged (docs/results/2026-12-17-estimation-measurements.md)
 
 rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI positioning
   profile: default              # default (disc posterior, every epoch) | paper (GA + EKF at rssi_pose_hz)

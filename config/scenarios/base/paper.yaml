@@ -60,7 +60,7 @@ ue_receiver:
     search_window_ns: 500       # +- around the expected delay (timing assistance)
     refine_iterations: 4
     min_snr_db: 10
-    range_sigma_floor_m: 0.001       # 1 mm, ~5x the CRLB: at 1 cm the ranges were under-weighted 50x; at 0.1 mm the base tilt is worse (docs/estimation.md)
+    range_sigma_floor_m: 0.001       # 1 mm, ~5x the CRLB: at 1 cm the ranges were under-weighted 50x; at 0.1 mm the base tilt is worse (docs/results/2026-12-17-estimation-measurements.md)
   multilateration:
     # solver: least_squares     # least_squares | genetic (the paper overlay below)
     mode: toa                   # toa | tdoa (unknown UE clock)
