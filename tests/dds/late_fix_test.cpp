@@ -116,7 +116,7 @@ TEST(LateFixesDds, PoseFusionHoldsUpWithLateAndMissingFixes) {
   std::printf("ratios to on time: 0.3 s late %.2f, 1 s late %.2f, half dropped %.2f\n", late03 / on_time,
               late1 / on_time, half / on_time);
   // Measured over four runs: 1.10-1.13, 1.36-1.39, 1.06-1.08 and once 1.91
-  // (see above; the core alone, tests/estimation: 1.28, 2.31, 1.41 on its
+  // (see above; the core alone, tests/nav (ReplayEkf): 1.28, 2.31, 1.41 on its
   // own synthetic stream).
   EXPECT_LT(late03 / on_time, 1.25);
   EXPECT_LT(late1 / on_time, 1.6);

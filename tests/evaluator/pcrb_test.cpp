@@ -1,7 +1,7 @@
 // The radio-inertial PCRB core (pcrb.hpp): bound.csv parsing and its errors,
 // the CSV round trip, and the bound's behaviour (more information, smaller
 // bound; an outage grows it; it returns with the signals). Efficiency of the
-// smoother against it: tests/estimation/smoother_test.cpp.
+// smoother against it: tests/factor_graph/smoother_test.cpp.
 #include <fstream>
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // EKF measurement models: residual z - h(x), Jacobian H = dh/d(error state)
 // and noise R. One function per measurement kind; the Ekf gates each with
 // chi^2 and calls its one update routine. The Jacobians are pinned against
-// numeric differences in tests/estimation/ekf_models_test.cpp.
+// numeric differences in tests/nav/ekf_test.cpp (EkfModels.*).
 #pragma once
 
 #include <Eigen/Core>
