@@ -3,8 +3,8 @@ add_subdirectory(support)
 add_subdirectory(common)
 # ctest labels (./nr5g test -L unit): unit = one process, no DDS, seconds;
 # dds = processes over DDS on loopback; netns = network namespaces (root).
-set(NR5G_UNIT_DIRS common nav robot_sim radio evaluator launcher factor_graph rem_mapper pipeline)
-foreach(dir nav robot_sim radio evaluator launcher dds factor_graph rem_mapper pipeline multihost cyclone deploy e2e faults)
+set(NR5G_UNIT_DIRS common nav robot_sim radio gnb_emulator ue_receiver evaluator launcher factor_graph rem_mapper pipeline)
+foreach(dir nav robot_sim radio gnb_emulator ue_receiver evaluator launcher dds factor_graph rem_mapper pipeline multihost cyclone deploy e2e faults)
   if(NOT dir IN_LIST NR5G_SKIP_DIRS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
     if(dir IN_LIST NR5G_UNIT_DIRS)

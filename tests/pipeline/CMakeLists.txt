@@ -1,3 +1,6 @@
-add_executable(pipeline_tests run_config_test.cpp)
-target_link_libraries(pipeline_tests PRIVATE nr5g::pipeline GTest::gtest_main nr5g_warnings)
+# RunConfig and the key reference, and the radio sections read across the
+# cores that parse them (radio_config_test.cpp).
+add_executable(pipeline_tests run_config_test.cpp radio_config_test.cpp)
+target_link_libraries(pipeline_tests PRIVATE nr5g::pipeline nr5g_test_support GTest::gtest_main nr5g_warnings)
+target_compile_definitions(pipeline_tests PRIVATE NR5G_SCENARIO_DIR="${NR5G_SOURCE_DIR}/config/scenarios")
 gtest_discover_tests(pipeline_tests)

@@ -1,8 +1,10 @@
-// The radio scenario snippets parse, and bad values are refused with the key.
+// The radio kernel's scenario sections (radio, cells): bad values are refused
+// with the key. The sections of the gNB emulator and the UE receiver:
+// tests/gnb_emulator, tests/ue_receiver; every radio section of every shipped
+// scenario: tests/pipeline/radio_config_test.cpp.
 #include <gtest/gtest.h>
 
-#include "nr5g/gnb_emulator/channel_config.hpp"
-#include "nr5g/ue_receiver/ue_receiver.hpp"
+#include "nr5g/radio/cells.hpp"
 #include "radio_test_util.hpp"
 
 using namespace nr5g;
@@ -12,8 +14,6 @@ std::string error_of(const config::Node& root) {
   try {
     const radio::RadioConfig r = radio::parse_radio(root);
     radio::parse_cells(root, r);
-    gnb_emulator::parse_channel(root);
-    ue_receiver::parse_ue_receiver(root);
   } catch (const config::ConfigError& e) {
     return e.what();
   }
@@ -23,28 +23,6 @@ config::Node with(const std::string& file, const std::string& overlay) {
   return radio::test::scenario(file).merged_with(config::Node::from_string(overlay));
 }
 }  // namespace
-
-TEST(RadioConfig, AllScenarioSnippetsParse) {
-  for (const char* f : {"paper_fr1.yaml", "paper_fr2.yaml", "field_fr1.yaml",
-                        "field_fr2.yaml", "smoke.yaml"})
-    EXPECT_EQ(error_of(radio::test::scenario(f)), "") << f;
-  const config::Node fr2 = radio::test::scenario("paper_fr2.yaml");
-  const radio::RadioConfig r = radio::parse_radio(fr2);
-  EXPECT_TRUE(r.nonstandard_scs);
-  EXPECT_EQ(r.numerology.scs_khz, 240);
-  EXPECT_EQ(radio::parse_cells(fr2, r).size(), 5u);
-  const auto ch = gnb_emulator::parse_channel(radio::test::scenario("field_fr1.yaml"));
-  EXPECT_EQ(ch.taps.size(), 3u);
-  EXPECT_EQ(ch.nlos_zones.size(), 2u);
-  EXPECT_EQ(ch.outages.size(), 1u);
-  EXPECT_TRUE(ch.shadowing);
-}
-
-TEST(RadioConfig, ProfilePaperSelectsWholeSampleAndGenetic) {
-  const auto c = ue_receiver::parse_ue_receiver(with("paper_fr1.yaml", "ue_receiver: {profile: paper}"));
-  EXPECT_EQ(c.toa.method, ue_receiver::ToaMethod::WholeSamplePeak);
-  EXPECT_EQ(c.solver, ue_receiver::Solver::Genetic);
-}
 
 TEST(RadioConfig, RejectsInvalidCombSymbolsWithTheKey) {
   const std::string e = error_of(with("paper_fr1.yaml", "radio: {prs: {comb: 4, n_symbols: 6}}"));
@@ -60,11 +38,4 @@ TEST(RadioConfig, RejectsNonStandardScsUnlessAllowed) {
 TEST(RadioConfig, RejectsCarrierOutsideBand) {
   const std::string e = error_of(with("paper_fr1.yaml", "radio: {carrier_hz: 2.6e9}"));
   EXPECT_NE(e.find("radio.carrier_hz"), std::string::npos) << e;
-}
-
-TEST(RadioConfig, RejectsUnknownKey) {
-  EXPECT_NE(error_of(with("paper_fr1.yaml", "channel: {shadowng: {enabled: true}}")).find("channel.shadowng"),
-            std::string::npos);
-  EXPECT_NE(error_of(with("paper_fr1.yaml", "ue_receiver: {toa: {oversampl: 3}}")).find("oversampl"),
-            std::string::npos);
 }

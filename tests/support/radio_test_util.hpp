@@ -1,5 +1,8 @@
-// Helpers shared by the radio tests: the paper's layout and a single-path
-// PRS synthesiser independent of the emulator.
+// Helpers shared by the tests of the radio kernel (tests/radio), gnb_emulator,
+// ue_receiver and the pipeline's radio sections: the paper's layout, the
+// shipped scenarios, a bare PRS observation and a single-path PRS synthesiser
+// independent of the emulator. A target including this defines
+// NR5G_SCENARIO_DIR (config/scenarios).
 #pragma once
 
 #include <cmath>
@@ -13,6 +16,7 @@
 #include "nr5g/common/config.hpp"
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/radio/cells.hpp"
+#include "nr5g/radio/observation.hpp"
 #include "nr5g/radio/prs.hpp"
 
 namespace nr5g::radio::test {
@@ -39,6 +43,14 @@ inline std::vector<CellConfig> paper_cells() {
 inline config::Node scenario(const std::string& name) {
   // Through the loader: a scenario's `base:` file is merged under it.
   return load_scenario(std::string(NR5G_SCENARIO_DIR) + "/" + name, "default").root;
+}
+
+/// An observation of `gnb` at `epoch`, nothing else set (epoch scheduling and assembly).
+inline PrsObservation obs(uint32_t gnb, int64_t epoch) {
+  PrsObservation o;
+  o.gnb_id = gnb;
+  o.epoch_index = epoch;
+  return o;
 }
 
 /// Y_k = a·exp(−j2π k Δf τ)·r_k + CN(0,1) with |a|² = SNR_out / N_RE.
