@@ -1,9 +1,8 @@
-// The generic GA (nr5g/common/genetic.hpp): ue_receiver's GA fix is the one
-// it gave before the refactor (values recorded from the old implementation
-// on this seed), and a 2D minimisation with a disc projection stays inside.
+// ue_receiver's GA fix on the generic GA (nr5g/common/genetic.hpp): the fix
+// is the one it gave before the refactor (values recorded from the old
+// implementation on this seed). The generic GA alone: tests/common.
 #include <gtest/gtest.h>
 
-#include "nr5g/common/genetic.hpp"
 #include "nr5g/ue_receiver/genetic_fix.hpp"
 
 using namespace nr5g;
@@ -34,22 +33,4 @@ TEST(Genetic, UeReceiverFixIsUnchangedByTheRefactor) {
   EXPECT_DOUBLE_EQ(f.cov_p_m2(0, 0), 0.1737295251599951);
   EXPECT_DOUBLE_EQ(f.cov_p_m2(0, 1), 0.014764756790151426);
   EXPECT_EQ(rng(), 18356419237534927156ull);  // same number of draws
-}
-
-TEST(Genetic, MinimisesInsideADiscWithProjection) {
-  std::mt19937_64 rng(1);
-  const Eigen::Vector2d c(3, 4), target(30, 4);  // the optimum outside the disc of radius 10
-  auto project = [&](const Eigen::Vector2d& v) -> Eigen::Vector2d {
-    const Eigen::Vector2d d = v - c;
-    return d.norm() > 10 ? Eigen::Vector2d(c + d * (10 / d.norm())) : v;
-  };
-  opt::GeneticParams p;
-  p.generations = 40;
-  const auto r = opt::minimize_genetic<2>(
-      [&](const Eigen::Vector2d& x) { return (x - target).squaredNorm(); },
-      Eigen::Vector2d(c.array() - 10), Eigen::Vector2d(c.array() + 10), p, rng, project);
-  ASSERT_TRUE(r.ok);
-  EXPECT_LE((r.x - c).norm(), 10 + 1e-9);
-  EXPECT_NEAR(r.x.x(), 13.0, 0.05);
-  EXPECT_NEAR(r.x.y(), 4.0, 0.5);
 }
