@@ -1,7 +1,6 @@
 # Fast DDS services -> Cyclone DDS tool (deploy/cyclone) over UDP on loopback.
-add_executable(cyclone_tests cyclone_test.cpp ${NR5G_SOURCE_DIR}/tests/multihost/netns.cpp)
-target_include_directories(cyclone_tests PRIVATE ${NR5G_SOURCE_DIR}/tests/multihost)
-target_link_libraries(cyclone_tests PRIVATE nr5g_test_support GTest::gtest_main nr5g_warnings)
+add_executable(cyclone_tests cyclone_test.cpp)
+target_link_libraries(cyclone_tests PRIVATE nr5g_test_netns nr5g_test_support GTest::gtest_main nr5g_warnings)
 target_compile_definitions(cyclone_tests PRIVATE NR5G_SOURCE_DIR="${NR5G_SOURCE_DIR}")
 add_dependencies(cyclone_tests nr5g_cyclone_sub nr5g_launch robot_sim gnb_emulator ue_receiver pose_fusion
   factor_graph evaluator)

@@ -17,8 +17,9 @@ add_test(NAME link_impairment_model COMMAND link_impairment_tests)
 # One process, no DDS, no root: a unit test (labels per test in this folder).
 set_tests_properties(link_impairment_model PROPERTIES LABELS unit)
 
-add_executable(multihost_tests multihost_test.cpp netns.cpp)
-target_link_libraries(multihost_tests PRIVATE nr5g_test_support nr5g::evaluator_core GTest::gtest_main nr5g_warnings)
+add_executable(multihost_tests multihost_test.cpp)
+target_link_libraries(multihost_tests PRIVATE nr5g_test_netns nr5g_test_support nr5g::evaluator_core GTest::gtest_main
+  nr5g_warnings)
 target_compile_definitions(multihost_tests PRIVATE NR5G_SOURCE_DIR="${NR5G_SOURCE_DIR}")
 add_dependencies(multihost_tests nr5g_topic_probe nr5g_launch robot_sim gnb_emulator ue_receiver pose_fusion
   factor_graph evaluator nr5g_link_emulator)

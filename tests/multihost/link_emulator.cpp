@@ -12,7 +12,7 @@
 // time a frame left (run it with --realtime on a busy machine: at normal
 // priority the scheduler, not the model, decides when a frame leaves).
 // Meant for two veth ends without addresses inside a
-// namespace of their own (tests/multihost/netns.hpp, NetnsLink); see
+// namespace of their own (tests/support/netns.hpp, NetnsLink); see
 // docs/deploy.md, "Impaired link".
 //
 // Sockets: AF_PACKET raw, bound to one interface each, promiscuous (the
