@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 namespace nr5g::config {
 namespace {
 
@@ -54,7 +56,7 @@ void Node::note(const std::string& key, const char* type, std::string allowed, c
 }
 
 Node::Node(YAML::Node node, std::shared_ptr<const std::string> source, std::string path)
-    : node_(std::move(node)),
+    : node_(std::make_shared<const YAML::Node>(std::move(node))),
       source_(std::move(source)),
       path_(std::move(path)),
       used_(std::make_shared<std::set<std::string>>()),
@@ -86,11 +88,11 @@ Node Node::from_string(const std::string& yaml, const std::string& source) {
 }
 
 Node Node::merged_with(const Node& overlay) const {
-  return Node(deep_merge(node_, overlay.node_), source_, path_);
+  return Node(deep_merge(*node_, *overlay.node_), source_, path_);
 }
 
 Node Node::layered_over(const Node& base) const {
-  return Node(deep_merge(base.node_, node_), std::make_shared<const std::string>(*source_ + " (over " + *base.source_ + ")"),
+  return Node(deep_merge(*base.node_, *node_), std::make_shared<const std::string>(*source_ + " (over " + *base.source_ + ")"),
               path_);
 }
 
@@ -105,7 +107,7 @@ void Node::fail(const std::string& key, const std::string& what) const {
 }
 
 bool Node::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+  return node_->IsMap() && (*node_)[key].IsDefined() && !(*node_)[key].IsNull();
 }
 
 void Node::ignore(const std::string& key) const { used_->insert(key); }
@@ -113,7 +115,7 @@ void Node::ignore(const std::string& key) const { used_->insert(key); }
 YAML::Node Node::get_required(const std::string& key) const {
   used_->insert(key);
   if (!has(key)) fail(key, "required key is missing");
-  return node_[key];
+  return (*node_)[key];
 }
 
 Node Node::child(const std::string& key) const {
@@ -148,8 +150,8 @@ std::vector<Node> Node::list(const std::string& key) const {
 
 std::vector<std::string> Node::keys() const {
   std::vector<std::string> out;
-  if (!node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  if (!node_->IsMap()) return out;
+  for (const auto& kv : *node_) out.push_back(kv.first.as<std::string>());
   return out;
 }
 

@@ -1,4 +1,4 @@
-#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/ekf_config.hpp"
 
 namespace nr5g::nav {
 

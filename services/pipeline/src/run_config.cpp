@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "nr5g/evaluator/pcrb.hpp"
+
 namespace nr5g::pipeline {
 
 time::Ns RunConfig::epoch_ns() const { return static_cast<time::Ns>(std::llround(1e9 / radio.epoch_hz)); }

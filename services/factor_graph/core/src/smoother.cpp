@@ -5,16 +5,20 @@
 #include <optional>
 #include <utility>
 
+#include "nr5g/factor_graph/keyframe_window.hpp"
+
 namespace nr5g::factor_graph {
 
 FixedLagSmoother::FixedLagSmoother(const SmootherConfig& cfg)
     : cfg_(cfg),
       gate_(cfg_),
       init_(cfg_, gate_.counters()),
-      window_(cfg_, gate_.counters()),
+      window_(std::make_unique<KeyframeWindow>(cfg_, gate_.counters())),
       output_(cfg_) {}
 
 FixedLagSmoother::~FixedLagSmoother() = default;
+
+std::size_t FixedLagSmoother::window_size() const { return window_->size(); }
 
 // ---------------------------------------------------------------- inputs
 
@@ -30,15 +34,15 @@ void FixedLagSmoother::add_imu(const nav::ImuSample& imu) {
   process_pending();
   // Coasting: no radio has arrived for coast_after_s of IMU time ->
   // keyframes on IMU and odometry alone (OutputPropagator::radio_silent).
-  if (initialised_ && !window_.empty() && output_.radio_silent(imu.stamp_ns) &&
-      time::to_sec(imu.stamp_ns - window_.newest_stamp()) >= cfg_.coast_keyframe_period_s) {
+  if (initialised_ && !window_->empty() && output_.radio_silent(imu.stamp_ns) &&
+      time::to_sec(imu.stamp_ns - window_->newest_stamp()) >= cfg_.coast_keyframe_period_s) {
     add_keyframe(imu.stamp_ns, nullptr);
   }
 }
 
 void FixedLagSmoother::add_odom(const nav::OdomSample& odom) {
   if (!gate_.admit_odom(odom)) return;
-  window_.add_odom(odom);
+  window_->add_odom(odom);
   if (!initialised_) init_.add_odom(odom);
 }
 
@@ -57,7 +61,7 @@ void FixedLagSmoother::add_position_fix(const PositionFix& fix) {
 }
 
 void FixedLagSmoother::add_rssi_pose(const PositionFix& pose) {
-  if (gate_.admit_rssi_pose(pose)) window_.add_rssi_pose(pose);
+  if (gate_.admit_rssi_pose(pose)) window_->add_rssi_pose(pose);
 }
 
 // ---------------------------------------------------------------- radio epochs
@@ -82,15 +86,15 @@ void FixedLagSmoother::process_radio(const RadioEpoch& r) {
 }
 
 void FixedLagSmoother::start(const FirstKeyframe& first, const RadioEpoch& r) {
-  window_.start(first, r, output_.covariance());
+  window_->start(first, r, output_.covariance());
   initialised_ = true;
   solve_and_publish(r.stamp_ns);
 }
 
 void FixedLagSmoother::add_keyframe(time::Ns t, const RadioEpoch* r) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!window_.add_keyframe(t, r, imu_, output_.covariance())) return;
-  while (static_cast<int>(window_.size()) > cfg_.window_size) history_.add(window_.marginalize_oldest());
+  if (!window_->add_keyframe(t, r, imu_, output_.covariance())) return;
+  while (static_cast<int>(window_->size()) > cfg_.window_size) history_.add(window_->marginalize_oldest());
   solve_and_publish(t);
   stats_.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   // Drop IMU samples no longer needed (keep one at or before the newest keyframe).
@@ -98,8 +102,8 @@ void FixedLagSmoother::add_keyframe(time::Ns t, const RadioEpoch* r) {
 }
 
 void FixedLagSmoother::solve_and_publish(time::Ns t) {
-  window_.solve(output_.covariance(), stats_);
-  const KeyframeState kn = window_.newest();
+  window_->solve(output_.covariance(), stats_);
+  const KeyframeState kn = window_->newest();
   output_.reset(t, kn.x, kn.cov, imu_);
 }
 
@@ -114,8 +118,8 @@ PoseWithCov FixedLagSmoother::latest() const {
   return output_.pose();
 }
 
-std::vector<KeyframeState> FixedLagSmoother::history() const { return history_.with(window_.states()); }
+std::vector<KeyframeState> FixedLagSmoother::history() const { return history_.with(window_->states()); }
 
-bool FixedLagSmoother::write_tum(const std::string& path) const { return history_.write_tum(path, window_.states()); }
+bool FixedLagSmoother::write_tum(const std::string& path) const { return history_.write_tum(path, window_->states()); }
 
 }  // namespace nr5g::factor_graph

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "nr5g/rem_mapper/rem_mapper.hpp"
 
 namespace nr5g::rem_mapper {

@@ -16,7 +16,12 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
+// yaml-cpp stays out of this header (it is included by nearly every TU):
+// the YAML::Node is held behind a pointer; config.cpp and the few parsers
+// that look at raw YAML include <yaml-cpp/yaml.h> themselves.
+namespace YAML {
+class Node;
+}  // namespace YAML
 
 namespace nr5g::config {
 
@@ -89,7 +94,8 @@ class Node {
   /// "file: path.to.key" - for messages about values this node holds.
   std::string where(const std::string& key) const;
   const std::string& path() const { return path_; }
-  const YAML::Node& yaml() const { return node_; }
+  /// The raw YAML (include <yaml-cpp/yaml.h> to use it).
+  const YAML::Node& yaml() const { return *node_; }
 
  private:
   Node(YAML::Node node, std::shared_ptr<const std::string> source, std::string path);
@@ -99,7 +105,7 @@ class Node {
   void note(const std::string& key, const char* type, std::string allowed, const char* unit,
             const std::string* fallback) const;
 
-  YAML::Node node_;
+  std::shared_ptr<const YAML::Node> node_;  ///< never null; immutable like every accessor
   std::shared_ptr<const std::string> source_;
   std::string path_;
   // Keys read from this map and children handed out (for check_unknown).

@@ -5,18 +5,24 @@
 // at start and hand each node its part; no node reads another's section.
 #pragma once
 
+#include <string>
 #include <vector>
 
+// Only the configuration headers of each core: the cores themselves (Ceres,
+// the EKF, the map) stay out of every TU that just needs a RunConfig.
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/common/time.hpp"
-#include "nr5g/evaluator/pcrb.hpp"
-#include "nr5g/factor_graph/smoother.hpp"
+#include "nr5g/factor_graph/smoother_config.hpp"
 #include "nr5g/gnb_emulator/channel_config.hpp"
-#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/ekf_config.hpp"
 #include "nr5g/radio/cells.hpp"
-#include "nr5g/rem_mapper/rem_mapper.hpp"
+#include "nr5g/rem_mapper/rem_config.hpp"
 #include "nr5g/robot_sim/config.hpp"
-#include "nr5g/ue_receiver/ue_receiver.hpp"
+#include "nr5g/ue_receiver/ue_receiver_config.hpp"
+
+namespace nr5g::eval {
+struct PcrbModel;  // nr5g/evaluator/pcrb.hpp (include it to call pcrb_model())
+}  // namespace nr5g::eval
 
 namespace nr5g::pipeline {
 

@@ -21,6 +21,7 @@
 #include "nr5g/factor_graph/keyframe_history.hpp"
 #include "nr5g/factor_graph/smoother_config.hpp"
 #include "nr5g/factor_graph/so3_manifold.hpp"
+#include "nr5g/factor_graph/update_stats.hpp"
 #include "nr5g/factor_graph/startup_initialiser.hpp"
 #include "nr5g/nav/nav_state.hpp"
 #include "nr5g/nav/samples.hpp"
@@ -28,17 +29,6 @@
 namespace nr5g::factor_graph {
 
 class Preintegration;
-
-/// Timing and size of the last keyframe update (benchmarks, logs).
-struct UpdateStats {
-  double solve_ms = 0.0;     ///< optimisation
-  double total_ms = 0.0;     ///< keyframe creation to output reset
-  int iterations = 0;
-  int window = 0;
-  double initial_cost = 0.0, final_cost = 0.0;
-  bool usable = false;       ///< Ceres reported a usable solution
-  uint64_t keyframes = 0;
-};
 
 class KeyframeWindow {
  public:

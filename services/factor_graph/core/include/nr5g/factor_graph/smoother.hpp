@@ -19,7 +19,9 @@
 //   KeyframeHistory (keyframe_history.hpp)        marginalised states, TUM
 #pragma once
 
+#include <cstddef>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,13 +29,17 @@
 #include "nr5g/factor_graph/imu_buffer.hpp"
 #include "nr5g/factor_graph/input_gate.hpp"
 #include "nr5g/factor_graph/keyframe_history.hpp"
-#include "nr5g/factor_graph/keyframe_window.hpp"
 #include "nr5g/factor_graph/output_propagator.hpp"
 #include "nr5g/factor_graph/smoother_config.hpp"
 #include "nr5g/factor_graph/startup_initialiser.hpp"
+#include "nr5g/factor_graph/update_stats.hpp"
 #include "nr5g/nav/samples.hpp"
 
 namespace nr5g::factor_graph {
+
+/// Holds the ceres::Problem: behind a pointer so that Ceres stays out of
+/// this header (and of every node, shell and RunConfig user).
+class KeyframeWindow;
 
 class FixedLagSmoother {
  public:
@@ -61,7 +67,7 @@ class FixedLagSmoother {
   const Counters& counters() const { return gate_.counters(); }
   const UpdateStats& last_update() const { return stats_; }
   const SmootherConfig& config() const { return cfg_; }
-  std::size_t window_size() const { return window_.size(); }
+  std::size_t window_size() const;
 
  private:
   void process_pending();
@@ -76,7 +82,7 @@ class FixedLagSmoother {
   InputGate gate_;
   ImuBuffer imu_;
   StartupInitialiser init_;
-  KeyframeWindow window_;
+  std::unique_ptr<KeyframeWindow> window_;  ///< never null
   OutputPropagator output_;
   KeyframeHistory history_;
   std::deque<RadioEpoch> pending_;  ///< radio epochs waiting for the IMU to reach their stamp

@@ -7,7 +7,7 @@
 
 #include "nr5g/common/config.hpp"
 #include "nr5g/nav/counters.hpp"
-#include "nr5g/nav/ekf.hpp"
+#include "nr5g/nav/ekf_config.hpp"
 #include "nr5g/nav/imu_noise.hpp"
 #include "nr5g/nav/measurements.hpp"
 

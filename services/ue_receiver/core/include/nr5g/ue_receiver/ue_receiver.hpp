@@ -21,6 +21,7 @@
 #include "nr5g/ue_receiver/genetic_fix.hpp"
 #include "nr5g/ue_receiver/position_fix.hpp"
 #include "nr5g/ue_receiver/toa_estimator.hpp"
+#include "nr5g/ue_receiver/ue_receiver_config.hpp"
 
 namespace nr5g::ue_receiver {
 
@@ -38,31 +39,6 @@ enum class RejectReason : uint8_t {
   Count
 };
 const char* to_string(RejectReason r);
-
-enum class Profile { Default, Paper };
-enum class Solver { LeastSquares, Genetic };
-enum class ZPriorMode { Fixed, LastFix };
-
-struct UeReceiverConfig {
-  Profile profile = Profile::Default;
-  Solver solver = Solver::LeastSquares;
-  ToaEstimatorConfig toa;
-  LeastSquaresConfig ls;
-  GeneticConfig ga;
-  ZPriorMode z_prior_mode = ZPriorMode::Fixed;
-  double z_prior_m = 1.0;        // terrain height + antenna height (flat field)
-  Eigen::Vector3d initial_position_m{0.0, 0.0, 1.0};
-  int min_gnbs = 3;
-  int64_t max_age_ns = 200'000'000;
-  int64_t max_future_ns = 5'000'000;
-  uint64_t seed = 7;             // GA
-};
-
-/// Reads `ue_receiver:` from the scenario root; `profile` (default | paper)
-/// sets the estimator (first_path | whole_sample) and solver
-/// (least_squares | genetic); `toa.method` / `multilateration.solver`
-/// override. Calls check_unknown() on the section.
-UeReceiverConfig parse_ue_receiver(const config::Node& root);
 
 /// One gNB's range for the epoch (or why there is none).
 struct RangeResult {
