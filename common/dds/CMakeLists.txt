@@ -3,7 +3,13 @@ add_library(nr5g_dds
   src/participant.cpp
   src/counters.cpp
   src/status.cpp
-  src/service.cpp)
+  src/service.cpp
+  # Participant::writer/reader/batch_* and the endpoint classes, instantiated
+  # once per IDL type here instead of in every shell (participant_impl.hpp).
+  src/endpoints_sensors.cpp
+  src/endpoints_radio.cpp
+  src/endpoints_estimates.cpp
+  src/endpoints_status.cpp)
 add_library(nr5g::dds ALIAS nr5g_dds)
 target_include_directories(nr5g_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_dds PUBLIC nr5g::common nr5g::msgs CLI11::CLI11 PRIVATE nr5g_warnings)

@@ -128,26 +128,13 @@ class Writer {
  public:
   /// Stamps header.seq with this writer's sequence and publishes.
   /// Returns false (and counts nothing) when DDS refuses the sample.
-  bool write(T& sample) {
-    sample.header().seq(seq_++);
-    if (!writer_->write(&sample)) return false;  // DataWriter::write(void*) returns bool in 2.9
-    counters_->next_seq.store(seq_, std::memory_order_release);
-    counters_->samples.fetch_add(1, std::memory_order_relaxed);
-    return true;
-  }
+  bool write(T& sample);
   /// Waits until every matched reliable reader acknowledged what was written.
-  bool flush(double timeout_s = 2.0) {
-    const auto sec = static_cast<int32_t>(timeout_s);
-    const auto nsec = static_cast<uint32_t>((timeout_s - sec) * 1e9);
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(sec, nsec)) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
-  }
+  bool flush(double timeout_s = 2.0);
   int matched() const { return counters_->matched.load(); }
   EndpointCounters& counters() { return *counters_; }
   const std::string& topic() const { return counters_->topic(); }
-  ~Writer() {
-    if (alive_.lock()) const_cast<fdds::Publisher*>(writer_->get_publisher())->delete_datawriter(writer_);
-  }
+  ~Writer();
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
@@ -171,53 +158,13 @@ class Reader {
   EndpointCounters& counters() { return *counters_; }
   /// Counts a sample the service refused (bad input); shows in nr5g/status.
   void reject() { counters_->rejected.fetch_add(1, std::memory_order_relaxed); }
-  ~Reader() {
-    counters_->live = false;
-    if (alive_.lock() && reader_) const_cast<fdds::Subscriber*>(reader_->get_subscriber())->delete_datareader(reader_);
-  }
+  ~Reader();
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
  private:
   friend class Participant;
-  class Listener : public detail::ReaderListenerBase {
-   public:
-    Listener(std::shared_ptr<EndpointCounters> c, Callback cb, std::mutex* m, detail::AfterSample* after, bool stream)
-        : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m), after_(after), stream_(stream) {}
-    void on_data_available(fdds::DataReader* reader) override {
-      fdds::SampleInfo info;
-      while (reader->take_next_sample(&sample_, &info) ==
-             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
-        if (stream_) note_writer(info, sample_.header().seq());
-        ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns(), c_.get(), {}};
-        const eprosima::fastrtps::rtps::octet* guid = info.publication_handle.value;
-        std::copy(guid, guid + ri.source.size(), ri.source.begin());
-        c_->samples.fetch_add(1, std::memory_order_relaxed);
-        c_->add_latency_us(static_cast<double>(ri.receive_wall_ns - ri.source_wall_ns) * 1e-3);
-        std::lock_guard<std::mutex> lock(*mutex_);
-        // An exception must not unwind into Fast DDS's receive thread: the
-        // sample is counted as rejected and the process goes on.
-        try {
-          cb_(sample_, ri);
-        } catch (const std::exception& e) {
-          c_->rejected.fetch_add(1, std::memory_order_relaxed);
-          uint64_t suppressed = 0;
-          if (error_log_.allow(suppressed))
-            spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", c_->topic(), e.what(), suppressed);
-        }
-        if (stream_) after_->run();  // a held-for report may be complete now
-      }
-    }
-
-   private:
-    T sample_;
-    Callback cb_;
-    std::mutex* mutex_;
-    detail::AfterSample* after_;
-    bool stream_;
-    log::RateLimiter error_log_;
-  };
+  class Listener;  // participant_impl.hpp
   Reader(std::shared_ptr<EndpointCounters> c, std::weak_ptr<void> alive)
       : counters_(std::move(c)), alive_(std::move(alive)) {}
   fdds::DataReader* reader_ = nullptr;
@@ -241,20 +188,9 @@ class BatchWriter {
   using Element = BatchElement<B>;
   explicit BatchWriter(std::unique_ptr<Writer<B>> w) : writer_(std::move(w)) {}
   /// Returns false when a full batch had to be sent and DDS refused it.
-  bool add(const Element& s) {
-    batch_.samples().push_back(s);
-    batch_.samples().back().header().seq(seq_++);
-    return batch_.samples().size() < msg::MAX_BATCH || publish();
-  }
+  bool add(const Element& s);
   /// Sends what is pending as one message (nothing when empty).
-  bool publish() {
-    if (batch_.samples().empty()) return true;
-    batch_.robot_id(batch_.samples().front().robot_id());
-    batch_.header().stamp_ns(batch_.samples().back().header().stamp_ns());
-    const bool ok = writer_->write(batch_);
-    batch_.samples().clear();
-    return ok;
-  }
+  bool publish();
   std::size_t pending() const { return batch_.samples().size(); }
   /// publish(), then waits until every matched reliable reader acknowledged.
   bool flush(double timeout_s = 2.0) { return publish() && writer_->flush(timeout_s); }
@@ -278,29 +214,17 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
+  // The typed endpoints: defined in participant_impl.hpp and instantiated
+  // once, in nr5g_dds, for every IDL type of the contract (types.hpp); see
+  // the extern template declarations at the end of this header.
   template <class T>
-  std::unique_ptr<Writer<T>> writer(const TopicSpec& spec) {
-    auto counters = make_counters(spec.name, true);
-    auto listener = std::make_unique<detail::WriterListener>(counters);
-    fdds::DataWriter* w = create_writer(spec, topic_for<T>(spec.name), listener.get());
-    return std::unique_ptr<Writer<T>>(new Writer<T>(w, counters, std::move(listener), alive_));
-  }
+  std::unique_ptr<Writer<T>> writer(const TopicSpec& spec);
 
   template <class T>
-  std::unique_ptr<Reader<T>> reader(const TopicSpec& spec, typename Reader<T>::Callback cb) {
-    auto counters = make_counters(spec.name, false);
-    counters->tracks_writers = spec.stream();
-    std::unique_ptr<Reader<T>> r(new Reader<T>(counters, alive_));
-    r->listener_ = std::make_unique<typename Reader<T>::Listener>(counters, std::move(cb), &callback_mutex_,
-                                                                  &after_sample_, spec.stream());
-    r->reader_ = create_reader(spec, topic_for<T>(spec.name), r->listener_.get());
-    return r;
-  }
+  std::unique_ptr<Reader<T>> reader(const TopicSpec& spec, typename Reader<T>::Callback cb);
 
   template <class B>
-  std::unique_ptr<BatchWriter<B>> batch_writer(const TopicSpec& spec) {
-    return std::make_unique<BatchWriter<B>>(writer<B>(spec));
-  }
+  std::unique_ptr<BatchWriter<B>> batch_writer(const TopicSpec& spec);
 
   /// Reads a *Batch topic sample by sample: `each` runs for every sample of a
   /// message in order (all with the message's ReceiveInfo), `after` (if set)
@@ -310,24 +234,7 @@ class Participant {
   template <class B>
   std::unique_ptr<Reader<B>> batch_reader(const TopicSpec& spec,
                                           std::function<void(const BatchElement<B>&, const ReceiveInfo&)> each,
-                                          std::function<void()> after = {}) {
-    auto limiter = std::make_shared<log::RateLimiter>();
-    const std::string name = spec.name;
-    return reader<B>(spec, [each = std::move(each), after = std::move(after), limiter, name](
-                               const B& batch, const ReceiveInfo& ri) {
-      for (const auto& s : batch.samples()) {
-        try {
-          each(s, ri);
-        } catch (const std::exception& e) {
-          ri.reject();
-          uint64_t suppressed = 0;
-          if (limiter->allow(suppressed))
-            spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", name, e.what(), suppressed);
-        }
-      }
-      if (after) after();
-    });
-  }
+                                          std::function<void()> after = {});
 
   const std::string& process_name() const { return process_name_; }
   int domain() const { return domain_; }
@@ -347,11 +254,7 @@ class Participant {
 
  private:
   template <class T>
-  fdds::Topic* topic_for(const std::string& name) {
-    if (fdds::Topic* t = find_topic(name)) return t;
-    fdds::TypeSupport type(new typename TypeSupport<T>::PubSub());
-    return create_topic(name, type);
-  }
+  fdds::Topic* topic_for(const std::string& name);
   std::shared_ptr<EndpointCounters> make_counters(const std::string& topic, bool is_writer);
   fdds::Topic* find_topic(const std::string& name);
   fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport& type);
@@ -371,5 +274,33 @@ class Participant {
   detail::AfterSample after_sample_;  // under callback_mutex_
   std::shared_ptr<void> alive_ = std::make_shared<int>(0);
 };
+
+// Every typed endpoint is compiled once, in nr5g_dds (src/endpoints_*.cpp),
+// not in each service shell: the shells only call them.
+#define NR5G_DDS_ENDPOINTS(T)                                                                           \
+  extern template class Writer<T>;                                                                      \
+  extern template class Reader<T>;                                                                      \
+  extern template std::unique_ptr<Writer<T>> Participant::writer<T>(const TopicSpec&);                  \
+  extern template std::unique_ptr<Reader<T>> Participant::reader<T>(const TopicSpec&, Reader<T>::Callback);
+#define NR5G_DDS_BATCH_ENDPOINTS(B)                                                                     \
+  NR5G_DDS_ENDPOINTS(B)                                                                                 \
+  extern template class BatchWriter<B>;                                                                 \
+  extern template std::unique_ptr<BatchWriter<B>> Participant::batch_writer<B>(const TopicSpec&);       \
+  extern template std::unique_ptr<Reader<B>> Participant::batch_reader<B>(                               \
+      const TopicSpec&, std::function<void(const BatchElement<B>&, const ReceiveInfo&)>, std::function<void()>);
+NR5G_DDS_BATCH_ENDPOINTS(msg::GroundTruthBatch)
+NR5G_DDS_BATCH_ENDPOINTS(msg::ImuBatch)
+NR5G_DDS_BATCH_ENDPOINTS(msg::WheelOdomBatch)
+NR5G_DDS_BATCH_ENDPOINTS(msg::PoseEstimateBatch)
+NR5G_DDS_ENDPOINTS(msg::CellInfo)
+NR5G_DDS_ENDPOINTS(msg::PrsObservation)
+NR5G_DDS_ENDPOINTS(msg::UeMeasurements)
+NR5G_DDS_ENDPOINTS(msg::UeFix)
+NR5G_DDS_ENDPOINTS(msg::RssiPose)
+NR5G_DDS_ENDPOINTS(msg::RadioMapTile)
+NR5G_DDS_ENDPOINTS(msg::ProcessStatus)
+NR5G_DDS_ENDPOINTS(msg::Progress)
+#undef NR5G_DDS_BATCH_ENDPOINTS
+#undef NR5G_DDS_ENDPOINTS
 
 }  // namespace nr5g::dds
