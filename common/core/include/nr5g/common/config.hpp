@@ -17,7 +17,12 @@
 #include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
+// yaml-cpp stays out of this header (it is included by nearly every TU):
+// the YAML::Node is held behind a pointer; config.cpp and the few parsers
+// that look at raw YAML include <yaml-cpp/yaml.h> themselves.
+namespace YAML {
+class Node;
+}  // namespace YAML
 
 namespace nr5g::config {
 
@@ -99,7 +104,8 @@ class Node {
   /// "file: path.to.key" - for messages about values this node holds.
   std::string where(const std::string& key) const;
   const std::string& path() const { return path_; }
-  const YAML::Node& yaml() const { return node_; }
+  /// The raw YAML (include <yaml-cpp/yaml.h> to use it).
+  const YAML::Node& yaml() const { return *node_; }
 
  private:
   Node(YAML::Node node, std::shared_ptr<const std::string> source, std::string path);
@@ -112,7 +118,7 @@ class Node {
   std::string choice_in(const std::string& key, const std::vector<const char*>& allowed,
                         const std::string* fallback) const;
 
-  YAML::Node node_;
+  std::shared_ptr<const YAML::Node> node_;  ///< never null; immutable like every accessor
   std::shared_ptr<const std::string> source_;
   std::string path_;
   // Keys read from this map and children handed out (for check_unknown).
