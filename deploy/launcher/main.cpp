@@ -44,15 +44,13 @@ struct Child {
   bool running = false;
   bool stop_requested = false;
   int restarts = 0;
-  int exit_code = 0;  // last exit: code, or 128 + signal
+  int exit_code = 0;       // last exit: code, or 128 + signal
   struct rusage usage {};  // of the last exit (wait4)
   std::ofstream log;
 };
 
 // waitpid() that also records the child's resource usage.
-bool reaped(Child& c, int* status, int options) {
-  return wait4(c.pid, status, options, &c.usage) == c.pid;
-}
+bool reaped(Child& c, int* status, int options) { return wait4(c.pid, status, options, &c.usage) == c.pid; }
 
 std::string describe_usage(const struct rusage& u) {
   char buf[128];
@@ -116,8 +114,8 @@ class Launcher {
         }
         if (c->exit_code != 0 && c->spec.restart == "on-failure" && c->restarts < c->spec.max_restarts) {
           ++c->restarts;
-          say(c->spec.name + " died (" + describe_exit(status) + "): restart " + std::to_string(c->restarts) +
-              " of " + std::to_string(c->spec.max_restarts));
+          say(c->spec.name + " died (" + describe_exit(status) + "): restart " + std::to_string(c->restarts) + " of " +
+              std::to_string(c->spec.max_restarts));
           if (!start(*c)) return stop_all(1);
           continue;
         }
@@ -127,12 +125,14 @@ class Launcher {
         }
         say(c->spec.name + " exited cleanly");
       }
-      bool any = false;        // a stack process still runs
+      bool any = false;         // a stack process still runs
       bool any_server = false;  // the discovery server still runs
       for (auto& c : children_) {
         if (!c->running) continue;
-        if (c->spec.stop_last) any_server = true;
-        else any = true;
+        if (c->spec.stop_last)
+          any_server = true;
+        else
+          any = true;
       }
       if (!any) {
         say("every process has exited");
@@ -170,7 +170,7 @@ class Launcher {
       return false;
     }
     if (pid == 0) {
-      setpgid(0, 0);                    // our own group: the launcher decides the stop order
+      setpgid(0, 0);                     // our own group: the launcher decides the stop order
       prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlive a killed launcher
       dup2(fds[1], STDOUT_FILENO);
       dup2(fds[1], STDERR_FILENO);
@@ -204,8 +204,8 @@ class Launcher {
     std::size_t k = 0;
     for (; k < children_.size(); ++k)
       if (children_[k].get() == &c) break;
-    std::cout << (color_ ? colors[k % 7] : "") << "[" << std::string(width_ - c.spec.name.size(), ' ')
-              << c.spec.name << "]" << (color_ ? "\033[0m" : "") << " " << line << "\n";
+    std::cout << (color_ ? colors[k % 7] : "") << "[" << std::string(width_ - c.spec.name.size(), ' ') << c.spec.name
+              << "]" << (color_ ? "\033[0m" : "") << " " << line << "\n";
     if (c.log.is_open()) c.log << line << "\n";
   }
 
@@ -283,7 +283,8 @@ class Launcher {
         }
       }
       if (!exited) {
-        say("WARNING: " + c->spec.name + " did not stop within " + std::to_string(static_cast<int>(stop_s)) + " s: killing it");
+        say("WARNING: " + c->spec.name + " did not stop within " + std::to_string(static_cast<int>(stop_s)) +
+            " s: killing it");
         kill(-c->pid, SIGKILL);
         reaped(*c, &status, 0);
         if (result == 0) result = 1;

@@ -67,25 +67,26 @@ StackSpec load_stack(const std::string& path, const std::map<std::string, std::s
   for (const auto& k : vars.keys()) s.vars[k] = vars.text(k);
   for (const auto& [k, v] : overrides) {
     if (!s.vars.count(k))
-      throw config::ConfigError(path + ": --set " + k + "=...: the stack has no variable '" + k +
-                                "' (it declares: " + [&] {
+      throw config::ConfigError(path + ": --set " + k + "=...: the stack has no variable '" + k + "' (it declares: " +
+                                [&] {
                                   std::string l;
                                   for (const auto& kv : s.vars) l += (l.empty() ? "" : ", ") + kv.first;
                                   return l.empty() ? std::string("none") : l;
-                                }() + ")");
+                                }() +
+                                ")");
     s.vars[k] = v;
   }
   s.vars["source"] = source_dir;
   s.vars["bin"] = bin_dir;
   s.vars["run_dir"] = run_dir;
   // A variable's value may use ${source}, ${bin} and ${run_dir} (one level, no cycles).
-  const std::map<std::string, std::string> builtins{
-      {"source", source_dir}, {"bin", bin_dir}, {"run_dir", run_dir}};
+  const std::map<std::string, std::string> builtins{{"source", source_dir}, {"bin", bin_dir}, {"run_dir", run_dir}};
   for (auto& [k, v] : s.vars) {
     try {
       v = substitute(v, builtins);
     } catch (const std::out_of_range& e) {
-      throw config::ConfigError(vars.where(k) + ": " + e.what() + " (a variable may use ${source}, ${bin} and ${run_dir})");
+      throw config::ConfigError(vars.where(k) + ": " + e.what() +
+                                " (a variable may use ${source}, ${bin} and ${run_dir})");
     }
   }
   auto sub = [&](const config::Node& n, const std::string& key, const std::string& v) {

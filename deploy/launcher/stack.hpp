@@ -10,15 +10,15 @@ namespace nr5g::launch {
 
 struct ProcessSpec {
   std::string name;
-  std::vector<std::string> command;         // argv; command[0] resolved in ${bin} first
-  std::map<std::string, std::string> env;   // added to the launcher's environment
-  bool ends_stack = false;                  // its clean exit ends the scenario
-  std::string restart = "never";            // never | on-failure
+  std::vector<std::string> command;        // argv; command[0] resolved in ${bin} first
+  std::map<std::string, std::string> env;  // added to the launcher's environment
+  bool ends_stack = false;                 // its clean exit ends the scenario
+  std::string restart = "never";           // never | on-failure
   int max_restarts = 3;
   double start_delay_s = 0.0;
-  std::string netns;                        // run inside `ip netns exec NETNS`
-  bool stop_last = false;                   // stopped after every other process (discovery server)
-  double stop_timeout_s = -1.0;             // SIGINT then SIGKILL after this; < 0: the stack's
+  std::string netns;             // run inside `ip netns exec NETNS`
+  bool stop_last = false;        // stopped after every other process (discovery server)
+  double stop_timeout_s = -1.0;  // SIGINT then SIGKILL after this; < 0: the stack's
 };
 
 /// A file the launcher renders before starting anything: `template` with
@@ -34,10 +34,10 @@ struct FileSpec {
 /// before the first process, stopped after the last one.
 struct DiscoveryServerSpec {
   bool enabled = false;
-  int id = 0;                  // server id: its GUID prefix is 44.53.<id>.5f.45.50.52.4f.53.49.4d.41
-  std::string address;         // IPv4 address it listens on (without xml)
-  int port = 11811;            // UDP port it listens on (without xml)
-  std::string xml;             // Fast DDS profile file with the server's participant profile
+  int id = 0;                                     // server id: its GUID prefix is 44.53.<id>.5f.45.50.52.4f.53.49.4d.41
+  std::string address;                            // IPv4 address it listens on (without xml)
+  int port = 11811;                               // UDP port it listens on (without xml)
+  std::string xml;                                // Fast DDS profile file with the server's participant profile
   std::string profile = "nr5g_discovery_server";  // its name in xml
   std::string netns;
 };
@@ -50,7 +50,7 @@ struct StackSpec {
   std::vector<FileSpec> files;
   DiscoveryServerSpec discovery_server;
   std::vector<ProcessSpec> processes;  // without the discovery server
-  double stop_timeout_s = 10.0;  // per process, SIGINT then SIGKILL
+  double stop_timeout_s = 10.0;        // per process, SIGINT then SIGKILL
 };
 
 /// Loads a stack file, substituting ${var} from `overrides`, the file's

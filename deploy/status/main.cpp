@@ -53,15 +53,21 @@ std::string str(const FixedString& s) {
   return std::string(s.c_str());
 }
 
-std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' '); }
-std::string rpad(const std::string& s, std::size_t w) { return s.size() >= w ? " " + s : std::string(w - s.size(), ' ') + s; }
+std::string pad(const std::string& s, std::size_t w) {
+  return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' ');
+}
+std::string rpad(const std::string& s, std::size_t w) {
+  return s.size() >= w ? " " + s : std::string(w - s.size(), ' ') + s;
+}
 
 /// Why a topic endpoint needs attention; empty when it looks healthy.
 std::vector<std::string> problems(const nr5g::msg::TopicStatus& t) {
   std::vector<std::string> p;
   if (t.incompatible_qos() > 0) p.push_back("QOS MISMATCH");
-  if (t.matched() == 0) p.push_back(t.is_writer() ? "NO READER" : "NO WRITER");
-  else if (!t.is_writer() && t.samples() == 0) p.push_back("SILENT");
+  if (t.matched() == 0)
+    p.push_back(t.is_writer() ? "NO READER" : "NO WRITER");
+  else if (!t.is_writer() && t.samples() == 0)
+    p.push_back("SILENT");
   if (t.lost() > 0) p.push_back("LOST");
   if (t.rejected() > 0) p.push_back("REJECTED");
   return p;
@@ -79,11 +85,12 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
     if (str(ps.state()) == "degraded" || str(ps.state()) == "stopping") state = st.warn(state);
     if (age > stale_s) state = st.bad(pad(str(ps.state()) + "?", 10));
     os << pad(name, 16) << pad(str(ps.host()), 14) << rpad(std::to_string(ps.pid()), 8) << "  " << state
-       << rpad(fixed(age, 1), 6) << "  " << str(ps.note()) << (age > stale_s ? st.bad("  (STALE: no status for " + fixed(age, 0) + " s)") : "")
-       << "\n";
-    os << "    " << st.bold(pad("TOPIC", 24) + pad("DIR", 4) + rpad("RATE_HZ", 8) + rpad("SAMPLES", 9) + rpad("MATCH", 6) +
-                             rpad("LOST", 6) + rpad("REJ", 5) + rpad("DL_MISS", 8) + rpad("QOS_X", 6) + rpad("P50_US", 8) +
-                             rpad("P99_US", 8) + "  PROBLEMS")
+       << rpad(fixed(age, 1), 6) << "  " << str(ps.note())
+       << (age > stale_s ? st.bad("  (STALE: no status for " + fixed(age, 0) + " s)") : "") << "\n";
+    os << "    "
+       << st.bold(pad("TOPIC", 24) + pad("DIR", 4) + rpad("RATE_HZ", 8) + rpad("SAMPLES", 9) + rpad("MATCH", 6) +
+                  rpad("LOST", 6) + rpad("REJ", 5) + rpad("DL_MISS", 8) + rpad("QOS_X", 6) + rpad("P50_US", 8) +
+                  rpad("P99_US", 8) + "  PROBLEMS")
        << "\n";
     auto topics = ps.topics();
     std::sort(topics.begin(), topics.end(), [](const auto& a, const auto& b) {
@@ -118,7 +125,9 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
       if (t.is_writer()) e.rate_hz += t.rate_hz();
       e.qos += t.incompatible_qos();
     }
-  os << "\n" << st.bold(pad("TOPIC", 24) + rpad("RATE_HZ", 8) + "  " + pad("WRITERS", 28) + pad("READERS", 40) + "DIAGNOSIS") << "\n";
+  os << "\n"
+     << st.bold(pad("TOPIC", 24) + rpad("RATE_HZ", 8) + "  " + pad("WRITERS", 28) + pad("READERS", 40) + "DIAGNOSIS")
+     << "\n";
   for (const auto& [topic, e] : topics) {
     auto join = [](const std::vector<std::string>& v) {
       std::string s;
@@ -126,10 +135,14 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
       return s.empty() ? std::string("-") : s;
     };
     std::string diag;
-    if (e.qos > 0) diag = st.bad("QoS mismatch between endpoints: they do not talk (see the process logs)");
-    else if (e.writers.empty()) diag = st.bad("no process here publishes it (not started, other domain or profile?)");
-    else if (e.readers.empty()) diag = st.warn("nobody subscribes");
-    else if (e.rate_hz == 0) diag = st.warn("silent now (writers idle)");
+    if (e.qos > 0)
+      diag = st.bad("QoS mismatch between endpoints: they do not talk (see the process logs)");
+    else if (e.writers.empty())
+      diag = st.bad("no process here publishes it (not started, other domain or profile?)");
+    else if (e.readers.empty())
+      diag = st.warn("nobody subscribes");
+    else if (e.rate_hz == 0)
+      diag = st.warn("silent now (writers idle)");
     os << pad(topic, 24) << rpad(fixed(e.rate_hz, 1), 8) << "  " << pad(join(e.writers), 28) << pad(join(e.readers), 40)
        << diag << "\n";
   }
@@ -156,8 +169,10 @@ int main(int argc, char** argv) {
   app.add_option("--process", only, "show only these processes (repeatable)");
   app.add_option("--stale", stale_s, "flag a process whose last status is older than this (s)")->capture_default_str();
   app.add_flag("--no-color", no_color, "no ANSI colours even on a terminal");
-  app.add_option("--dds-profiles", dds.profiles_file, "transport profile file (default $NR5G_DDS_PROFILES or config/dds/local.xml)");
-  app.add_option("--dds-participant", dds.participant_profile, "participant profile (default $NR5G_DDS_PARTICIPANT or nr5g_local)");
+  app.add_option("--dds-profiles", dds.profiles_file,
+                 "transport profile file (default $NR5G_DDS_PROFILES or config/dds/local.xml)");
+  app.add_option("--dds-participant", dds.participant_profile,
+                 "participant profile (default $NR5G_DDS_PARTICIPANT or nr5g_local)");
   app.add_option("--domain", dds.domain, "DDS domain (default $NR5G_DOMAIN or 0)");
   app.add_option("--log-level", log_level, "log level of DDS messages (matches, mismatches)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -177,7 +192,8 @@ int main(int argc, char** argv) {
           std::lock_guard<std::mutex> lock(m);
           seen[str(s.process())] = Seen{s, nr5g::time::steady_now_ns()};
         });
-    const std::string where = "domain " + std::to_string(participant.domain()) + ", profiles " + participant.profiles_file();
+    const std::string where =
+        "domain " + std::to_string(participant.domain()) + ", profiles " + participant.profiles_file();
     auto print = [&] {
       std::ostringstream os;
       std::lock_guard<std::mutex> lock(m);

@@ -88,10 +88,11 @@ struct SolverComparison {
   void report(const std::string& what) const {
     if (n == 0) return;
     const double k = static_cast<double>(n);
-    spdlog::info("{}: RSSI solvers on the same {} inputs (antenna 2D RMSE): default (disc posterior) {:.3f} m in "
-                 "{:.0f} us, GA {:.3f} m in {:.0f} us; the FEB centre alone {:.4f} m",
-                 what, n, std::sqrt(disc_sum2 / k), 1e6 * disc_s / k, std::sqrt(ga_sum2 / k), 1e6 * ga_s / k,
-                 std::sqrt(centre_sum2 / k));
+    spdlog::info(
+        "{}: RSSI solvers on the same {} inputs (antenna 2D RMSE): default (disc posterior) {:.3f} m in "
+        "{:.0f} us, GA {:.3f} m in {:.0f} us; the FEB centre alone {:.4f} m",
+        what, n, std::sqrt(disc_sum2 / k), 1e6 * disc_s / k, std::sqrt(ga_sum2 / k), 1e6 * ga_s / k,
+        std::sqrt(centre_sum2 / k));
   }
 };
 
@@ -138,7 +139,7 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
     Eigen::Vector2d p_AinW_true;
   };
   std::deque<RssEpoch> rss_held;
-  nr5g::time::Ns feb_ns = INT64_MIN;  // factor_graph's progress: its latest IMU stamp
+  nr5g::time::Ns feb_ns = INT64_MIN;                      // factor_graph's progress: its latest IMU stamp
   Eigen::Vector2d p_AinW_true = Eigen::Vector2d::Zero();  // of the epoch being received
   auto answer_up_to = [&](nr5g::time::Ns t) {
     while (!rss_held.empty() && rss_held.front().meas.stamp_ns <= t) {
@@ -149,8 +150,7 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
         for (const auto& g : h.meas.gnbs)
           if (g.flags & nr5g::radio::kMeasRssiValid) rss.push_back({g.gnb_id, g.rssi_dbm});
         if (l.valid)
-          cmp.add(rem->mapper().map(), rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), h.p_AinW_true,
-                  run.rem);
+          cmp.add(rem->mapper().map(), rss, (l.p_BinW + l.q_BtoW * scenario.p_AinB).head<2>(), h.p_AinW_true, run.rem);
       }
       rem->measurements(h.meas);
       rss_held.pop_front();
@@ -300,11 +300,11 @@ int main(int argc, char** argv) {
         const nr5g::Scenario& scenario = run.scenario;
         const auto t0 = nr5g::time::steady_now_ns();
         const Counts n = run_one(run, out, duration_s, export_csv, compare_rssi);
-        spdlog::info("{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
-                     "{} localizations, {} RSSI poses in {:.1f} s -> {}",
-                     scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes, n.poses, n.localizations,
-                     n.rssi_poses,
-                     nr5g::time::to_sec(nr5g::time::steady_now_ns() - t0), out + "/" + scenario.name);
+        spdlog::info(
+            "{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
+            "{} localizations, {} RSSI poses in {:.1f} s -> {}",
+            scenario.name, profile, n.truth, n.imu, n.odom, n.epochs, n.fixes, n.poses, n.localizations, n.rssi_poses,
+            nr5g::time::to_sec(nr5g::time::steady_now_ns() - t0), out + "/" + scenario.name);
       }
     }
   } catch (const nr5g::config::ConfigError& e) {

@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
         topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
           loc_recorder(m, ri);
           if (m.robot_id() != scenario.robot_id) return;
-          const auto it = std::lower_bound(imu_sent.begin(), imu_sent.end(), std::make_pair(m.header().stamp_ns(), INT64_MIN));
+          const auto it =
+              std::lower_bound(imu_sent.begin(), imu_sent.end(), std::make_pair(m.header().stamp_ns(), INT64_MIN));
           if (it != imu_sent.end() && it->first == m.header().stamp_ns())
             e2e_stats.add(m.header().seq(), m.header().stamp_ns(), it->second, ri.receive_wall_ns);
         });
@@ -200,8 +201,7 @@ int main(int argc, char** argv) {
       const double span = nr5g::time::to_sec(t.last_ns - t.first_ns);
       spdlog::info("{}: {} poses over {:.2f} s ({:.1f} Hz){} -> {}", name, t.tum->count(), span,
                    span > 0 ? static_cast<double>(t.tum->count() - 1) / span : 0.0,
-                   t.out_of_order ? fmt::format(", {} out-of-order dropped", t.out_of_order) : "",
-                   t.tum->path());
+                   t.out_of_order ? fmt::format(", {} out-of-order dropped", t.out_of_order) : "", t.tum->path());
     }
     if (tracks.empty()) spdlog::warn("nothing was recorded (no matching samples received)");
     for (const auto& [name, s] : streams)
@@ -216,9 +216,8 @@ int main(int argc, char** argv) {
     try {
       const std::string path = layout.profile_dir() + "/streams.json";
       nr5g::eval::write_streams_json(path, streams,
-                                     {scenario.name, scenario.profile,
-                                      nr5g::time::to_sec(wall_last_ns - wall_first_ns), dds_lost, dds_joined_late,
-                                      restarted});
+                                     {scenario.name, scenario.profile, nr5g::time::to_sec(wall_last_ns - wall_first_ns),
+                                      dds_lost, dds_joined_late, restarted});
       for (const auto& [process, topics] : dds_joined_late)
         for (const auto& [t, n] : topics)
           spdlog::warn("{} joined {} late: missed {} message(s) (its nr5g/status)", process, t, n);

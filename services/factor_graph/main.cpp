@@ -18,8 +18,8 @@
 #include "nr5g/dds/status.hpp"
 #include "nr5g/factor_graph/factor_graph_node.hpp"
 #include "nr5g/nav_msg/convert.hpp"
-#include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/radio_msg/convert.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("factor_graph", "nr5g-sam factor_graph: the NR5G-SAM fixed-lag smoother (FEB)");
@@ -28,9 +28,9 @@ int main(int argc, char** argv) {
   double hold_s = 0.0;
   service.cli()
       .add_option("--hold", hold_s,
-                   "lockstep: hold IMU and odometry until the radio input has got there (ue_receiver's progress; "
-                   "loose: pose_fusion's), at most this much scenario time; 0 = use each sample at once "
-                   "(real time; docs/running.md)")
+                  "lockstep: hold IMU and odometry until the radio input has got there (ue_receiver's progress; "
+                  "loose: pose_fusion's), at most this much scenario time; 0 = use each sample at once "
+                  "(real time; docs/running.md)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
   bool hold_rssi = false;
@@ -81,8 +81,10 @@ int main(int argc, char** argv) {
     hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // a gone producer: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
-        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) node.imu(nr5g::nav_msg::from_msg(*i));
-        else node.odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c))
+          node.imu(nr5g::nav_msg::from_msg(*i));
+        else
+          node.odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       loc_w->publish();
       // Its localization is written: the lockstep progress, the newest IMU
@@ -132,8 +134,7 @@ int main(int argc, char** argv) {
       // Loose: pose_fusion's progress, not the ue_pose stamps (it withholds
       // poses while initialising or diverged, and its progress goes on).
       spdlog::info("lockstep: IMU held until {}'s progress{} got there (at most {} s)",
-                   loose ? "pose_fusion" : "ue_receiver", hold_rssi ? " and rem_mapper's (RSSI poses)" : "",
-                   hold_s);
+                   loose ? "pose_fusion" : "ue_receiver", hold_rssi ? " and rem_mapper's (RSSI poses)" : "", hold_s);
       // One progress follower per producer: its mark, and when it was last
       // heard. With --hold-rssi the hold waits for both, so it is heard when
       // both are (the older of the two); a restarted one starts again from

@@ -10,8 +10,8 @@
 #include "nr5g/dds/status.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
 #include "nr5g/gnb_emulator/gnb_node.hpp"
-#include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/radio_msg/convert.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("gnb_emulator", "nr5g-sam gnb_emulator: 5G NR cells, PRS and CSI-RSSI at the UE");
@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     const auto& radio = run.radio;
     const auto& cells = run.cells;
     std::unique_ptr<nr5g::gnb_emulator::BoundWriter> bound;
-    if (!out.empty()) bound = std::make_unique<nr5g::gnb_emulator::BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);
+    if (!out.empty())
+      bound = std::make_unique<nr5g::gnb_emulator::BoundWriter>(out + "/" + scenario.name + "/bound.csv", cells);
 
     nr5g::dds::Participant participant("gnb_emulator", service.args().dds);
     nr5g::dds::StatusPublisher status(participant);
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(participant.callback_mutex());
     if (bound) bound->close();
     const bool acked = prs_w->flush(5.0);
-    spdlog::info("emulated {} PRS epochs{}", node.epochs(), acked ? "" : " (some readers did not acknowledge everything)");
+    spdlog::info("emulated {} PRS epochs{}", node.epochs(),
+                 acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });
 }

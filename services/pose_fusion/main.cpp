@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   double hold_s = 0.0;
   service.cli()
       .add_option("--hold", hold_s,
-                   "lockstep: hold IMU and odometry until ue_receiver has got there (nr5g/progress), at most this "
-                   "much scenario time; 0 = use each sample at once (real time; docs/running.md)")
+                  "lockstep: hold IMU and odometry until ue_receiver has got there (nr5g/progress), at most this "
+                  "much scenario time; 0 = use each sample at once (real time; docs/running.md)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
 
@@ -53,19 +53,23 @@ int main(int argc, char** argv) {
         status.set_state("running", h == EkfHealth::Initialising ? why : "");
     };
     nr5g::pose_fusion::PoseFusionNode node(run.ekf, sink);
-    auto fix_r = participant.reader<nr5g::msg::UeFix>(
-        nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) node.fix(nr5g::nav_msg::from_msg(m));
-        });
+    auto fix_r = participant.reader<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix,
+                                                      [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
+                                                        if (m.robot_id() == scenario.robot_id)
+                                                          node.fix(nr5g::nav_msg::from_msg(m));
+                                                      });
     // IMU and odometry in stamp order through the hold (lockstep: until
     // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
     nr5g::time::HoldQueue<Clock> hold(nr5g::time::from_sec(hold_s));
-    hold.set_stall(nr5g::time::from_sec(nr5g::time::kHoldStallS));  // ue_receiver gone or starved: as robot_sim's --stall
+    hold.set_stall(
+        nr5g::time::from_sec(nr5g::time::kHoldStallS));  // ue_receiver gone or starved: as robot_sim's --stall
     auto release = [&] {
       hold.release([&](const Clock& c) {
-        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c)) node.imu(nr5g::nav_msg::from_msg(*i));
-        else node.odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
+        if (const auto* i = std::get_if<nr5g::msg::Imu>(&c))
+          node.imu(nr5g::nav_msg::from_msg(*i));
+        else
+          node.odom(nr5g::nav_msg::from_msg(std::get<nr5g::msg::WheelOdom>(c)));
       });
       pose_w->publish();
       // Its poses are written: the lockstep progress (factor_graph, loose,
@@ -73,8 +77,7 @@ int main(int argc, char** argv) {
       if (const auto f = hold.released_through(); f != INT64_MIN) status.set_scenario_time(f);
     };
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
-    if (hold.enabled())
-      progress_r = nr5g::dds::hold_for(participant, "ue_receiver", hold, release);
+    if (hold.enabled()) progress_r = nr5g::dds::hold_for(participant, "ue_receiver", hold, release);
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
           if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
@@ -103,11 +106,12 @@ int main(int argc, char** argv) {
     const bool acked = pose_w->flush(5.0);
     const auto& ekf = node.ekf();
     const auto& rs = ekf.replay_stats();
-    spdlog::info("published {} poses ({} withheld as diverged); {}; {} replays ({} IMU, {} inputs re-run); "
-                 "health {}{}",
-                 node.published(), node.withheld(), ekf.counters().summary(), rs.replays, rs.replayed_imu,
-                 rs.replayed_measurements, nr5g::nav::to_string(ekf.health()),
-                 acked ? "" : " (some readers did not acknowledge everything)");
+    spdlog::info(
+        "published {} poses ({} withheld as diverged); {}; {} replays ({} IMU, {} inputs re-run); "
+        "health {}{}",
+        node.published(), node.withheld(), ekf.counters().summary(), rs.replays, rs.replayed_imu,
+        rs.replayed_measurements, nr5g::nav::to_string(ekf.health()),
+        acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });
 }

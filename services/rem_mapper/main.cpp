@@ -20,9 +20,9 @@
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/nav_msg/convert.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/rem_mapper/rem_node.hpp"
-#include "nr5g/pipeline/run_config.hpp"
 
 namespace {
 
@@ -63,10 +63,12 @@ int main(int argc, char** argv) {
                   "scenario time; 0 = at once (real time)")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
-  service.cli().add_option("--out,-o", out, "run directory: export the REMs to <out>/<scenario>/<profile>/rem/ at the end");
-  service.cli().add_option("--map", map_path,
-                           "persisted map file, reloaded at start and rewritten atomically after every publication "
-                           "(default with --out: <out>/<scenario>/<profile>/rem/radio_map.rem; 'none': no persistence)");
+  service.cli().add_option("--out,-o", out,
+                           "run directory: export the REMs to <out>/<scenario>/<profile>/rem/ at the end");
+  service.cli().add_option(
+      "--map", map_path,
+      "persisted map file, reloaded at start and rewritten atomically after every publication "
+      "(default with --out: <out>/<scenario>/<profile>/rem/radio_map.rem; 'none': no persistence)");
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
@@ -119,9 +121,9 @@ int main(int argc, char** argv) {
                      sink);
     rm::RemMapper& mapper = node.mapper();
     const rm::GridSpec grid = mapper.map().grid();
-    spdlog::info("{} REM layers of {}x{} cells at {} m ({} tiles each), {} interpolation, {} RSSI solver", cell_list.size(),
-                 grid.width, grid.height, grid.resolution_m, grid.n_tiles(), rm::to_string(cfg.interpolator),
-                 node.tracks() ? "GA + EKF (paper)" : "disc posterior (default)");
+    spdlog::info("{} REM layers of {}x{} cells at {} m ({} tiles each), {} interpolation, {} RSSI solver",
+                 cell_list.size(), grid.width, grid.height, grid.resolution_m, grid.n_tiles(),
+                 rm::to_string(cfg.interpolator), node.tracks() ? "GA + EKF (paper)" : "disc posterior (default)");
     if (!map_path.empty() && std::filesystem::exists(map_path)) {
       std::string error;
       if (!mapper.map().load(map_path, &error)) {
@@ -178,8 +180,10 @@ int main(int argc, char** argv) {
     // sample the map refused marks the epoch rejected.
     auto on_epoch = [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo* info) {
       if (!node.measurements(nr5g::radio_msg::from_msg(m))) {
-        if (info) info->reject();
-        else meas_counters->rejected.fetch_add(1, std::memory_order_relaxed);
+        if (info)
+          info->reject();
+        else
+          meas_counters->rejected.fetch_add(1, std::memory_order_relaxed);
       }
       if (m.header().stamp_ns() > last_epoch_ns.load()) last_epoch_ns = m.header().stamp_ns();
     };
@@ -210,8 +214,7 @@ int main(int argc, char** argv) {
       });
     }
     auto meas_r = participant.reader<nr5g::msg::UeMeasurements>(
-        nr5g::dds::topic::kUeMeasurements,
-        [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
+        nr5g::dds::topic::kUeMeasurements, [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
           if (m.robot_id() != scenario.robot_id) return;
           meas_counters = info.counters;
           if (!hold.enabled()) {

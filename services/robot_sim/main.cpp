@@ -12,10 +12,10 @@
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
 #include "nr5g/robot_sim/trajectory.hpp"
-#include "nr5g/pipeline/run_config.hpp"
 
 int main(int argc, char** argv) {
   nr5g::dds::Service service("robot_sim", "nr5g-sam robot_sim: ground truth, IMU and wheel odometry");
@@ -45,14 +45,14 @@ int main(int argc, char** argv) {
   std::string start_with;
   bool start_with_set = false;
   cli.add_option_function<std::string>(
-         "--start-with",
-         [&](const std::string& v) {
-           start_with = v;
-           start_with_set = true;
-         },
-         "comma-separated processes that must be there before the first sample: each has said it is ready "
-         "(nr5g/progress) and every reader it announces of ground truth, IMU and odometry is matched (default: "
-         "the --lockstep processes; empty: none)");
+      "--start-with",
+      [&](const std::string& v) {
+        start_with = v;
+        start_with_set = true;
+      },
+      "comma-separated processes that must be there before the first sample: each has said it is ready "
+      "(nr5g/progress) and every reader it announces of ground truth, IMU and odometry is matched (default: "
+      "the --lockstep processes; empty: none)");
   cli.add_option("--lead", lead_s, "lockstep: how far (scenario s) the world may run ahead of the slowest process")
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
       spdlog::info("replaying {}", replay_dir);
     }
     if (duration_s <= 0.0) duration_s = scenario.duration_s;
-    if (duration_s > 0.0) end_ns = end_ns > 0 ? std::min(end_ns, nr5g::time::from_sec(duration_s)) : nr5g::time::from_sec(duration_s);
+    if (duration_s > 0.0)
+      end_ns = end_ns > 0 ? std::min(end_ns, nr5g::time::from_sec(duration_s)) : nr5g::time::from_sec(duration_s);
 
     auto names = [](const std::string& list) {
       std::vector<std::string> out;
@@ -105,8 +106,7 @@ int main(int argc, char** argv) {
               std::vector<std::string> inputs;
               for (const auto& t : m.inputs()) inputs.emplace_back(t);
               std::vector<uint32_t> matched(m.inputs_matched().begin(), m.inputs_matched().end());
-              const bool used =
-                  start_gate.report(m.process().to_string(), m.header().stamp_ns(), now, inputs, matched);
+              const bool used = start_gate.report(m.process().to_string(), m.header().stamp_ns(), now, inputs, matched);
               if (!gate.report(m.process().to_string(), m.header().stamp_ns(), now) && !used) return;
             }
             gate_cv.notify_all();
@@ -135,9 +135,10 @@ int main(int argc, char** argv) {
       // our writer has matched, so its ready alone is not enough.
       auto unmatched = [&] {
         std::string out;
-        for (const auto& [w, topic] : {std::pair<int, const char*>{gt_w->matched(), nr5g::dds::topic::kGroundTruth.name},
-                                       {imu_w->matched(), nr5g::dds::topic::kImu.name},
-                                       {odom_w->matched(), nr5g::dds::topic::kWheelOdom.name}}) {
+        for (const auto& [w, topic] :
+             {std::pair<int, const char*>{gt_w->matched(), nr5g::dds::topic::kGroundTruth.name},
+              {imu_w->matched(), nr5g::dds::topic::kImu.name},
+              {odom_w->matched(), nr5g::dds::topic::kWheelOdom.name}}) {
           const std::size_t want = start_gate.readers_of(topic);
           if (static_cast<std::size_t>(w) < want)
             out += fmt::format("{}{} ({} of {} readers)", out.empty() ? "" : ", ", topic, w, want);
@@ -147,9 +148,9 @@ int main(int argc, char** argv) {
         }
         return out;
       };
-      const auto deadline = std::chrono::steady_clock::now() +
-                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                std::chrono::duration<double>(service.args().wait_timeout_s));
+      const auto deadline =
+          std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(service.args().wait_timeout_s));
       std::unique_lock<std::mutex> lock(gate_mutex);
       bool there = false;
       while (!nr5g::shutdown_requested() && std::chrono::steady_clock::now() < deadline) {
@@ -190,17 +191,19 @@ int main(int argc, char** argv) {
         if (const auto now = nr5g::time::steady_now_ns(); now >= next_note) {
           next_note = now + nr5g::time::from_sec(10.0);
           const std::string h = gate.holder(t);
-          spdlog::warn("lockstep: waiting at t = {:.2f} s for {} for {:.0f} s (its progress has not moved for "
-                       "{:.0f} s; it is still heard); progress: {}",
-                       nr5g::time::to_sec(t), h, nr5g::time::to_sec(now - w0),
-                       nr5g::time::to_sec(gate.unmoved_for(h, now)), gate.progress_summary());
+          spdlog::warn(
+              "lockstep: waiting at t = {:.2f} s for {} for {:.0f} s (its progress has not moved for "
+              "{:.0f} s; it is still heard); progress: {}",
+              nr5g::time::to_sec(t), h, nr5g::time::to_sec(now - w0), nr5g::time::to_sec(gate.unmoved_for(h, now)),
+              gate.progress_summary());
         }
       }
       gate_wait_ns += nr5g::time::steady_now_ns() - w0;
       if (gate.stalls() > stalls0)
-        spdlog::warn("lockstep: at t = {:.2f} s a process was not heard for {:.1f} s: gone, not waited for until it "
-                     "reports again (so far: {}; progress: {})",
-                     nr5g::time::to_sec(t), stall_s, gate.stall_summary(), gate.progress_summary());
+        spdlog::warn(
+            "lockstep: at t = {:.2f} s a process was not heard for {:.1f} s: gone, not waited for until it "
+            "reports again (so far: {}; progress: {})",
+            nr5g::time::to_sec(t), stall_s, gate.stall_summary(), gate.progress_summary());
     };
 
     nr5g::time::Pacer pacer(rate, static_cast<nr5g::time::Ns>(burst_ms * 1e6));
@@ -261,8 +264,7 @@ int main(int argc, char** argv) {
         odom_w->add(odom);
       }
       ++published;
-      if (std::max({gt_w->pending(), imu_w->pending(), odom_w->pending()}) + 1 >= nr5g::msg::MAX_BATCH)
-        publish_burst();
+      if (std::max({gt_w->pending(), imu_w->pending(), odom_w->pending()}) + 1 >= nr5g::msg::MAX_BATCH) publish_burst();
       if (end_ns > 0 && t >= end_ns * next_progress / 10) {
         if (gate.enabled())
           spdlog::info("{:3d} %  t = {:7.1f} s  ({} samples, {:.1f} s waiting for the slowest)", next_progress * 10,
@@ -280,9 +282,10 @@ int main(int argc, char** argv) {
     spdlog::info("published {} samples up to t = {:.2f} s{}", published, nr5g::time::to_sec(last_ns),
                  acked ? "" : " (some readers did not acknowledge everything)");
     if (gate.enabled())
-      spdlog::info("lockstep: {:.1f} s waiting for the slowest process; processes gone (not heard) and not waited for: {}; "
-                   "restarted processes rejoined: {}",
-                   nr5g::time::to_sec(gate_wait_ns), gate.stall_summary(), gate.rejoins());
+      spdlog::info(
+          "lockstep: {:.1f} s waiting for the slowest process; processes gone (not heard) and not waited for: {}; "
+          "restarted processes rejoined: {}",
+          nr5g::time::to_sec(gate_wait_ns), gate.stall_summary(), gate.rejoins());
     return 0;
   });
 }

@@ -12,9 +12,9 @@
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/ue_receiver/receiver_node.hpp"
-#include "nr5g/pipeline/run_config.hpp"
 
 namespace {
 
@@ -134,7 +134,8 @@ int main(int argc, char** argv) {
     std::string rejects;
     const auto& counts = node.receiver().rejects();
     for (std::size_t i = 1; i < counts.size(); ++i)
-      if (counts[i]) rejects += fmt::format(" {}={}", nr5g::ue_receiver::to_string(static_cast<RejectReason>(i)), counts[i]);
+      if (counts[i])
+        rejects += fmt::format(" {}={}", nr5g::ue_receiver::to_string(static_cast<RejectReason>(i)), counts[i]);
     spdlog::info("{} epochs, {} fixes; rejects:{}{}", node.epochs(), node.fixes(), rejects.empty() ? " none" : rejects,
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;

@@ -66,8 +66,7 @@ TEST(Config, PickMapsChoicesToValuesAndDefaultsToTheGivenValue) {
   EXPECT_EQ(root.pick("a", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa), Mode::Tdoa);
   EXPECT_EQ(root.pick("b", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Tdoa), Mode::Tdoa);
   EXPECT_EQ(root.pick("c", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa), Mode::Toa);
-  const std::string msg =
-      error_of([&] { root.pick("bad", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa); });
+  const std::string msg = error_of([&] { root.pick("bad", {{"toa", Mode::Toa}, {"tdoa", Mode::Tdoa}}, Mode::Toa); });
   EXPECT_NE(msg.find("{toa, tdoa}"), std::string::npos) << msg;
   // A default the parser cannot name is a programming error, not a config error.
   EXPECT_THROW(root.pick("c", {{"toa", Mode::Toa}}, Mode::Tdoa), std::logic_error);

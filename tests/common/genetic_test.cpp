@@ -15,9 +15,9 @@ TEST(Genetic, MinimisesInsideADiscWithProjection) {
   };
   opt::GeneticParams p;
   p.generations = 40;
-  const auto r = opt::minimize_genetic<2>(
-      [&](const Eigen::Vector2d& x) { return (x - target).squaredNorm(); },
-      Eigen::Vector2d(c.array() - 10), Eigen::Vector2d(c.array() + 10), p, rng, project);
+  const auto r =
+      opt::minimize_genetic<2>([&](const Eigen::Vector2d& x) { return (x - target).squaredNorm(); },
+                               Eigen::Vector2d(c.array() - 10), Eigen::Vector2d(c.array() + 10), p, rng, project);
   ASSERT_TRUE(r.ok);
   EXPECT_LE((r.x - c).norm(), 10 + 1e-9);
   EXPECT_NEAR(r.x.x(), 13.0, 0.05);

@@ -10,7 +10,7 @@ using nr5g::time::from_sec;
 using nr5g::time::Ns;
 using nr5g::time::ProgressGate;
 
-constexpr Ns kLead = 200'000'000;   // 0.2 s
+constexpr Ns kLead = 200'000'000;     // 0.2 s
 constexpr Ns kStall = 1'000'000'000;  // 1 s of wall time
 
 TEST(ProgressGate, EmptyListIsAlwaysOpen) {
@@ -63,7 +63,7 @@ TEST(ProgressGate, ASilentProcessIsTakenAsGoneUntilItReportsAgain) {
   EXPECT_TRUE(g.open(from_sec(3.0), t0 + from_sec(1.5)));
   EXPECT_EQ(g.stalls(), 1u);
   EXPECT_EQ(g.stall_summary(), "rx=1");
-  g.report("pf", from_sec(2.95), t0 + from_sec(1.5));        // pf moves on
+  g.report("pf", from_sec(2.95), t0 + from_sec(1.5));       // pf moves on
   EXPECT_TRUE(g.open(from_sec(3.1), t0 + from_sec(1.6)));   // pf paces: 3.1 - 0.2 <= 2.95
   EXPECT_FALSE(g.open(from_sec(3.2), t0 + from_sec(1.6)));  // pf holds (it moved 0.1 s ago)
   // rx reports again (input is back): it is waited for once more.
@@ -187,7 +187,7 @@ TEST(HoldQueue, ReleasedThroughIsJustBeforeTheOldestHeldSample) {
   q.set_watermark(from_sec(0.25));
   q.release(ignore);
   EXPECT_EQ(q.released_through(), from_sec(0.3) - 1);  // 0.3 s is held
-  EXPECT_EQ(q.last_released(), from_sec(0.2));        // what has really gone out
+  EXPECT_EQ(q.last_released(), from_sec(0.2));         // what has really gone out
   EXPECT_EQ(q.released_through(from_sec(1.0)), from_sec(0.3) - 1) << "held samples win over the producer";
   q.set_watermark(from_sec(0.4));
   q.release(ignore);

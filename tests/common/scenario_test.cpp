@@ -33,7 +33,8 @@ TEST(Scenario, EveryShippedScenarioLoadsInBothProfiles) {
 }
 
 TEST(Scenario, ProfileOverlayReplacesKeys) {
-  const auto path = write_tmp("overlay.yaml", "name: o\nimu: {rate_hz: 200}\nprofiles:\n  paper: {imu: {rate_hz: 100}}\n");
+  const auto path =
+      write_tmp("overlay.yaml", "name: o\nimu: {rate_hz: 200}\nprofiles:\n  paper: {imu: {rate_hz: 100}}\n");
   EXPECT_EQ(nr5g::load_scenario(path, "default").root.child("imu").number("rate_hz", 1, 1000), 200.0);
   EXPECT_EQ(nr5g::load_scenario(path, "paper").root.child("imu").number("rate_hz", 1, 1000), 100.0);
 }

@@ -22,8 +22,7 @@ namespace fs = std::filesystem;
 
 long received(const std::string& out) {
   std::smatch m;
-  if (std::regex_search(out, m, std::regex("received ([0-9]+) sample")))
-    return std::stol(m[1]);
+  if (std::regex_search(out, m, std::regex("received ([0-9]+) sample"))) return std::stol(m[1]);
   return -1;
 }
 
@@ -112,9 +111,10 @@ TEST(Cyclone, ReceivesLatchedRadioMapFromFastDds) {
                       {}, std::chrono::seconds(120));
   ASSERT_EQ(code, 0) << out << "\n--- mec:\n" << mec.output();
   // The MEC (and its rem_mapper) still runs: its tiles are latched.
-  const auto [sub_code, sub_out] = nr5g::test::run(box.wrap({nr5g::test::bin("nr5g_cyclone_sub"), "--topic",
-                                                             "nr5g/radio_map", "--count", "1", "--timeout", "20", "--print"}),
-                                                   env, std::chrono::seconds(30));
+  const auto [sub_code, sub_out] =
+      nr5g::test::run(box.wrap({nr5g::test::bin("nr5g_cyclone_sub"), "--topic", "nr5g/radio_map", "--count", "1",
+                                "--timeout", "20", "--print"}),
+                      env, std::chrono::seconds(30));
   mec.signal(SIGINT);
   mec.wait(std::chrono::seconds(30));
   std::printf("[ cyclone ] %s\n", sub_out.c_str());

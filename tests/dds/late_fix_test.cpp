@@ -36,8 +36,8 @@ std::pair<double, std::size_t> run_case(const Case& c, int domain) {
   const auto scenario = nr5g::load_scenario("smoke", "default");
   const std::string d = std::to_string(domain);
   nr5g::test::Process eval({nr5g::test::bin("evaluator"), "--scenario", "smoke", "--out", out, "--domain", d});
-  nr5g::test::Process pf({nr5g::test::bin("pose_fusion"), "--scenario", "smoke", "--domain", d, "--wait",
-                          "nr5g/ue_pose:1"});
+  nr5g::test::Process pf(
+      {nr5g::test::bin("pose_fusion"), "--scenario", "smoke", "--domain", d, "--wait", "nr5g/ue_pose:1"});
 
   nr5g::dds::Options opts;
   opts.domain = domain;

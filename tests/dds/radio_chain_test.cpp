@@ -60,17 +60,18 @@ TEST(UeReceiverDds, BadPrsIsRejectedCountedAndSurvived) {
     }
   };
   send_epoch(0, [](nr5g::radio::PrsObservation&) {});
-  send_epoch(1, [](nr5g::radio::PrsObservation& o) { o.res[3] = {std::nanf(""), 0.0f}; });    // NaN RE
-  send_epoch(2, [](nr5g::radio::PrsObservation& o) { o.gnb_id += 100; });                      // unknown gNBs
-  send_epoch(3, [](nr5g::radio::PrsObservation& o) { o.res.resize(o.res.size() / 2); });       // wrong layout
-  send_epoch(4, [](nr5g::radio::PrsObservation& o) { o.rssi_dbm = INFINITY; });                // inf RSSI
+  send_epoch(1, [](nr5g::radio::PrsObservation& o) { o.res[3] = {std::nanf(""), 0.0f}; });  // NaN RE
+  send_epoch(2, [](nr5g::radio::PrsObservation& o) { o.gnb_id += 100; });                   // unknown gNBs
+  send_epoch(3, [](nr5g::radio::PrsObservation& o) { o.res.resize(o.res.size() / 2); });    // wrong layout
+  send_epoch(4, [](nr5g::radio::PrsObservation& o) { o.rssi_dbm = INFINITY; });             // inf RSSI
   send_epoch(5, [](nr5g::radio::PrsObservation&) {});
   send_epoch(6, [](nr5g::radio::PrsObservation&) {});  // closes epoch 5 (and is itself flushed at the end)
 
   EXPECT_TRUE(nr5g::test::eventually([&] { return fixes.load() >= 2; }, std::chrono::seconds(10))) << rx.output();
   // 4 corrupted epochs of 5 observations each
   EXPECT_TRUE(nr5g::test::eventually([&] { return prs_rejected.load() >= 20; }, std::chrono::seconds(10)))
-      << "rejected " << prs_rejected.load() << "\n" << rx.output();
+      << "rejected " << prs_rejected.load() << "\n"
+      << rx.output();
   EXPECT_TRUE(rx.running()) << rx.output();
   rx.signal(SIGINT);
   EXPECT_EQ(rx.wait(std::chrono::seconds(20)), 0) << rx.output();

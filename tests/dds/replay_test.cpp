@@ -41,12 +41,12 @@ TEST(Replay, RobotSimReplaysExportedLogsIntoTheSameGroundTruth) {
   ASSERT_EQ(code, 0) << out;
   ASSERT_TRUE(std::filesystem::exists(dir + "/logs/short/imu.csv")) << out;
 
-  nr5g::test::Process rec({nr5g::test::bin("evaluator"), "--scenario", scenario, "--out", dir + "/dds", "--domain",
-                           "127"});
-  std::tie(code, out) = nr5g::test::run({nr5g::test::bin("robot_sim"), "--scenario", scenario, "--replay",
-                                         dir + "/logs/short", "--rate", "10", "--wait", "nr5g/ground_truth:1",
-                                         "--domain", "127"},
-                                        {}, std::chrono::seconds(60));
+  nr5g::test::Process rec(
+      {nr5g::test::bin("evaluator"), "--scenario", scenario, "--out", dir + "/dds", "--domain", "127"});
+  std::tie(code, out) =
+      nr5g::test::run({nr5g::test::bin("robot_sim"), "--scenario", scenario, "--replay", dir + "/logs/short", "--rate",
+                       "10", "--wait", "nr5g/ground_truth:1", "--domain", "127"},
+                      {}, std::chrono::seconds(60));
   ASSERT_EQ(code, 0) << out;
   rec.signal(SIGINT);
   ASSERT_EQ(rec.wait(std::chrono::seconds(20)), 0) << rec.output();

@@ -45,12 +45,14 @@ TEST(RobotSimDds, ImuArrivesCompleteInOrderWithMatchingStampsAtRate10) {
   nr5g::dds::Participant participant("dds_test_subscriber", opts);
   auto reader = participant.batch_reader<nr5g::msg::ImuBatch>(
       nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
-        got.push_back({m.header().seq(), m.header().stamp_ns(), {m.f_B().x(), m.f_B().y(), m.f_B().z()},
+        got.push_back({m.header().seq(),
+                       m.header().stamp_ns(),
+                       {m.f_B().x(), m.f_B().y(), m.f_B().z()},
                        {m.w_B().x(), m.w_B().y(), m.w_B().z()}});
       });
 
-  nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "10", "--wait",
-                           "nr5g/imu:1", "--domain", std::to_string(domain)});
+  nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "10", "--wait", "nr5g/imu:1",
+                           "--domain", std::to_string(domain)});
   const int code = sim.wait(std::chrono::seconds(120));
   ASSERT_EQ(code, 0) << sim.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // last acknowledged samples are delivered
@@ -58,8 +60,7 @@ TEST(RobotSimDds, ImuArrivesCompleteInOrderWithMatchingStampsAtRate10) {
 
   const double fraction = static_cast<double>(got.size()) / static_cast<double>(expected.size());
   std::printf("IMU delivery at rate 10: %zu of %zu samples (%.4f %%), lost reported by DDS: %llu\n", got.size(),
-              expected.size(), 100.0 * fraction,
-              static_cast<unsigned long long>(reader->counters().lost.load()));
+              expected.size(), 100.0 * fraction, static_cast<unsigned long long>(reader->counters().lost.load()));
   EXPECT_GE(fraction, 0.999);
   std::size_t mismatched = 0, out_of_order = 0;
   for (std::size_t i = 0; i < got.size(); ++i) {

@@ -11,8 +11,7 @@ namespace {
 // (pipeline::RunConfig), so the rest must be a complete one.
 std::string scenario_with(const std::string& name, const std::string& extra) {
   const std::string path = testing::TempDir() + "/" + name + ".yaml";
-  std::ofstream(path) << "base: " << NR5G_SOURCE_DIR << "/config/scenarios/smoke.yaml\nname: " << name << "\n"
-                      << extra;
+  std::ofstream(path) << "base: " << NR5G_SOURCE_DIR << "/config/scenarios/smoke.yaml\nname: " << name << "\n" << extra;
   return path;
 }
 

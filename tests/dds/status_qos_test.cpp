@@ -12,7 +12,6 @@
 
 namespace {
 
-
 nr5g::dds::Options domain(int d) {
   nr5g::dds::Options o;
   o.domain = d;
@@ -33,8 +32,8 @@ TEST(Status, RobotSimReportsItsTopicsRatesAndMatches) {
       });
   auto imu = participant.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu,
                                                      [](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {});
-  nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "1", "--wait",
-                           "nr5g/imu:1", "--domain", std::to_string(d)});
+  nr5g::test::Process sim({nr5g::test::bin("robot_sim"), "--scenario", "smoke", "--rate", "1", "--wait", "nr5g/imu:1",
+                           "--domain", std::to_string(d)});
   // A status sample from the running robot_sim whose IMU writer has published at ~200 Hz.
   const bool ok = nr5g::test::eventually(
       [&] {
@@ -58,8 +57,8 @@ TEST(Status, RobotSimReportsItsTopicsRatesAndMatches) {
     for (const auto& s : seen) {
       std::printf("status %s state=%s topics=%zu\n", s.process().c_str(), s.state().c_str(), s.topics().size());
       for (const auto& t : s.topics())
-        std::printf("  %s writer=%d matched=%d samples=%llu rate=%.1f\n", t.topic().c_str(), t.is_writer(),
-                    t.matched(), static_cast<unsigned long long>(t.samples()), t.rate_hz());
+        std::printf("  %s writer=%d matched=%d samples=%llu rate=%.1f\n", t.topic().c_str(), t.is_writer(), t.matched(),
+                    static_cast<unsigned long long>(t.samples()), t.rate_hz());
     }
   EXPECT_EQ(seen.front().process_key(), nr5g::dds::process_key("robot_sim"));
 }
@@ -72,8 +71,10 @@ TEST(QosMismatch, IsCountedOnBothSides) {
   // A reader asking for transient-local durability on the same topic cannot match.
   const nr5g::dds::TopicSpec greedy{nr5g::dds::topic::kImu.name, "latched"};
   auto reader = b.reader<nr5g::msg::ImuBatch>(greedy, [](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {});
-  EXPECT_TRUE(nr5g::test::eventually([&] { return writer->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
-  EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(
+      nr5g::test::eventually([&] { return writer->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(
+      nr5g::test::eventually([&] { return reader->counters().incompatible_qos.load() > 0; }, std::chrono::seconds(10)));
   EXPECT_EQ(writer->matched(), 0);
   EXPECT_EQ(reader->matched(), 0);
 }
@@ -122,8 +123,8 @@ TEST(LateJoiner, AStreamReaderCountsTheMessagesItMissed) {
     m.header().stamp_ns(i);
     writer->write(m);
   }
-  ASSERT_TRUE(nr5g::test::eventually([&] { return got.load() == 3 && got_cells.load() == 5; },
-                                     std::chrono::seconds(10)));
+  ASSERT_TRUE(
+      nr5g::test::eventually([&] { return got.load() == 3 && got_cells.load() == 5; }, std::chrono::seconds(10)));
   EXPECT_EQ(reader->counters().joined_late.load(), 5u) << "messages 0..4 went out before the match";
   EXPECT_EQ(reader->counters().lost.load(), 0u);
   EXPECT_EQ(cell_r->counters().joined_late.load(), 0u) << "latched state: the late joiner is served";
@@ -135,10 +136,11 @@ TEST(ReaderCallback, AnExceptionIsCountedAsRejectedNotACrash) {
   nr5g::dds::Participant b("thrower_reader", domain(d));
   auto writer = a.writer<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu);
   std::atomic<int> calls{0};
-  auto reader = b.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {
-    ++calls;
-    throw std::runtime_error("bad sample");
-  });
+  auto reader = b.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu,
+                                              [&](const nr5g::msg::ImuBatch&, const nr5g::dds::ReceiveInfo&) {
+                                                ++calls;
+                                                throw std::runtime_error("bad sample");
+                                              });
   ASSERT_TRUE(nr5g::test::eventually([&] { return writer->matched() >= 1 && reader->matched() >= 1; },
                                      std::chrono::seconds(10)));
   nr5g::msg::ImuBatch m;
@@ -146,7 +148,8 @@ TEST(ReaderCallback, AnExceptionIsCountedAsRejectedNotACrash) {
     m.header().stamp_ns(i);
     writer->write(m);
   }
-  EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().rejected.load() == 3; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(
+      nr5g::test::eventually([&] { return reader->counters().rejected.load() == 3; }, std::chrono::seconds(10)));
   EXPECT_EQ(calls.load(), 3);
 }
 
@@ -160,9 +163,10 @@ TEST(BatchTopics, SamplesArriveInOrderAndAThrowingSampleCostsOnlyItself) {
   std::vector<std::pair<uint32_t, int64_t>> got;  // (sample seq, stamp)
   std::vector<uint32_t> message_seqs;
   std::vector<std::size_t> batch_ends;
-  auto raw = b.reader<nr5g::msg::ImuBatch>(nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch& m, const nr5g::dds::ReceiveInfo&) {
-    message_seqs.push_back(m.header().seq());  // callbacks of one participant are serialised
-  });
+  auto raw = b.reader<nr5g::msg::ImuBatch>(
+      nr5g::dds::topic::kImu, [&](const nr5g::msg::ImuBatch& m, const nr5g::dds::ReceiveInfo&) {
+        message_seqs.push_back(m.header().seq());  // callbacks of one participant are serialised
+      });
   auto reader = b.batch_reader<nr5g::msg::ImuBatch>(
       nr5g::dds::topic::kImu,
       [&](const nr5g::msg::Imu& s, const nr5g::dds::ReceiveInfo&) {
@@ -183,11 +187,14 @@ TEST(BatchTopics, SamplesArriveInOrderAndAThrowingSampleCostsOnlyItself) {
   }
   EXPECT_EQ(writer->pending(), static_cast<std::size_t>(n - 5 - static_cast<int>(nr5g::msg::MAX_BATCH)));
   ASSERT_TRUE(writer->publish());
-  EXPECT_TRUE(nr5g::test::eventually([&] { return reader->counters().rejected.load() == 1; }, std::chrono::seconds(10)));
-  EXPECT_TRUE(nr5g::test::eventually([&] {
-    std::lock_guard<std::mutex> lock(b.callback_mutex());
-    return got.size() == static_cast<std::size_t>(n - 1);
-  }, std::chrono::seconds(10)));
+  EXPECT_TRUE(
+      nr5g::test::eventually([&] { return reader->counters().rejected.load() == 1; }, std::chrono::seconds(10)));
+  EXPECT_TRUE(nr5g::test::eventually(
+      [&] {
+        std::lock_guard<std::mutex> lock(b.callback_mutex());
+        return got.size() == static_cast<std::size_t>(n - 1);
+      },
+      std::chrono::seconds(10)));
   std::lock_guard<std::mutex> lock(b.callback_mutex());
   for (std::size_t i = 0; i < got.size(); ++i) {
     const int64_t stamp = static_cast<int64_t>(i < 7 ? i : i + 1);  // 7 was rejected

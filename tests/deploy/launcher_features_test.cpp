@@ -32,10 +32,13 @@ std::string read_file(const std::string& path) {
 
 TEST(StackFiles, RenderTemplateWithStackVariablesIntoRunDir) {
   const auto tpl = write_file("t.xml.in", "<a>${local_address}</a><b>${peer_address}</b>");
-  const auto stack = write_file("files.yaml", "name: t\nvars: {local_address: 10.0.0.1, peer_address: 10.0.0.2}\n"
-                                              "files:\n  - {template: '" + tpl + "', output: '${run_dir}/x/dds.xml'}\n"
-                                              "env: {NR5G_DDS_PROFILES: '${run_dir}/x/dds.xml'}\n"
-                                              "processes:\n  - {name: a, command: [a]}\n");
+  const auto stack = write_file("files.yaml",
+                                "name: t\nvars: {local_address: 10.0.0.1, peer_address: 10.0.0.2}\n"
+                                "files:\n  - {template: '" +
+                                    tpl +
+                                    "', output: '${run_dir}/x/dds.xml'}\n"
+                                    "env: {NR5G_DDS_PROFILES: '${run_dir}/x/dds.xml'}\n"
+                                    "processes:\n  - {name: a, command: [a]}\n");
   const std::string run_dir = testing::TempDir() + "/render_run";
   std::filesystem::remove_all(run_dir);
   const auto s = nr5g::launch::load_stack(stack, {{"peer_address", "10.0.0.9"}}, "/src", "/bin", run_dir);
@@ -46,8 +49,9 @@ TEST(StackFiles, RenderTemplateWithStackVariablesIntoRunDir) {
 
 TEST(StackFiles, UnknownTemplateVariableIsNamed) {
   const auto tpl = write_file("bad.xml.in", "<a>${nope}</a>");
-  const auto stack = write_file("badfiles.yaml", "name: t\nfiles:\n  - {template: '" + tpl +
-                                                     "', output: '${run_dir}/o.xml'}\nprocesses:\n  - {name: a, command: [a]}\n");
+  const auto stack =
+      write_file("badfiles.yaml", "name: t\nfiles:\n  - {template: '" + tpl +
+                                      "', output: '${run_dir}/o.xml'}\nprocesses:\n  - {name: a, command: [a]}\n");
   const auto s = nr5g::launch::load_stack(stack, {}, "/src", "/bin", testing::TempDir() + "/bad_run");
   try {
     nr5g::launch::render_files(s);
@@ -75,8 +79,9 @@ TEST(StackFiles, ShippedMultihostTemplatesRender) {
 }
 
 TEST(StackFiles, EnabledFalseDropsAProcess) {
-  const auto stack = write_file("enabled.yaml", "name: t\nvars: {with_b: 'true'}\nprocesses:\n"
-                                                "  - {name: a, command: [a]}\n  - {name: b, command: [b], enabled: '${with_b}'}\n");
+  const auto stack = write_file("enabled.yaml",
+                                "name: t\nvars: {with_b: 'true'}\nprocesses:\n"
+                                "  - {name: a, command: [a]}\n  - {name: b, command: [b], enabled: '${with_b}'}\n");
   EXPECT_EQ(nr5g::launch::load_stack(stack, {}, "/src", "/bin").processes.size(), 2u);
   EXPECT_EQ(nr5g::launch::load_stack(stack, {{"with_b", "false"}}, "/src", "/bin").processes.size(), 1u);
   try {
@@ -88,17 +93,19 @@ TEST(StackFiles, EnabledFalseDropsAProcess) {
 }
 
 TEST(StackFiles, DiscoveryServerCommand) {
-  const auto stack = write_file("ds.yaml", "name: t\nvars: {ds: 'true'}\n"
-                                           "discovery_server: {enabled: '${ds}', id: 1, address: 10.0.0.2, port: '14520'}\n"
-                                           "processes:\n  - {name: a, command: [a]}\n");
+  const auto stack = write_file("ds.yaml",
+                                "name: t\nvars: {ds: 'true'}\n"
+                                "discovery_server: {enabled: '${ds}', id: 1, address: 10.0.0.2, port: '14520'}\n"
+                                "processes:\n  - {name: a, command: [a]}\n");
   const auto s = nr5g::launch::load_stack(stack, {}, "/src", "/bin");
   ASSERT_TRUE(s.discovery_server.enabled);
   const auto p = nr5g::launch::discovery_server_process(s.discovery_server);
   EXPECT_EQ(p.command, (std::vector<std::string>{"fastdds", "discovery", "-i", "1", "-l", "10.0.0.2", "-p", "14520"}));
   EXPECT_TRUE(p.stop_last);
   EXPECT_FALSE(nr5g::launch::load_stack(stack, {{"ds", "false"}}, "/src", "/bin").discovery_server.enabled);
-  const auto mec = nr5g::launch::load_stack(std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/mec_host.yaml",
-                                            {{"discovery_server", "true"}, {"dds", "discovery_server"}}, "/s", "/b", "/r");
+  const auto mec =
+      nr5g::launch::load_stack(std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/mec_host.yaml",
+                               {{"discovery_server", "true"}, {"dds", "discovery_server"}}, "/s", "/b", "/r");
   EXPECT_EQ(nr5g::launch::discovery_server_process(mec.discovery_server).command,
             (std::vector<std::string>{"fastdds", "discovery", "-x", "nr5g_discovery_server@/r/dds_mec.xml"}));
 }
@@ -110,15 +117,16 @@ TEST(LauncherDiscoveryServer, StartsFirstStopsLast) {
   const std::string port = std::to_string(20000 + getpid() % 20000);
   const auto stack = write_file(
       "ds_run.yaml", "name: dsrun\nvars: {local_address: 127.0.0.1, ds_address: 127.0.0.1, ds_port: '" + port +
-                         "'}\nfiles:\n  - {template: '" + src + "/config/dds/discovery_server.xml', output: '${run_dir}/ds.xml'}\n"
+                         "'}\nfiles:\n  - {template: '" + src +
+                         "/config/dds/discovery_server.xml', output: '${run_dir}/ds.xml'}\n"
                          "discovery_server: {xml: '${run_dir}/ds.xml'}\n"
                          // The job ends once the server listens (at most 30 s: `fastdds` is a
                          // Python wrapper, slow to start on a busy machine; a fixed 1.5 s flaked).
-                         "processes:\n  - {name: job, command: [sh, -c, 'for i in $(seq 150); do ss -lun | grep -q :" + port +
-                         " && break; sleep 0.2; done; sleep 0.3; echo job-done'], ends_stack: true}\n");
-  const auto [code, out] = nr5g::test::run({nr5g::test::bin("nr5g_launch"), stack, "--run-dir",
-                                            testing::TempDir() + "/ds_run_dir"},
-                                           {}, std::chrono::seconds(60));
+                         "processes:\n  - {name: job, command: [sh, -c, 'for i in $(seq 150); do ss -lun | grep -q :" +
+                         port + " && break; sleep 0.2; done; sleep 0.3; echo job-done'], ends_stack: true}\n");
+  const auto [code, out] =
+      nr5g::test::run({nr5g::test::bin("nr5g_launch"), stack, "--run-dir", testing::TempDir() + "/ds_run_dir"}, {},
+                      std::chrono::seconds(60));
   EXPECT_EQ(code, 0) << out;
   const auto server = out.find("started discovery_server");
   const auto job = out.find("started job");

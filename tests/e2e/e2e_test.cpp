@@ -69,12 +69,12 @@ class E2e : public testing::Test {
     nr5g::dds::Options opts;
     opts.domain = 134;
     nr5g::dds::Participant p("e2e_map_reader", opts);
-    auto map_r = p.reader<nr5g::msg::RadioMapTile>(
-        nr5g::dds::topic::kRadioMap, [](const nr5g::msg::RadioMapTile& m, const nr5g::dds::ReceiveInfo&) {
-          ++tiles_;
-          for (uint16_t c : m.count()) measured_counts_ += c;
-          layers_.insert(m.layer());
-        });
+    auto map_r = p.reader<nr5g::msg::RadioMapTile>(nr5g::dds::topic::kRadioMap,
+                                                   [](const nr5g::msg::RadioMapTile& m, const nr5g::dds::ReceiveInfo&) {
+                                                     ++tiles_;
+                                                     for (uint16_t c : m.count()) measured_counts_ += c;
+                                                     layers_.insert(m.layer());
+                                                   });
     auto [code, log] = nr5g::test::run(
         {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
          "scenario=smoke", "--set", "out=" + dds_, "--set", "domain=134", "--timeout", "150"},
@@ -92,8 +92,8 @@ class E2e : public testing::Test {
       loaded_log_ = llog;
     }
     auto [bcode, blog] = nr5g::test::run(
-        {nr5g::test::bin("batch_runner"), "--scenario", "smoke", "--profile", "default", "--out", batch_},
-        {}, std::chrono::seconds(120));
+        {nr5g::test::bin("batch_runner"), "--scenario", "smoke", "--profile", "default", "--out", batch_}, {},
+        std::chrono::seconds(120));
     batch_code_ = bcode;
     batch_log_ = blog;
     auto [rcode, rlog] = nr5g::test::run({nr5g::test::bin("nr5g_report"), dds_}, {}, std::chrono::seconds(60));
@@ -114,8 +114,8 @@ std::set<uint32_t> E2e::layers_;
 
 TEST_F(E2e, SmokeRunsThroughAllSevenProcessesAndWritesEveryResultsFile) {
   ASSERT_EQ(dds_code_, 0) << dds_log_;
-  for (const char* p : {"robot_sim", "gnb_emulator", "ue_receiver", "pose_fusion", "factor_graph", "rem_mapper",
-                        "evaluator"})
+  for (const char* p :
+       {"robot_sim", "gnb_emulator", "ue_receiver", "pose_fusion", "factor_graph", "rem_mapper", "evaluator"})
     EXPECT_NE(dds_log_.find(std::string("[") + p), std::string::npos) << p << " did not run";
   const std::string s = dds_ + "/smoke";
   for (const std::string f :
@@ -198,8 +198,8 @@ TEST_F(E2e, LoadedMachineGivesTheSameEstimatesAndLosesNothing) {
   const std::string js = slurp(loaded_ + "/smoke/default/streams.json");
   for (const char* topic : {"nr5g/imu", "nr5g/ground_truth", "nr5g/ue_pose", "nr5g/localization", "nr5g/ue_fix"}) {
     EXPECT_EQ(stream_field(js, topic, "seq_gaps"), 0u) << topic << " lost samples under load:\n" << js;
-    EXPECT_EQ(stream_field(js, topic, "samples"), stream_field(slurp(dds_ + "/smoke/default/streams.json"), topic,
-                                                               "samples"))
+    EXPECT_EQ(stream_field(js, topic, "samples"),
+              stream_field(slurp(dds_ + "/smoke/default/streams.json"), topic, "samples"))
         << topic << ": not as many samples as on the quiet machine";
   }
   EXPECT_EQ(loaded_log_.find("sample(s) lost"), std::string::npos) << "DDS reported lost samples under load";
@@ -229,8 +229,8 @@ class Overload : public testing::Test {
     fs::remove_all(out_);
     auto [code, log] = nr5g::test::run(
         {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-         "scenario=smoke", "--set", "rate=1000", "--set", "lockstep=", "--set", "hold=0", "--set", "follow=", "--set", "out=" + out_,
-         "--set", "domain=136", "--timeout", "150"},
+         "scenario=smoke", "--set", "rate=1000", "--set", "lockstep=", "--set", "hold=0", "--set", "follow=", "--set",
+         "out=" + out_, "--set", "domain=136", "--timeout", "150"},
         {}, std::chrono::seconds(180));
     code_ = code;
     log_ = log;
@@ -248,8 +248,7 @@ TEST_F(Overload, RealTimeRunBeyondTheMachineFailsLoudlyWithTheCause) {
   ASSERT_EQ(code_, 0) << "the stack itself must survive the overload:\n" << log_;
   EXPECT_EQ(report_code_, 3) << report_log_;
   EXPECT_NE(report_log_.find("FAILED smoke/default"), std::string::npos) << report_log_;
-  EXPECT_NE(report_log_.find("[overload]"), std::string::npos) << "the cause is named as an overload:\n"
-                                                               << report_log_;
+  EXPECT_NE(report_log_.find("[overload]"), std::string::npos) << "the cause is named as an overload:\n" << report_log_;
 }
 
 TEST_F(Overload, NoEstimatorPublishesADivergedState) {

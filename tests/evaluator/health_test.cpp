@@ -62,8 +62,9 @@ TEST(Health, CleanRunIsOkAndItsTablesAreUnchanged) {
   EXPECT_EQ(console_tables(rep), console_tables(unassessed));
   const std::string tables = console_tables(rep);
   EXPECT_EQ(tables.find("FAILED"), std::string::npos) << tables;
-  EXPECT_NE(tables.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | 0.1 ± 0 | 0.52 ± 0.46 | 0.5 ± 0 | 0.3 ± 0 |"),
-            std::string::npos)
+  EXPECT_NE(
+      tables.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | 0.1 ± 0 | 0.52 ± 0.46 | 0.5 ± 0 | 0.3 ± 0 |"),
+      std::string::npos)
       << tables;
   EXPECT_EQ(console_health(rep), "run health: ok (2 runs; 1 note in report.md)\n");
   const auto j = nlohmann::json::parse(summary_json(rep));
@@ -78,8 +79,9 @@ TEST(Health, MissingFixesFailWithTheCause) {
   test::TempDir tmp("health_fixes");
   test::make_synthetic_run(tmp.path);
   // ue_receiver fell behind after 1.8 s: 45 of the 250 observable epochs have a fix.
-  test::write_track(default_dir(tmp) / "ue_fix.tum", 40'000'000, [](Ns) { return Eigen::Vector3d(0, 0.1, 1); },
-                    [](Ns t) { return t < 1'800'000'000; });
+  test::write_track(
+      default_dir(tmp) / "ue_fix.tum", 40'000'000, [](Ns) { return Eigen::Vector3d(0, 0.1, 1); },
+      [](Ns t) { return t < 1'800'000'000; });
   const auto rep = evaluate_run(tmp.path.string());
   const auto& h = profile(rep, "default").health;
   ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
@@ -112,8 +114,9 @@ TEST(Health, FewMissingFixesAreANoteNotAFailure) {
   test::make_synthetic_run(tmp.path);
   // 10 epochs dropped, 9 of them observable (the kept fix at bound.csv's NaN epoch
   // counts): 4 %, under the 10 % threshold.
-  test::write_track(default_dir(tmp) / "ue_fix.tum", 40'000'000, [](Ns) { return Eigen::Vector3d(0, 0.1, 1); },
-                    [](Ns t) { return t < 4'000'000'000 || t >= 4'400'000'000; });
+  test::write_track(
+      default_dir(tmp) / "ue_fix.tum", 40'000'000, [](Ns) { return Eigen::Vector3d(0, 0.1, 1); },
+      [](Ns t) { return t < 4'000'000'000 || t >= 4'400'000'000; });
   const auto rep = evaluate_run(tmp.path.string());
   const auto& h = profile(rep, "default").health;
   EXPECT_TRUE(h.ok()) << ::testing::PrintToString(cause_texts(h));
@@ -138,8 +141,9 @@ TEST(Health, MissingLocalizationFails) {
 TEST(Health, LocalizationThatStopsEarlyFails) {
   test::TempDir tmp("health_thinloc");
   test::make_synthetic_run(tmp.path);
-  test::write_track(default_dir(tmp) / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
-                    [](Ns t) { return t < 4'000'000'000; });
+  test::write_track(
+      default_dir(tmp) / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
+      [](Ns t) { return t < 4'000'000'000; });
   const auto rep = evaluate_run(tmp.path.string());
   const auto& h = profile(rep, "default").health;
   ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
@@ -152,10 +156,12 @@ TEST(Health, ALateStartIsAllowedUpToAQuarterOfTheRunOrAMinute) {
   // In the 10 s synthetic run the allowance is 60 s: a start 4 s in is fine ...
   test::TempDir tmp("health_late");
   test::make_synthetic_run(tmp.path);
-  test::write_track(default_dir(tmp) / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
-                    [](Ns t) { return t >= 4'000'000'000; });
+  test::write_track(
+      default_dir(tmp) / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
+      [](Ns t) { return t >= 4'000'000'000; });
   const auto rep = evaluate_run(tmp.path.string());
-  EXPECT_TRUE(profile(rep, "default").health.ok()) << ::testing::PrintToString(cause_texts(profile(rep, "default").health));
+  EXPECT_TRUE(profile(rep, "default").health.ok())
+      << ::testing::PrintToString(cause_texts(profile(rep, "default").health));
   // ... and with a 2 s allowance it is not.
   HealthThresholds t;
   t.max_start_s = 2.0;
@@ -180,8 +186,9 @@ TEST(Health, ALateStartIsAllowedUpToAQuarterOfTheRunOrAMinute) {
   f.estimates.push_back(loc);
   const auto h = assess_run(f, t);
   ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
-  EXPECT_EQ(h.causes[0].text,
-            "factor_graph initialised late: the first localization sample at t = 4.0 s, 40 % into the run; allowed 2 s");
+  EXPECT_EQ(
+      h.causes[0].text,
+      "factor_graph initialised late: the first localization sample at t = 4.0 s, 40 % into the run; allowed 2 s");
   EXPECT_EQ(h.causes[0].check, "output_late");
 }
 
@@ -334,7 +341,8 @@ TEST(Health, DegradedPoseFlagsFailOverAMaterialPartOfTheRun) {
             "localization coasted without radio over 40 % of its samples (800 of 2001, flag no_radio; allowed 10 %, "
             "with the scenario's outages)");
   ASSERT_EQ(h.notes.size(), 1u);
-  EXPECT_NE(h.notes[0].find("ue_pose coasted without radio over 1.0 % of its samples"), std::string::npos) << h.notes[0];
+  EXPECT_NE(h.notes[0].find("ue_pose coasted without radio over 1.0 % of its samples"), std::string::npos)
+      << h.notes[0];
 }
 
 TEST(Health, UnfinishedFilesFail) {
@@ -382,7 +390,8 @@ TEST(Health, AnOutputOutsideTheGroundTruthSpanIsMissing) {
   test::make_synthetic_run(tmp.path);
   {
     TumWriter w((default_dir(tmp) / "ue_pose.tum").string());
-    for (Ns t = 20'000'000'000; t < 21'000'000'000; t += 5'000'000) w.write({t, {0, 0, 0}, Eigen::Quaterniond::Identity()});
+    for (Ns t = 20'000'000'000; t < 21'000'000'000; t += 5'000'000)
+      w.write({t, {0, 0, 0}, Eigen::Quaterniond::Identity()});
   }
   const auto rep = evaluate_run(tmp.path.string());
   const auto& h = profile(rep, "default").health;

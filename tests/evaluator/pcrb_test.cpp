@@ -22,8 +22,8 @@ PcrbModel paper_like_model(double duration_s) {
   return m;
 }
 
-std::vector<RangeBoundEpoch> epochs_every(double period_s, double duration_s, double sigma_m,
-                                          double outage_from_s = -1, double outage_to_s = -1) {
+std::vector<RangeBoundEpoch> epochs_every(double period_s, double duration_s, double sigma_m, double outage_from_s = -1,
+                                          double outage_to_s = -1) {
   std::vector<RangeBoundEpoch> out;
   const time::Ns period = time::from_sec(period_s);
   for (time::Ns t = period; t <= time::from_sec(duration_s); t += period) {

@@ -185,8 +185,9 @@ TEST(Report, MarkdownHasTheTableLayoutAndThePapersNumbers) {
             std::string::npos)
       << md;
   // The paper's Table 1 rows next to ours: NR5G-SAM 0.55 +- 0.47 prior, 0.52 +- 0.46 post.
-  EXPECT_NE(md.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | 0.1 ± 0 | 0.52 ± 0.46 | 0.5 ± 0 | 0.3 ± 0 |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| NR5G-SAM (`localization`) | 0.55 ± 0.47 | 0.5 ± 0 | 0.1 ± 0 | 0.52 ± 0.46 | 0.5 ± 0 | 0.3 ± 0 |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("| 5G positioning (`ue_fix`) | 0.90 ± 0.66 | 0.2 ± 0 | 0.1 ± 0 | 0.91 ± 0.65 |"),
             std::string::npos);

@@ -56,9 +56,9 @@ inline constexpr std::size_t kFixEpochs = 251;   // 25 Hz over [0, 10] s; bound.
 /// synthetic profile: every sample received, no seq gap, no pose flag.
 inline nlohmann::ordered_json clean_streams_json() {
   auto topic = [](std::size_t n, double rate, const char* file) {
-    nlohmann::ordered_json t{{"samples", n},        {"recorded_as", file ? nlohmann::ordered_json(file) : nullptr},
-                             {"first_stamp_s", 0.0}, {"last_stamp_s", 10.0},
-                             {"rate_hz", rate},      {"seq_gaps", 0},
+    nlohmann::ordered_json t{{"samples", n},          {"recorded_as", file ? nlohmann::ordered_json(file) : nullptr},
+                             {"first_stamp_s", 0.0},  {"last_stamp_s", 10.0},
+                             {"rate_hz", rate},       {"seq_gaps", 0},
                              {"seq_out_of_order", 0}, {"stamp_out_of_order", 0}};
     return t;
   };
@@ -68,7 +68,8 @@ inline nlohmann::ordered_json clean_streams_json() {
   t["nr5g/ground_truth"] = topic(kGtSamples, 200.0, "ground_truth.tum");
   t["nr5g/imu"] = topic(kGtSamples, 200.0, nullptr);
   t["nr5g/localization"] = topic(kGtSamples, 200.0, "localization.tum");
-  t["nr5g/localization"]["latency_ms"] = {{"samples", kGtSamples}, {"p50", 1.25}, {"p99", 4.5}, {"max", 9.75}, {"mean", 1.5}};
+  t["nr5g/localization"]["latency_ms"] = {
+      {"samples", kGtSamples}, {"p50", 1.25}, {"p99", 4.5}, {"max", 9.75}, {"mean", 1.5}};
   t["nr5g/localization"]["flags"] = {{"any", 0}, {"no_radio", 0}, {"initialising", 0}};
   t["nr5g/ue_fix"] = topic(kFixEpochs, 25.0, "ue_fix.tum");
   t["nr5g/ue_pose"] = topic(kGtSamples, 200.0, "ue_pose.tum");
@@ -89,17 +90,15 @@ inline void write_json(const fs::path& file, const nlohmann::ordered_json& j) { 
 ///   paper/ue_pose.tum         (0.4, 0): 0.4
 ///   paper/localization.tum    (0.3, 0.4): 0.5 everywhere
 ///   (paper has no streams.json, as a batch run)
-inline void make_synthetic_run(const fs::path& run, const std::string& scenario = "paper_fr1",
-                               bool with_split = true) {
+inline void make_synthetic_run(const fs::path& run, const std::string& scenario = "paper_fr1", bool with_split = true) {
   const fs::path s = run / scenario;
   const time::Ns gt_period = 5'000'000, fix_period = 40'000'000;
   write_track(s / "ground_truth.tum", gt_period, [](time::Ns) { return Eigen::Vector3d::Zero(); });
   write_track(s / "ground_truth_antenna.tum", gt_period, [](time::Ns) { return Eigen::Vector3d(0, 0, 1); });
   write_track(s / "default" / "ue_fix.tum", fix_period, [](time::Ns) { return Eigen::Vector3d(0, 0.1, 1); });
   write_track(s / "default" / "ue_pose.tum", gt_period, [](time::Ns) { return Eigen::Vector3d(0, 0.2, 0); });
-  write_track(s / "default" / "localization.tum", gt_period, [](time::Ns t) {
-    return t < kSplitNs ? Eigen::Vector3d(0.1, 0, 0) : Eigen::Vector3d(0, 0.3, 0);
-  });
+  write_track(s / "default" / "localization.tum", gt_period,
+              [](time::Ns t) { return t < kSplitNs ? Eigen::Vector3d(0.1, 0, 0) : Eigen::Vector3d(0, 0.3, 0); });
   write_track(s / "paper" / "ue_fix.tum", fix_period, [](time::Ns) { return Eigen::Vector3d(0.2, 0, 1); });
   write_track(s / "paper" / "ue_pose.tum", gt_period, [](time::Ns) { return Eigen::Vector3d(0.4, 0, 0); });
   write_track(s / "paper" / "localization.tum", gt_period, [](time::Ns) { return Eigen::Vector3d(0.3, 0.4, 0); });

@@ -20,8 +20,8 @@ namespace so3 = nav::so3;
 
 // The manifold of each parameter block, as the smoother registers them.
 const factor_graph::So3Manifold kSo3;
-const ceres::Manifold* const kR = &kSo3;      // a rotation (quaternion) block
-const ceres::Manifold* const kE = nullptr;    // a Euclidean block
+const ceres::Manifold* const kR = &kSo3;    // a rotation (quaternion) block
+const ceres::Manifold* const kE = nullptr;  // a Euclidean block
 
 struct State {
   double q[4], p[3], v[3], b[6];
@@ -40,8 +40,7 @@ struct State {
 
 std::shared_ptr<Preintegration> some_preintegration() {
   nav::ImuNoise n;
-  auto pre = std::make_shared<Preintegration>(n, Eigen::Vector3d(0.01, -0.02, 0.005),
-                                              Eigen::Vector3d(0.1, 0.05, -0.1));
+  auto pre = std::make_shared<Preintegration>(n, Eigen::Vector3d(0.01, -0.02, 0.005), Eigen::Vector3d(0.1, 0.05, -0.1));
   for (int k = 0; k < 40; ++k) {
     const double t = k * 0.005;
     const Eigen::Vector3d f0(0.3 * std::sin(t), 0.2, 9.8), f1(0.3 * std::sin(t + 0.005), 0.21, 9.81);
@@ -56,9 +55,9 @@ TEST(ImuFactor, JacobianMatchesNumeric) {
   const factor_graph::ImuFactor f(pre);
   State a(1), b(2);
   // bring j near the prediction so the residual is small but not zero
-  const nav::NavState xi{Eigen::Map<Eigen::Quaterniond>(a.q).toRotationMatrix(),
-                                 Eigen::Map<Eigen::Vector3d>(a.p), Eigen::Map<Eigen::Vector3d>(a.v),
-                                 Eigen::Map<Eigen::Vector3d>(a.b), Eigen::Map<Eigen::Vector3d>(a.b + 3)};
+  const nav::NavState xi{Eigen::Map<Eigen::Quaterniond>(a.q).toRotationMatrix(), Eigen::Map<Eigen::Vector3d>(a.p),
+                         Eigen::Map<Eigen::Vector3d>(a.v), Eigen::Map<Eigen::Vector3d>(a.b),
+                         Eigen::Map<Eigen::Vector3d>(a.b + 3)};
   const auto xj = pre->predict(xi);
   Eigen::Map<Eigen::Quaterniond> qb(b.q);
   qb = Eigen::Quaterniond(xj.R_BtoW * so3::exp_R(Eigen::Vector3d(0.02, -0.01, 0.03)));
@@ -66,8 +65,7 @@ TEST(ImuFactor, JacobianMatchesNumeric) {
   pb = xj.p_BinW + Eigen::Vector3d(0.1, 0.0, -0.05);
   std::vector<double*> x{a.q, a.p, a.v, a.b, b.q, b.p, b.v, b.b};
   // residuals are whitened (sigma ~ 1e-4): compare relative to their scale
-  EXPECT_LT(test::jacobian_error(f, x, {kR, kE, kE, kE, kR, kE, kE, kE}, 1e-7),
-            2e-3);
+  EXPECT_LT(test::jacobian_error(f, x, {kR, kE, kE, kE, kR, kE, kE, kE}, 1e-7), 2e-3);
 }
 
 // The checker itself: a Jacobian off by 1 % in one block must fail it.

@@ -44,11 +44,11 @@ struct Chain {
     by_lowest.resize(N);
     by_lowest[0].push_back({new ceres::AutoDiffCostFunction<Unary, 2, 2>(new Unary{{0, 0}, 0.1}), {0}});
     for (int k = 0; k + 1 < N; ++k)
-      by_lowest[k].push_back({new ceres::AutoDiffCostFunction<Between, 2, 2, 2>(
-                                  new Between{{1.0, 0.1 * k}, 0.05}), {k, k + 1}});
+      by_lowest[k].push_back(
+          {new ceres::AutoDiffCostFunction<Between, 2, 2, 2>(new Between{{1.0, 0.1 * k}, 0.05}), {k, k + 1}});
     for (int k = 1; k < N; k += 2)
-      by_lowest[k].push_back({new ceres::AutoDiffCostFunction<Unary, 2, 2>(
-                                  new Unary{{1.02 * k, 0.3 + 0.01 * k * k}, 0.2}), {k}});
+      by_lowest[k].push_back(
+          {new ceres::AutoDiffCostFunction<Unary, 2, 2>(new Unary{{1.02 * k, 0.3 + 0.01 * k * k}, 0.2}), {k}});
   }
   ~Chain() {
     for (auto& v : by_lowest)

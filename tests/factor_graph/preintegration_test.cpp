@@ -14,16 +14,14 @@ using factor_graph::Preintegration;
 namespace so3 = nav::so3;
 const Eigen::Vector3d kZ = Eigen::Vector3d::Zero();
 
-Preintegration integrate_truth(const sim::Trajectory& traj, time::Ns t0, time::Ns t1,
-                               time::Ns step, const Eigen::Vector3d& bg,
-                               const Eigen::Vector3d& ba, const Eigen::Vector3d& true_bg,
+Preintegration integrate_truth(const sim::Trajectory& traj, time::Ns t0, time::Ns t1, time::Ns step,
+                               const Eigen::Vector3d& bg, const Eigen::Vector3d& ba, const Eigen::Vector3d& true_bg,
                                const Eigen::Vector3d& true_ba) {
   Preintegration pre(nav::ImuNoise{}, bg, ba);
   nav::ImuSample prev = sim::ideal_imu(traj.at(t0));
   for (time::Ns t = t0 + step; t <= t1; t += step) {
     const nav::ImuSample s = sim::ideal_imu(traj.at(t));
-    pre.integrate(time::to_sec(step), prev.f_B + true_ba, prev.w_B + true_bg, s.f_B + true_ba,
-                  s.w_B + true_bg);
+    pre.integrate(time::to_sec(step), prev.f_B + true_ba, prev.w_B + true_bg, s.f_B + true_ba, s.w_B + true_bg);
     prev = s;
   }
   return pre;

@@ -35,8 +35,7 @@ struct Hooks {
   std::function<bool(FixedLagSmoother&, nav::RangeEpoch&, const Eigen::Vector3d&)> ranges;
 };
 
-Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double score_after_s,
-                   const Hooks& h = {}) {
+Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double score_after_s, const Hooks& h = {}) {
   Score s;
   double se = 0.0, nees = 0.0;
   std::size_t n_nees = 0;
@@ -44,7 +43,10 @@ Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double sco
   test::SynthSink sink;
   sink.truth = [&](const sim::TruthSample& t) { truth = t; };
   sink.imu = [&](const nav::ImuSample& i) {
-    if (h.imu) h.imu(fg, i); else fg.add_imu(i);
+    if (h.imu)
+      h.imu(fg, i);
+    else
+      fg.add_imu(i);
     if (!fg.initialised() || truth.stamp_ns != i.stamp_ns) return;
     const auto out = fg.latest();
     if (out.coasting) s.coasting_seen = true;
@@ -65,7 +67,8 @@ Score run_smoother(FixedLagSmoother& fg, const test::SynthOptions& o, double sco
       ++n_nees;
       if (std::getenv("NEES_TRACE") && n_nees % 10 == 0)
         std::printf("t %.1f dth %.4f %.4f %.4f sd %.4f %.4f %.4f\n", time::to_sec(i.stamp_ns), d[3], d[4], d[5],
-                    std::sqrt(out.cov_p_theta(3, 3)), std::sqrt(out.cov_p_theta(4, 4)), std::sqrt(out.cov_p_theta(5, 5)));
+                    std::sqrt(out.cov_p_theta(3, 3)), std::sqrt(out.cov_p_theta(4, 4)),
+                    std::sqrt(out.cov_p_theta(5, 5)));
     }
   };
   sink.odom = [&](const nav::OdomSample& d) { fg.add_odom(d); };
@@ -122,10 +125,11 @@ TEST(FixedLagSmoother, LateAndMissingRangesStillLocalize) {
   const Score l03 = run_late(0.3, false);
   const Score l1 = run_late(1.0, false, &kf1);
   const Score half = run_late(0.0, true);
-  std::printf("FG late ranges: on time %.4f m (%zu samples, %zu keyframes), 0.3 s late %.4f m (%.2fx), 1 s late "
-              "%.4f m (%.2fx, %zu keyframes), half dropped %.4f m (%.2fx)\n",
-              on.rmse_2d, on.n, kf0, l03.rmse_2d, l03.rmse_2d / on.rmse_2d, l1.rmse_2d, l1.rmse_2d / on.rmse_2d, kf1,
-              half.rmse_2d, half.rmse_2d / on.rmse_2d);
+  std::printf(
+      "FG late ranges: on time %.4f m (%zu samples, %zu keyframes), 0.3 s late %.4f m (%.2fx), 1 s late "
+      "%.4f m (%.2fx, %zu keyframes), half dropped %.4f m (%.2fx)\n",
+      on.rmse_2d, on.n, kf0, l03.rmse_2d, l03.rmse_2d / on.rmse_2d, l1.rmse_2d, l1.rmse_2d / on.rmse_2d, kf1,
+      half.rmse_2d, half.rmse_2d / on.rmse_2d);
   ASSERT_GT(on.n, 4000u);
   EXPECT_EQ(l1.n, on.n) << "a 200 Hz output over the whole scored span, however late the radio";
   // Every late epoch still gets its keyframe, but for the last second's
@@ -218,8 +222,8 @@ double rmse_over_pcrb(int runs, bool odometry, double range_sigma_m) {
       for (std::size_t g = 0; g < gnbs.size(); ++g) e.sigma_m.emplace_back(static_cast<uint32_t>(g), o.range_sigma_m);
       epochs.push_back(std::move(e));
     }
-    const auto bound = eval::pcrb_rms(eval::radio_inertial_pcrb(model, epochs), time::from_sec(score_after_s),
-                                      model.end_ns);
+    const auto bound =
+        eval::pcrb_rms(eval::radio_inertial_pcrb(model, epochs), time::from_sec(score_after_s), model.end_ns);
     std::printf("  seed %d%s: 2D RMSE %.5f m, PCRB %.5f m (%zu samples), ratio %.2f\n", 300 + k,
                 odometry ? " (odometry)" : "", sc.rmse_2d, bound.base_rms_m, bound.samples,
                 sc.rmse_2d / bound.base_rms_m);
@@ -262,8 +266,8 @@ TEST(FixedLagSmoother, CoastsThroughA30sOutageAndRecoversWithin2s) {
     if (t >= 30.0 && t < 60.0) worst_outage = std::max(worst_outage, e);
     if (t >= 62.0) worst_after = std::max(worst_after, e);
   }
-  std::printf("FG outage: worst 2D error during 30 s outage %.3f m, after recovery (+2 s) %.3f m\n",
-              worst_outage, worst_after);
+  std::printf("FG outage: worst 2D error during 30 s outage %.3f m, after recovery (+2 s) %.3f m\n", worst_outage,
+              worst_after);
   EXPECT_TRUE(s.coasting_seen);
   EXPECT_LT(worst_outage, 5.0);
   EXPECT_LT(worst_after, 0.15);
@@ -371,8 +375,8 @@ TEST(FixedLagSmoother, WritesTheSmoothedTrajectory) {
 }
 
 TEST(SmootherConfig, ParsesProfilesAndRefusesBadNoise) {
-  const auto ok = config::Node::from_string(
-      "factor_graph:\n  coupling: loose\n  rssi_policy: swap\n  window_size: 12\n", "t.yaml");
+  const auto ok =
+      config::Node::from_string("factor_graph:\n  coupling: loose\n  rssi_policy: swap\n  window_size: 12\n", "t.yaml");
   const SmootherConfig c = factor_graph::parse_smoother_config(ok);
   EXPECT_EQ(c.coupling, factor_graph::Coupling::Loose);
   EXPECT_EQ(c.rssi_policy, factor_graph::RssiPolicy::Swap);

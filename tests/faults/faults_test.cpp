@@ -8,9 +8,9 @@
 //   late_joiner_radio_map a reader started late gets the last map, every tile
 //   fallback_ue_receiver  ue_receiver stopped (SIGSTOP) for 3 s: factor_graph
 //                         coasts on IMU + odometry, says "degraded", recovers
+#include <dirent.h>
 #include <csignal>
 #include <cstdio>
-#include <dirent.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -61,10 +61,18 @@ struct Stack {
   /// a stalled process then costs data, not time.
   Stack(const std::string& name, int domain, bool real_time = false) : out(testing::TempDir() + "/" + name) {
     fs::remove_all(out);
-    std::vector<std::string> argv{
-        nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml", "--set",
-        "scenario=smoke", "--set", "rate=2", "--set", "out=" + out, "--set", "domain=" + std::to_string(domain),
-        "--timeout", "120"};
+    std::vector<std::string> argv{nr5g::test::bin("nr5g_launch"),
+                                  std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/experiment.yaml",
+                                  "--set",
+                                  "scenario=smoke",
+                                  "--set",
+                                  "rate=2",
+                                  "--set",
+                                  "out=" + out,
+                                  "--set",
+                                  "domain=" + std::to_string(domain),
+                                  "--timeout",
+                                  "120"};
     if (real_time) argv.insert(argv.end(), {"--set", "lockstep=", "--set", "hold=0", "--set", "follow="});
     launcher = std::make_unique<nr5g::test::Process>(argv);
   }
@@ -78,11 +86,11 @@ struct LocalizationProbe {
   std::vector<int64_t> stamps;
   std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimateBatch>> r;
   explicit LocalizationProbe(nr5g::dds::Participant& p) {
-    r = p.batch_reader<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization,
-                                          [this](const nr5g::msg::PoseEstimate& s, const nr5g::dds::ReceiveInfo&) {
-                                            std::lock_guard<std::mutex> lock(m);
-                                            stamps.push_back(s.header().stamp_ns());
-                                          });
+    r = p.batch_reader<nr5g::msg::PoseEstimateBatch>(
+        nr5g::dds::topic::kLocalization, [this](const nr5g::msg::PoseEstimate& s, const nr5g::dds::ReceiveInfo&) {
+          std::lock_guard<std::mutex> lock(m);
+          stamps.push_back(s.header().stamp_ns());
+        });
   }
   int64_t last() {
     std::lock_guard<std::mutex> lock(m);
@@ -103,8 +111,7 @@ TEST(restart_factor_graph, Kill9MidRunTheLauncherRestartsItAndLocalizationResume
   nr5g::dds::Participant p("fault_probe", on_domain(domain));
   LocalizationProbe loc(p);
   Stack stack("restart_factor_graph", domain);
-  ASSERT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 25'000'000'000; }, 90s))
-      << stack.launcher->output();
+  ASSERT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 25'000'000'000; }, 90s)) << stack.launcher->output();
   const pid_t fg = stack.pid_of("factor_graph");
   ASSERT_GT(fg, 0);
   const int64_t killed_at = loc.last();
@@ -147,8 +154,7 @@ TEST(fallback_ue_receiver, StoppedReceiverMakesFactorGraphCoastFlagDegradedAndRe
   // Real time: in lockstep the world would wait for the stopped receiver
   // (and robot_sim would say so), which is not the fault under test.
   Stack stack("fallback_ue_receiver", domain, true);
-  ASSERT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 20'000'000'000; }, 90s))
-      << stack.launcher->output();
+  ASSERT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 20'000'000'000; }, 90s)) << stack.launcher->output();
   const pid_t ue = stack.pid_of("ue_receiver");
   ASSERT_GT(ue, 0);
   const int64_t stopped_at = loc.last();
@@ -166,17 +172,16 @@ TEST(fallback_ue_receiver, StoppedReceiverMakesFactorGraphCoastFlagDegradedAndRe
     EXPECT_NE(seq.find("running degraded running"), std::string::npos) << seq;
   }
   int64_t max_gap = 0;
-  for (std::size_t i = 1; i < loc.stamps.size(); ++i)
-    max_gap = std::max(max_gap, loc.stamps[i] - loc.stamps[i - 1]);
+  for (std::size_t i = 1; i < loc.stamps.size(); ++i) max_gap = std::max(max_gap, loc.stamps[i] - loc.stamps[i - 1]);
   EXPECT_LE(max_gap, 5'000'000) << "the 200 Hz output never stops";
   const auto gt = nr5g::eval::read_tum(stack.out + "/smoke/ground_truth.tum");
   const auto est = nr5g::eval::read_tum(stack.out + "/smoke/default/localization.tum");
   const auto during = nr5g::eval::error_2d(gt, est, stopped_at, resumed_at);
   const auto after = nr5g::eval::error_2d(gt, est, resumed_at + 3'000'000'000);
-  std::printf("ue_receiver stopped t = %.2f .. %.2f s: localization 2D RMSE %.4f m while coasting, %.4f m from 3 s "
-              "after\n",
-              1e-9 * static_cast<double>(stopped_at), 1e-9 * static_cast<double>(resumed_at), during.rmse_m,
-              after.rmse_m);
+  std::printf(
+      "ue_receiver stopped t = %.2f .. %.2f s: localization 2D RMSE %.4f m while coasting, %.4f m from 3 s "
+      "after\n",
+      1e-9 * static_cast<double>(stopped_at), 1e-9 * static_cast<double>(resumed_at), during.rmse_m, after.rmse_m);
   EXPECT_LT(during.rmse_m, 1.0) << "bounded on IMU and odometry";
   EXPECT_LT(after.rmse_m, 0.05) << "recovered";
 }
@@ -241,11 +246,11 @@ const RemRun& rem_run() {
   // The late joiner: a second reader, 4 s after the restart began.
   std::this_thread::sleep_for(4s);
   std::mutex lm;
-  auto late_r = p.reader<nr5g::msg::RadioMapTile>(
-      nr5g::dds::topic::kRadioMap, [&](const nr5g::msg::RadioMapTile& t, const nr5g::dds::ReceiveInfo&) {
-        std::lock_guard<std::mutex> lock(lm);
-        record(run.late, t);
-      });
+  auto late_r = p.reader<nr5g::msg::RadioMapTile>(nr5g::dds::topic::kRadioMap,
+                                                  [&](const nr5g::msg::RadioMapTile& t, const nr5g::dds::ReceiveInfo&) {
+                                                    std::lock_guard<std::mutex> lock(lm);
+                                                    record(run.late, t);
+                                                  });
   std::this_thread::sleep_for(1s);
   {
     // What the first reader holds now, to compare the late joiner with.
@@ -272,9 +277,10 @@ TEST(restart_rem_mapper, Kill9RestartReloadsThePersistedMapAndLosesNothingItHadP
   EXPECT_NE(run.log.find("reloaded"), std::string::npos) << run.log;
   ASSERT_FALSE(run.before_kill.empty());
   ASSERT_FALSE(run.after_restart.empty()) << "the restarted mapper published nothing";
-  std::printf("rem_mapper killed: first tile of the restarted mapper %.2f s (wall) later; %zu tiles before, %zu "
-              "after\n",
-              run.restart_wall_s, run.before_kill.size(), run.after_restart.size());
+  std::printf(
+      "rem_mapper killed: first tile of the restarted mapper %.2f s (wall) later; %zu tiles before, %zu "
+      "after\n",
+      run.restart_wall_s, run.before_kill.size(), run.after_restart.size());
   std::size_t measured = 0;
   for (const auto& [key, before] : run.before_kill) {
     const auto it = run.after_restart.find(key);

@@ -31,7 +31,7 @@ TEST(EpochScheduler, YieldsEveryEpochOnceWithInterpolatedAntenna) {
     EXPECT_EQ(all[i].epoch_index, static_cast<int64_t>(i));
     EXPECT_EQ(all[i].stamp_ns, static_cast<int64_t>(i) * period);
     EXPECT_NEAR(all[i].p_AinW.x(), static_cast<double>(all[i].stamp_ns) * 1e-9, 1e-9);  // 1 m/s
-    EXPECT_NEAR(all[i].p_AinW.z(), 1.0, 1e-12);  // lever arm
+    EXPECT_NEAR(all[i].p_AinW.z(), 1.0, 1e-12);                                         // lever arm
   }
 }
 

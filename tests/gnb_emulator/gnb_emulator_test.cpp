@@ -61,7 +61,7 @@ TEST(GnbEmulator, OutageSilencesEveryGnb) {
 
 TEST(GnbEmulator, NlosZoneAddsExcessDelayAndLoss) {
   GnbEmulator emu = make("field_fr1.yaml");
-  const auto in = emu.observe(0, 0, 0, {0, 0, 1});  // gNB 1 listed in the barn zone
+  const auto in = emu.observe(0, 0, 0, {0, 0, 1});     // gNB 1 listed in the barn zone
   const auto other = emu.observe(1, 0, 0, {0, 0, 1});  // gNB 2 not listed
   ASSERT_TRUE(in && other);
   EXPECT_TRUE(in->truth.nlos);
@@ -71,8 +71,8 @@ TEST(GnbEmulator, NlosZoneAddsExcessDelayAndLoss) {
 }
 
 TEST(GnbEmulator, MeasurementModeDrawsToaWithTheBound) {
-  const config::Node root = radio::test::scenario("paper_fr1.yaml")
-                                .merged_with(config::Node::from_string("channel: {mode: measurement}"));
+  const config::Node root =
+      radio::test::scenario("paper_fr1.yaml").merged_with(config::Node::from_string("channel: {mode: measurement}"));
   const radio::RadioConfig radio = radio::parse_radio(root);
   GnbEmulator emu(radio, radio::parse_cells(root, radio), parse_channel(root));
   const auto o = emu.observe(0, 3, 0, {0, 0, 1});

@@ -39,8 +39,9 @@ TEST(StackFile, SubstitutesVariablesAndOverrides) {
 }
 
 TEST(StackFile, VariablesMayUseSourceAndBin) {
-  const auto path = write_stack("vv.yaml", "name: t\nvars: {cfg: '${source}/x.xml'}\nprocesses:\n"
-                                           "  - {name: a, command: [a, '${cfg}']}\n");
+  const auto path = write_stack("vv.yaml",
+                                "name: t\nvars: {cfg: '${source}/x.xml'}\nprocesses:\n"
+                                "  - {name: a, command: [a, '${cfg}']}\n");
   EXPECT_EQ(nr5g::launch::load_stack(path, {}, "/src", "/bin").processes[0].command[1], "/src/x.xml");
   EXPECT_EQ(nr5g::launch::load_stack(path, {{"cfg", "/other.xml"}}, "/src", "/bin").processes[0].command[1],
             "/other.xml");
@@ -59,8 +60,9 @@ TEST(StackFile, OverrideOfUndeclaredVariableIsRejected) {
 }
 
 TEST(StackFile, DuplicateNamesAndUnknownKeysAreRejected) {
-  EXPECT_NE(load_error(write_stack("dup.yaml", "name: t\nprocesses:\n  - {name: a, command: [a]}\n"
-                                               "  - {name: a, command: [b]}\n"))
+  EXPECT_NE(load_error(write_stack("dup.yaml",
+                                   "name: t\nprocesses:\n  - {name: a, command: [a]}\n"
+                                   "  - {name: a, command: [b]}\n"))
                 .find("appears twice"),
             std::string::npos);
   EXPECT_NE(load_error(write_stack("unk.yaml", "name: t\nprocesses:\n  - {name: a, command: [a], restrat: x}\n"))
@@ -119,10 +121,10 @@ TEST(Launcher, RestartsOnFailureUpToTheLimit) {
 TEST(Launcher, ScenarioEndStopsStackAndGroundTruthIsComplete) {
   const std::string out_dir = testing::TempDir() + "/launch_run";
   std::filesystem::remove_all(out_dir);
-  const auto [code, out] = nr5g::test::run(
-      {nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/sim.yaml", "--set",
-       "scenario=smoke", "--set", "rate=20", "--set", "out=" + out_dir, "--set", "domain=111"},
-      {}, std::chrono::seconds(90));
+  const auto [code, out] =
+      nr5g::test::run({nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/sim.yaml",
+                       "--set", "scenario=smoke", "--set", "rate=20", "--set", "out=" + out_dir, "--set", "domain=111"},
+                      {}, std::chrono::seconds(90));
   ASSERT_EQ(code, 0) << out;
   std::ifstream in(out_dir + "/smoke/ground_truth.tum");
   ASSERT_TRUE(in.good()) << out;

@@ -138,9 +138,10 @@ void print_stats(const char* label, const DirectionStats& s, unsigned drops) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("nr5g_link_emulator: bridge two interfaces at layer 2 with netem-like delay, jitter and loss "
-               "(test helper; root)",
-               "nr5g_link_emulator");
+  CLI::App app(
+      "nr5g_link_emulator: bridge two interfaces at layer 2 with netem-like delay, jitter and loss "
+      "(test helper; root)",
+      "nr5g_link_emulator");
   Port a, b;
   double delay_ms = 0, jitter_ms = 0, loss_pct = 0;
   std::string distribution = "uniform";
@@ -218,10 +219,11 @@ int main(int argc, char** argv) {
   const std::string label[2] = {a.name + "->" + b.name, b.name + "->" + a.name};
   DelayLine<Frame> line[2];  // line[d]: frames read on port d, to be written on port 1 - d
   DirectionStats stats[2];
-  std::printf("link_emulator ready: %s <-> %s delay %.3f ms jitter %.3f ms (%s) loss %.3f %% reorder %s seed %llu "
-              "limit %zu realtime %d\n",
-              a.name.c_str(), b.name.c_str(), delay_ms, jitter_ms, distribution.c_str(), loss_pct,
-              cfg.reorder ? "on" : "off", static_cast<unsigned long long>(seed), limit, realtime);
+  std::printf(
+      "link_emulator ready: %s <-> %s delay %.3f ms jitter %.3f ms (%s) loss %.3f %% reorder %s seed %llu "
+      "limit %zu realtime %d\n",
+      a.name.c_str(), b.name.c_str(), delay_ms, jitter_ms, distribution.c_str(), loss_pct, cfg.reorder ? "on" : "off",
+      static_cast<unsigned long long>(seed), limit, realtime);
   std::fflush(stdout);
 
   // 64 KiB frames at most (a GSO frame, should one come by) plus the header.
@@ -249,8 +251,8 @@ int main(int argc, char** argv) {
       for (int n = 0; n < 256; ++n) {
         sockaddr_ll from{};
         socklen_t from_len = sizeof from;
-        const ssize_t len = recvfrom(port[d]->fd, buf.data(), buf.size(), MSG_DONTWAIT,
-                                     reinterpret_cast<sockaddr*>(&from), &from_len);
+        const ssize_t len =
+            recvfrom(port[d]->fd, buf.data(), buf.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &from_len);
         if (len < 0) break;
         if (from.sll_pkttype == PACKET_OUTGOING) continue;  // our own write: never forward it back
         const int64_t now = mono_ns();
@@ -279,8 +281,8 @@ int main(int argc, char** argv) {
         const int64_t now = mono_ns();
         if (sent != static_cast<ssize_t>(frame.bytes.size())) {
           if (stats[d].send_errors++ == 0)
-            std::fprintf(stderr, "link_emulator: send on %s: %s (first of these; counted)\n",
-                         port[1 - d]->name.c_str(), sent < 0 ? std::strerror(errno) : "short write");
+            std::fprintf(stderr, "link_emulator: send on %s: %s (first of these; counted)\n", port[1 - d]->name.c_str(),
+                         sent < 0 ? std::strerror(errno) : "short write");
           continue;
         }
         ++stats[d].forwarded;
@@ -304,12 +306,12 @@ int main(int argc, char** argv) {
     total.overflow += stats[d].overflow;
     total.send_errors += stats[d].send_errors;
   }
-  std::printf("link_emulator total received %llu forwarded %llu dropped %llu (%.3f %%) overflow %llu send_errors %llu "
-              "waiting_at_exit %zu\n",
-              static_cast<unsigned long long>(total.received), static_cast<unsigned long long>(total.forwarded),
-              static_cast<unsigned long long>(total.dropped),
-              100.0 * static_cast<double>(total.dropped) / static_cast<double>(std::max<uint64_t>(1, total.received)),
-              static_cast<unsigned long long>(total.overflow), static_cast<unsigned long long>(total.send_errors),
-              waiting);
+  std::printf(
+      "link_emulator total received %llu forwarded %llu dropped %llu (%.3f %%) overflow %llu send_errors %llu "
+      "waiting_at_exit %zu\n",
+      static_cast<unsigned long long>(total.received), static_cast<unsigned long long>(total.forwarded),
+      static_cast<unsigned long long>(total.dropped),
+      100.0 * static_cast<double>(total.dropped) / static_cast<double>(std::max<uint64_t>(1, total.received)),
+      static_cast<unsigned long long>(total.overflow), static_cast<unsigned long long>(total.send_errors), waiting);
   return 0;
 }

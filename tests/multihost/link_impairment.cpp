@@ -13,9 +13,12 @@ std::string validate(const ImpairmentConfig& c) {
 }
 
 bool parse_distribution(const std::string& s, JitterDistribution& d) {
-  if (s == "uniform") d = JitterDistribution::kUniform;
-  else if (s == "normal") d = JitterDistribution::kNormal;
-  else return false;
+  if (s == "uniform")
+    d = JitterDistribution::kUniform;
+  else if (s == "normal")
+    d = JitterDistribution::kNormal;
+  else
+    return false;
   return true;
 }
 

@@ -22,8 +22,8 @@
 // and k.
 #pragma once
 
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <utility>

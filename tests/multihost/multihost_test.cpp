@@ -113,14 +113,21 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
   const std::string dom = std::to_string(domain);
 
   std::vector<std::string> common{"--set", "scenario=smoke", "--set", "domain=" + dom, "--set", "wait_timeout=45"};
-  std::vector<std::string> mec_args{nr5g::test::bin("nr5g_launch"), src + "/deploy/stacks/mec_host.yaml",
-                                    "--set", "local_address=" + h.mec_ip, "--set", "peer_address=" + h.robot_ip,
-                                    "--set", "out=" + mec_dir + "/out", "--log-dir", mec_dir + "/logs",
-                                    "--set", std::string("with_rem_mapper=") + (have_rem_mapper ? "true" : "false")};
-  std::vector<std::string> robot_args{nr5g::test::bin("nr5g_launch"), src + "/deploy/stacks/robot_host.yaml",
-                                      "--set", "local_address=" + h.robot_ip, "--set", "peer_address=" + h.mec_ip,
-                                      "--set", "out=" + robot_dir + "/out", "--log-dir", robot_dir + "/logs",
-                                      "--set", "rate=5",
+  std::vector<std::string> mec_args{nr5g::test::bin("nr5g_launch"),
+                                    src + "/deploy/stacks/mec_host.yaml",
+                                    "--set",
+                                    "local_address=" + h.mec_ip,
+                                    "--set",
+                                    "peer_address=" + h.robot_ip,
+                                    "--set",
+                                    "out=" + mec_dir + "/out",
+                                    "--log-dir",
+                                    mec_dir + "/logs",
+                                    "--set",
+                                    std::string("with_rem_mapper=") + (have_rem_mapper ? "true" : "false")};
+  std::vector<std::string> robot_args{nr5g::test::bin("nr5g_launch"), src + "/deploy/stacks/robot_host.yaml", "--set",
+                                      "local_address=" + h.robot_ip, "--set", "peer_address=" + h.mec_ip, "--set",
+                                      "out=" + robot_dir + "/out", "--log-dir", robot_dir + "/logs", "--set", "rate=5",
                                       // the probes: nr5g/imu on the MEC, nr5g/localization on the robot
                                       "--set", "imu_readers=3",
                                       // robot_sim starts once the MEC's probe has matched it too, like
@@ -139,8 +146,15 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
   const std::string mec_xml = mec_dir + "/logs/run/dds_mec.xml";
   const std::string robot_xml = robot_dir + "/logs/run/dds_robot.xml";
   auto probe_args = [&](const std::string& xml, std::vector<std::string> topics, const std::string& name) {
-    std::vector<std::string> v{nr5g::test::bin("nr5g_topic_probe"), "--dds-profiles", xml, "--dds-participant",
-                               "nr5g_multihost", "--domain", dom, "--name", name};
+    std::vector<std::string> v{nr5g::test::bin("nr5g_topic_probe"),
+                               "--dds-profiles",
+                               xml,
+                               "--dds-participant",
+                               "nr5g_multihost",
+                               "--domain",
+                               dom,
+                               "--name",
+                               name};
     for (auto& t : topics) v.insert(v.end(), {"--topic", t});
     return v;
   };
@@ -158,7 +172,8 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
 
   const auto t_robot = std::chrono::steady_clock::now();
   Process robot(in_ns(h.robot_ns, robot_args));
-  ASSERT_TRUE(nr5g::test::eventually([&] { return fs::exists(robot_xml) || !robot.running(); }, std::chrono::seconds(10)))
+  ASSERT_TRUE(
+      nr5g::test::eventually([&] { return fs::exists(robot_xml) || !robot.running(); }, std::chrono::seconds(10)))
       << robot.output();
   Process robot_probe(in_ns(h.robot_ns, probe_args(robot_xml, {"nr5g/localization"}, "robot_probe")));
 
@@ -212,12 +227,13 @@ void run_stacks(const Hosts& h, Discovery mode, const std::string& tag, int doma
   if (fs::exists(mec_results + "/ground_truth.tum") && fs::exists(mec_results + "/default/localization.tum"))
     r.loc_error = nr5g::eval::error_2d(nr5g::eval::read_tum(mec_results + "/ground_truth.tum"),
                                        nr5g::eval::read_tum(mec_results + "/default/localization.tum"));
-  std::printf("[ multihost ] %s: imu delivered across the link %ld / %d = %.4f; localization on the robot %ld, "
-              "recorded on the MEC %zu; ground truth on the MEC %ld; radio map tiles on the MEC %ld (%s); "
-              "all readers matched %.2f s after the robot stack started; robot stack %.1f s; test %.1f s\n",
-              tag.c_str(), imu.samples, kImuSamples, imu_fraction, loc.samples, eval_loc, gt.samples, map.instances,
-              have_rem_mapper ? "rem_mapper running" : "rem_mapper not built", matched_s, robot_s,
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_test).count());
+  std::printf(
+      "[ multihost ] %s: imu delivered across the link %ld / %d = %.4f; localization on the robot %ld, "
+      "recorded on the MEC %zu; ground truth on the MEC %ld; radio map tiles on the MEC %ld (%s); "
+      "all readers matched %.2f s after the robot stack started; robot stack %.1f s; test %.1f s\n",
+      tag.c_str(), imu.samples, kImuSamples, imu_fraction, loc.samples, eval_loc, gt.samples, map.instances,
+      have_rem_mapper ? "rem_mapper running" : "rem_mapper not built", matched_s, robot_s,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_test).count());
   testing::Test::RecordProperty("imu_fraction", std::to_string(imu_fraction));
   testing::Test::RecordProperty("matched_s", std::to_string(matched_s));
 
@@ -302,9 +318,11 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 void expect_every_process_stayed_up(const std::string& out, const std::vector<std::string>& names,
                                     const std::string& host) {
   for (const auto& name : names) {
-    EXPECT_EQ(count_of(out, "launch] started " + name + " (pid "), 1u) << host << ": " << name << " restarted?\n" << out;
+    EXPECT_EQ(count_of(out, "launch] started " + name + " (pid "), 1u) << host << ": " << name << " restarted?\n"
+                                                                       << out;
     EXPECT_EQ(count_of(out, "launch] " + name + ": exit code 0,"), 1u) << host << ": " << name << " did not stop "
-                                                                            << "cleanly\n" << out;
+                                                                       << "cleanly\n"
+                                                                       << out;
   }
   std::istringstream lines(out);
   for (std::string l; std::getline(lines, l);) {
@@ -323,14 +341,19 @@ struct LinkRun {
 
 /// The two-host stack with nr5g_link_emulator bridging the link namespace,
 /// `impairment` its options (none: a transparent bridge).
-void run_through_link(const NetnsLink& net, const std::vector<std::string>& impairment,
-                      const std::string& tag, int domain, double min_delivered, LinkRun& out) {
+void run_through_link(const NetnsLink& net, const std::vector<std::string>& impairment, const std::string& tag,
+                      int domain, double min_delivered, LinkRun& out) {
   // SCHED_FIFO: beside the two stacks on two cores the emulator would
   // otherwise send frames up to 250 ms after their time (measured; mean
   // +1.2 to +7.6 ms over the sampled delay), i.e. impair the link far more
   // than asked. netem runs in the kernel and has no such problem.
-  std::vector<std::string> emu_args{nr5g::test::bin("nr5g_link_emulator"), "--a", NetnsLink::robot_side(), "--b",
-                                    NetnsLink::mec_side(), "--realtime", "10"};
+  std::vector<std::string> emu_args{nr5g::test::bin("nr5g_link_emulator"),
+                                    "--a",
+                                    NetnsLink::robot_side(),
+                                    "--b",
+                                    NetnsLink::mec_side(),
+                                    "--realtime",
+                                    "10"};
   emu_args.insert(emu_args.end(), impairment.begin(), impairment.end());
   Process emulator(in_ns(net.link(), emu_args));
   ASSERT_TRUE(nr5g::test::eventually(
@@ -338,8 +361,8 @@ void run_through_link(const NetnsLink& net, const std::vector<std::string>& impa
       std::chrono::seconds(10)))
       << emulator.output();
   ASSERT_TRUE(emulator.running()) << emulator.output();
-  run_stacks(Hosts{net.robot(), net.mec(), net.robot_ip(), net.mec_ip()}, Discovery::kUnicast, tag, domain,
-             out.stacks, min_delivered);
+  run_stacks(Hosts{net.robot(), net.mec(), net.robot_ip(), net.mec_ip()}, Discovery::kUnicast, tag, domain, out.stacks,
+             min_delivered);
   emulator.signal(SIGINT);
   out.emulator_code = emulator.wait(std::chrono::seconds(10));
   out.emulator_output = emulator.output();
@@ -354,9 +377,7 @@ TEST(Multihost, UnicastPeersAcrossVethDeliverLocalizationAndRadioMap) {
   run_two_hosts(Discovery::kUnicast, "uc", 1, 141);
 }
 
-TEST(DiscoveryServer, ServerOnMecDeliversLocalizationAndRadioMap) {
-  run_two_hosts(Discovery::kServer, "ds", 2, 142);
-}
+TEST(DiscoveryServer, ServerOnMecDeliversLocalizationAndRadioMap) { run_two_hosts(Discovery::kServer, "ds", 2, 142); }
 
 // Issue 13: the robot <-> MEC link with a 5G-like delay, jitter and loss.
 // This kernel has no sch_netem, so the link is a namespace of its own in
@@ -437,15 +458,15 @@ TEST(MultihostImpairedLink, RobotAndMecSurvive20msJitter1PctLoss) {
   // The localization the MEC recorded, against its ground truth.
   const auto& ce = clean.stacks.loc_error;
   const auto& ie = impaired.stacks.loc_error;
-  std::printf("[ impaired ] localization 2D RMSE on the MEC: clean %.3f mm (max %.3f mm, %zu samples, %zu fixes), "
-              "20 +- 10 ms 1 %% loss %.3f mm (max %.3f mm, %zu samples, %zu fixes); link: %ld frames, %ld dropped (%.3f %%), "
-              "sampled delay mean %.3f ms, actual mean %.3f ms max %.3f ms, sent late by at most %.3f ms; "
-              "robot stack %.1f s clean, %.1f s impaired; readers matched %.2f s / %.2f s; test %.1f s\n",
-              1e3 * ce.rmse_m, 1e3 * ce.max_m, ce.count, clean.stacks.eval_fixes, 1e3 * ie.rmse_m, 1e3 * ie.max_m,
-              ie.count, impaired.stacks.eval_fixes, received, dropped,
-              100.0 * static_cast<double>(dropped) / n, sampled_mean_ms, actual_mean_ms, actual_max_ms, late_max_ms,
-              clean.stacks.robot_s, impaired.stacks.robot_s, clean.stacks.matched_s, impaired.stacks.matched_s,
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t_test).count());
+  std::printf(
+      "[ impaired ] localization 2D RMSE on the MEC: clean %.3f mm (max %.3f mm, %zu samples, %zu fixes), "
+      "20 +- 10 ms 1 %% loss %.3f mm (max %.3f mm, %zu samples, %zu fixes); link: %ld frames, %ld dropped (%.3f %%), "
+      "sampled delay mean %.3f ms, actual mean %.3f ms max %.3f ms, sent late by at most %.3f ms; "
+      "robot stack %.1f s clean, %.1f s impaired; readers matched %.2f s / %.2f s; test %.1f s\n",
+      1e3 * ce.rmse_m, 1e3 * ce.max_m, ce.count, clean.stacks.eval_fixes, 1e3 * ie.rmse_m, 1e3 * ie.max_m, ie.count,
+      impaired.stacks.eval_fixes, received, dropped, 100.0 * static_cast<double>(dropped) / n, sampled_mean_ms,
+      actual_mean_ms, actual_max_ms, late_max_ms, clean.stacks.robot_s, impaired.stacks.robot_s, clean.stacks.matched_s,
+      impaired.stacks.matched_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_test).count());
   testing::Test::RecordProperty("rmse_clean_mm", std::to_string(1e3 * ce.rmse_m));
   testing::Test::RecordProperty("rmse_impaired_mm", std::to_string(1e3 * ie.rmse_m));
   testing::Test::RecordProperty("link_dropped", std::to_string(dropped));

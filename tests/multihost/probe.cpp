@@ -61,13 +61,15 @@ int main(int argc, char** argv) {
     for (const auto& name : topics) {
       Count& c = counts[name];
       if (name == topic::kImu.name) {
-        readers.push_back(participant.batch_reader<nr5g::msg::ImuBatch>(topic::kImu, [&c](const nr5g::msg::Imu& m, const ReceiveInfo&) {
-          c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
-        }));
+        readers.push_back(participant.batch_reader<nr5g::msg::ImuBatch>(
+            topic::kImu, [&c](const nr5g::msg::Imu& m, const ReceiveInfo&) {
+              c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
+            }));
       } else if (name == topic::kLocalization.name) {
         readers.push_back(participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
-            topic::kLocalization,
-            [&c](const nr5g::msg::PoseEstimate& m, const ReceiveInfo&) { c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0}); }));
+            topic::kLocalization, [&c](const nr5g::msg::PoseEstimate& m, const ReceiveInfo&) {
+              c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
+            }));
       } else if (name == topic::kRadioMap.name) {
         readers.push_back(participant.reader<nr5g::msg::RadioMapTile>(
             topic::kRadioMap, [&c](const nr5g::msg::RadioMapTile& m, const ReceiveInfo&) {
@@ -75,8 +77,9 @@ int main(int argc, char** argv) {
             }));
       } else if (name == topic::kGroundTruth.name) {
         readers.push_back(participant.batch_reader<nr5g::msg::GroundTruthBatch>(
-            topic::kGroundTruth,
-            [&c](const nr5g::msg::GroundTruth& m, const ReceiveInfo&) { c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0}); }));
+            topic::kGroundTruth, [&c](const nr5g::msg::GroundTruth& m, const ReceiveInfo&) {
+              c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
+            }));
       } else {
         std::cerr << "nr5g_topic_probe: topic " << name << " not supported\n";
         return 2;

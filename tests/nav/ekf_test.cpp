@@ -68,9 +68,7 @@ TEST(EkfModels, LateFixIsPredictedBackToSecondOrder) {
 }
 
 TEST(EkfModels, BodyVelocityJacobianMatchesNumeric) {
-  expect_jacobian([](const NavState& x) {
-    return body_velocity_model(x, {0.9, 0.0, 0.0}, 0.05, true, 0.05);
-  });
+  expect_jacobian([](const NavState& x) { return body_velocity_model(x, {0.9, 0.0, 0.0}, 0.05, true, 0.05); });
 }
 
 TEST(EkfModels, GravityJacobianMatchesNumeric) {
@@ -85,8 +83,7 @@ struct EkfRun {
   bool heading = false;
 };
 
-EkfRun run_ekf(uint64_t seed, double duration_s, double outlier_at_s = -1.0,
-               EkfConfig cfg = EkfConfig{}) {
+EkfRun run_ekf(uint64_t seed, double duration_s, double outlier_at_s = -1.0, EkfConfig cfg = EkfConfig{}) {
   Ekf ekf(cfg);
   test::SynthOptions o;
   o.seed = seed;
@@ -106,8 +103,7 @@ EkfRun run_ekf(uint64_t seed, double duration_s, double outlier_at_s = -1.0,
     PositionFix f;
     f.stamp_ns = e.stamp_ns;
     f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), sz * n01(rng));
-    if (outlier_at_s > 0 && std::fabs(time::to_sec(e.stamp_ns) - outlier_at_s) < 0.02)
-      f.p_inW.x() += 5.0;
+    if (outlier_at_s > 0 && std::fabs(time::to_sec(e.stamp_ns) - outlier_at_s) < 0.02) f.p_inW.x() += 5.0;
     f.cov = Eigen::Vector3d(sf * sf, sf * sf, sz * sz).asDiagonal();
     ekf.process_fix(f);
     // score after the heading initialised and settled, at the fix stamps
@@ -155,7 +151,10 @@ TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   std::normal_distribution<double> n01(0.0, 1.0);
   test::SynthSink sink;
   sink.imu = [&](const nav::ImuSample& s) {
-    if (time::to_sec(s.stamp_ns) < 20.0) ekf.process_imu(s); else imu.push_back(s);
+    if (time::to_sec(s.stamp_ns) < 20.0)
+      ekf.process_imu(s);
+    else
+      imu.push_back(s);
   };
   sink.odom = [&](const nav::OdomSample& s) {
     if (time::to_sec(s.stamp_ns) < 20.0) ekf.process_odom(s);
@@ -232,8 +231,7 @@ TEST(Ekf, TiltAtHeadingInitIsConsistentOverSeeds) {
     sink.truth = [&](const sim::TruthSample& t) { truth = t; };
     sink.imu = [&](const nav::ImuSample& s) {
       ekf.process_imu(s);
-      if (nees >= 0.0 || heading_ns < 0 || truth.stamp_ns != s.stamp_ns ||
-          time::to_sec(s.stamp_ns - heading_ns) < 0.5)
+      if (nees >= 0.0 || heading_ns < 0 || truth.stamp_ns != s.stamp_ns || time::to_sec(s.stamp_ns - heading_ns) < 0.5)
         return;
       const Eigen::Vector3d d = so3::log_R(ekf.nav().R_BtoW.transpose() * truth.q_BtoW.toRotationMatrix());
       const Eigen::Matrix2d P = ekf.covariance().block<2, 2>(kTh, kTh);
@@ -273,9 +271,9 @@ TEST(Ekf, RejectsNaNOutOfOrderAndHandlesGaps) {
   nav::ImuSample bad = s;
   bad.stamp_ns += 5'000'000;
   bad.f_B.x() = std::nan("");
-  ekf.process_imu(bad);                 // NaN
-  ekf.process_imu(s);                   // same stamp: out of order
-  s.stamp_ns += 1'500'000'000;          // 1.5 s gap
+  ekf.process_imu(bad);         // NaN
+  ekf.process_imu(s);           // same stamp: out of order
+  s.stamp_ns += 1'500'000'000;  // 1.5 s gap
   ekf.process_imu(s);
   PositionFix nanfix = f;
   nanfix.stamp_ns = s.stamp_ns;
@@ -319,7 +317,8 @@ TEST(EkfConfig, RefusesZeroOrNonsenseImuNoise) {
   }
   const auto typo = config::Node::from_string("pose_fusion:\n  gyro_noise: 1e-4\n", "t.yaml");
   EXPECT_THROW(parse_ekf_config(typo), config::ConfigError);
-  const auto ok = config::Node::from_string("pose_fusion:\n  two_d_mode: true\n  antenna_lever_arm_m: [0, 0, 0.8]\n", "t.yaml");
+  const auto ok =
+      config::Node::from_string("pose_fusion:\n  two_d_mode: true\n  antenna_lever_arm_m: [0, 0, 0.8]\n", "t.yaml");
   EXPECT_NEAR(parse_ekf_config(ok).p_AinB.z(), 0.8, 1e-12);
   const auto sig0 = config::Node::from_string("pose_fusion:\n  heading_init_max_sigma_rad: 0\n", "t.yaml");
   EXPECT_THROW(parse_ekf_config(sig0), config::ConfigError);
@@ -381,8 +380,8 @@ TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
     };
     test::run_synthetic(o, sink);
     ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading";
-    std::printf("  seed %d: heading NEES at init %.2f, error at the end %.2f deg\n", static_cast<int>(o.seed),
-                nees, err_end / kDeg);
+    std::printf("  seed %d: heading NEES at init %.2f, error at the end %.2f deg\n", static_cast<int>(o.seed), nees,
+                err_end / kDeg);
     EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
     EXPECT_LT(std::fabs(err_end), 5.0 * kDeg) << "seed " << o.seed;
     sum += nees;

@@ -28,8 +28,8 @@ struct Delivery {
   int burst = 0;               ///< > 0: fixes arrive in groups of this many, with the group's last
   double jump_at_s = -1.0;     ///< fixes from then on shifted by jump_m in x, for good
   double jump_m = 0.0;
-  double stop_at_s = -1.0;     ///< no fixes from then on
-  double odom_delay_s = 0.0;   ///< every odometry sample arrives this late
+  double stop_at_s = -1.0;    ///< no fixes from then on
+  double odom_delay_s = 0.0;  ///< every odometry sample arrives this late
 };
 
 /// One event of the synthetic stream with its arrival time.
@@ -188,8 +188,7 @@ TEST(ReplayEkf, LateFixesEndBitIdenticalToOnTime) {
         "inputs re-run per replay, ~%.0f us extra per replay\n",
         delay, late.rmse_2d, ratio, late.heading_at_s, static_cast<unsigned long>(late.stats.replays),
         static_cast<double>(late.stats.replayed_imu) / static_cast<double>(late.stats.replays),
-        static_cast<double>(late.stats.replayed_measurements) / static_cast<double>(late.stats.replays),
-        us_per_replay);
+        static_cast<double>(late.stats.replayed_measurements) / static_cast<double>(late.stats.replays), us_per_replay);
     SCOPED_TRACE(delay);
     expect_same_final_state(on_time, late);
     EXPECT_EQ(late.counters.get(Stream::Fix, Reason::TooOld), 0u);

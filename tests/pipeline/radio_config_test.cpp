@@ -29,8 +29,7 @@ config::Node with(const std::string& file, const std::string& overlay) {
 }  // namespace
 
 TEST(RadioConfig, AllScenarioSnippetsParse) {
-  for (const char* f : {"paper_fr1.yaml", "paper_fr2.yaml", "field_fr1.yaml",
-                        "field_fr2.yaml", "smoke.yaml"})
+  for (const char* f : {"paper_fr1.yaml", "paper_fr2.yaml", "field_fr1.yaml", "field_fr2.yaml", "smoke.yaml"})
     EXPECT_EQ(error_of(radio::test::scenario(f)), "") << f;
   const config::Node fr2 = radio::test::scenario("paper_fr2.yaml");
   const radio::RadioConfig r = radio::parse_radio(fr2);

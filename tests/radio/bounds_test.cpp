@@ -12,8 +12,7 @@ TEST(ToaBound, FlatPrsSpectrumMatchesBriefTable) {
   const double beta = rms_bandwidth_hz(res, num);
   EXPECT_NEAR(beta, num.bandwidth_hz() / std::sqrt(12.0), 1e-3 * beta);
   const double expected[] = {1.23, 0.39, 0.12, 0.039};  // radio.md, 95 MHz row
-  for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(range_crlb_m(beta, db_to_linear(10.0 * i)), expected[i], 0.03 * expected[i]);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(range_crlb_m(beta, db_to_linear(10.0 * i)), expected[i], 0.03 * expected[i]);
   PrsResource fr2;
   fr2.n_prb = 264;
   const double b2 = rms_bandwidth_hz(fr2, make_numerology(120, 4096, 264, 29.5e9));

@@ -46,8 +46,8 @@ TEST(PathLoss, LosProbabilities) {
 }
 
 TEST(PathLoss, ModelNamesRoundTrip) {
-  for (auto m : {PathLossModel::Eq13, PathLossModel::UmaLos, PathLossModel::UmaNlos,
-                 PathLossModel::RmaLos, PathLossModel::RmaNlos})
+  for (auto m : {PathLossModel::Eq13, PathLossModel::UmaLos, PathLossModel::UmaNlos, PathLossModel::RmaLos,
+                 PathLossModel::RmaNlos})
     EXPECT_EQ(path_loss_model_from_string(to_string(m)), m);
   EXPECT_THROW(path_loss_model_from_string("uma"), std::invalid_argument);
 }

@@ -29,9 +29,8 @@ std::vector<int> spec_gold(uint32_t c_init, std::size_t m_pn) {
 // §7.4.1.7.2 with plain integer arithmetic.
 uint32_t spec_c_init(uint32_t n_id, uint32_t slot, uint32_t l) {
   const unsigned long long two22 = 4194304ull, two10 = 1024ull, two31 = 2147483648ull;
-  const unsigned long long v = two22 * (n_id / 1024) +
-                               two10 * (14ull * slot + l + 1) * (2ull * (n_id % 1024) + 1) +
-                               (n_id % 1024);
+  const unsigned long long v =
+      two22 * (n_id / 1024) + two10 * (14ull * slot + l + 1) * (2ull * (n_id % 1024) + 1) + (n_id % 1024);
   return static_cast<uint32_t>(v % two31);
 }
 
@@ -42,10 +41,14 @@ int spec_k_prime(int comb, int s) {
   static const int t6[12] = {0, 3, 1, 4, 2, 5, 0, 3, 1, 4, 2, 5};
   static const int t12[12] = {0, 6, 3, 9, 1, 7, 4, 10, 2, 8, 5, 11};
   switch (comb) {
-    case 2: return t2[s];
-    case 4: return t4[s];
-    case 6: return t6[s];
-    default: return t12[s];
+    case 2:
+      return t2[s];
+    case 4:
+      return t4[s];
+    case 6:
+      return t6[s];
+    default:
+      return t12[s];
   }
 }
 
@@ -115,11 +118,10 @@ TEST(PrsMapping, MatchesSpecDefinition) {
 }
 
 TEST(PrsMapping, ValidCombSymbolTable) {
-  const std::set<std::pair<int, int>> valid = {{2, 2}, {2, 4}, {2, 6}, {2, 12}, {4, 4},
+  const std::set<std::pair<int, int>> valid = {{2, 2},  {2, 4}, {2, 6},  {2, 12}, {4, 4},
                                                {4, 12}, {6, 6}, {6, 12}, {12, 12}};
   for (int k = 1; k <= 12; ++k)
-    for (int l = 1; l <= 12; ++l)
-      EXPECT_EQ(is_valid_comb_symbols(k, l), valid.count({k, l}) == 1) << k << "," << l;
+    for (int l = 1; l <= 12; ++l) EXPECT_EQ(is_valid_comb_symbols(k, l), valid.count({k, l}) == 1) << k << "," << l;
 }
 
 TEST(PrsMapping, RejectsInvalidCombSymbolsNamingTheProblem) {

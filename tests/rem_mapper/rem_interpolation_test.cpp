@@ -32,8 +32,7 @@ Scores run(Interpolator interp, uint64_t seed) {
     for (double x = -90; x <= 90; x += 0.5)
       for (std::size_t i = 0; i < s.cells.size(); ++i) {
         const auto& c = s.cells[i];
-        map.add(c.gnb_id, {x, y, 1},
-                test::emulator_rssi_dbm(s, c, x, y, 1.0) + sf[i].at(x, y) + 2.0 * n01(rng));
+        map.add(c.gnb_id, {x, y, 1}, test::emulator_rssi_dbm(s, c, x, y, 1.0) + sf[i].at(x, y) + 2.0 * n01(rng));
       }
   // Held-out cells: between the rows (centre 7.5 m from the nearest row),
   // inside the swept x range.
@@ -68,10 +67,10 @@ TEST(RemInterpolation, IdwAndKrigingBeatThePriorAtHeldOutCells) {
   for (uint64_t seed : {1u, 2u, 3u}) {
     const Scores k = run(Interpolator::Kriging, seed);
     const Scores w = run(Interpolator::Idw, seed);
-    std::printf("seed %llu: held-out RMSE prior %.2f dB, IDW %.2f dB, kriging %.2f dB "
-                "(kriging NEES %.2f, IDW %.2f, %d cells)\n",
-                static_cast<unsigned long long>(seed), k.rmse_prior, w.rmse_map, k.rmse_map,
-                k.nees, w.nees, k.n);
+    std::printf(
+        "seed %llu: held-out RMSE prior %.2f dB, IDW %.2f dB, kriging %.2f dB "
+        "(kriging NEES %.2f, IDW %.2f, %d cells)\n",
+        static_cast<unsigned long long>(seed), k.rmse_prior, w.rmse_map, k.rmse_map, k.nees, w.nees, k.n);
     EXPECT_GT(k.rmse_prior, 2.0);
     EXPECT_LT(w.rmse_map, 0.8 * w.rmse_prior);
     EXPECT_LT(k.rmse_map, 0.7 * k.rmse_prior);

@@ -1,7 +1,7 @@
 // REM layers: the prior equals the emulator's deterministic RSSI, input
 // validation, tiles, exports, the BEB's pose buffer and solve cadence.
-#include "nr5g/common/scenario.hpp"
 #include <gtest/gtest.h>
+#include "nr5g/common/scenario.hpp"
 
 #include <cstring>
 #include <filesystem>
@@ -19,8 +19,7 @@ bool same_tile(const TileView& a, const TileView& b) {
   return a.width == b.width && a.height == b.height && a.x0 == b.x0 && a.y0 == b.y0 &&
          a.mean_dbm.size() == b.mean_dbm.size() &&
          std::memcmp(a.mean_dbm.data(), b.mean_dbm.data(), a.mean_dbm.size() * 4) == 0 &&
-         std::memcmp(a.var_db2.data(), b.var_db2.data(), a.var_db2.size() * 4) == 0 &&
-         a.count == b.count;
+         std::memcmp(a.var_db2.data(), b.var_db2.data(), a.var_db2.size() * 4) == 0 && a.count == b.count;
 }
 
 }  // namespace
@@ -77,9 +76,7 @@ TEST(RadioMap, NoiseFreeFieldEqualsTheModelAndVarianceShrinksWhereMeasured) {
       const double x = u(rng), y = u(rng);
       pts.emplace_back(x, y);
       for (const auto& c : s.cells)
-        ASSERT_EQ(map.add(c.gnb_id, {x, y, 0.0},
-                          test::emulator_rssi_dbm(s, c, x, y, s.cfg.ue_height_m)),
-                  Reject::None);
+        ASSERT_EQ(map.add(c.gnb_id, {x, y, 0.0}, test::emulator_rssi_dbm(s, c, x, y, s.cfg.ue_height_m)), Reject::None);
     }
     const GridSpec& g = map.grid();
     double worst = 0.0;
@@ -90,9 +87,8 @@ TEST(RadioMap, NoiseFreeFieldEqualsTheModelAndVarianceShrinksWhereMeasured) {
           double var = 0;
           uint32_t n = 0;
           const double m = map.cell_mean_dbm(c.gnb_id, ix, iy, &var, &n);
-          worst = std::max(worst, std::abs(m - test::emulator_rssi_dbm(s, c, g.cell_x_m(ix),
-                                                                        g.cell_y_m(iy),
-                                                                        s.cfg.ue_height_m)));
+          worst = std::max(
+              worst, std::abs(m - test::emulator_rssi_dbm(s, c, g.cell_x_m(ix), g.cell_y_m(iy), s.cfg.ue_height_m)));
           if (n > 0) {
             ++measured;
             if (var < 0.5 * map.prior_var_db2(c.gnb_id)) ++shrunk;
@@ -104,11 +100,11 @@ TEST(RadioMap, NoiseFreeFieldEqualsTheModelAndVarianceShrinksWhereMeasured) {
     // The bilinear prediction off the cell centres is the model too.
     for (int i = 0; i < 50; ++i) {
       const auto& c = s.cells[static_cast<std::size_t>(i % 5)];
-      EXPECT_NEAR(map.predict_dbm(c.gnb_id, pts[static_cast<std::size_t>(i)].first,
-                                  pts[static_cast<std::size_t>(i)].second),
-                  test::emulator_rssi_dbm(s, c, pts[static_cast<std::size_t>(i)].first,
-                                          pts[static_cast<std::size_t>(i)].second, s.cfg.ue_height_m),
-                  1e-9);
+      EXPECT_NEAR(
+          map.predict_dbm(c.gnb_id, pts[static_cast<std::size_t>(i)].first, pts[static_cast<std::size_t>(i)].second),
+          test::emulator_rssi_dbm(s, c, pts[static_cast<std::size_t>(i)].first, pts[static_cast<std::size_t>(i)].second,
+                                  s.cfg.ue_height_m),
+          1e-9);
     }
     EXPECT_EQ(map.counters().accepted, 2000u * 5u);
   }
@@ -155,7 +151,7 @@ TEST(RadioMap, TracksDirtyTilesAndCutsTheGridIntoTiles) {
   RadioMap map(s.cfg, s.radio, s.cells);
   const GridSpec& g = map.grid();
   ASSERT_EQ(g.width, 40u);
-  ASSERT_EQ(g.tiles_x(), 3u);  // 16 + 16 + 8
+  ASSERT_EQ(g.tiles_x(), 3u);                         // 16 + 16 + 8
   EXPECT_EQ(map.take_dirty_tiles().size(), 5u * 9u);  // all new at start
   EXPECT_TRUE(map.take_dirty_tiles().empty());
   // A measurement in the middle of tile (1, 1), far from its edges.
@@ -271,8 +267,7 @@ TEST(RemMapper, PaperProfileSolvesAtRssiPoseHzDefaultEveryEpoch) {
       bem.add_localization(t, {0.1 * k, 0, 0}, Eigen::Quaterniond::Identity());
       RssiEpoch e;
       e.stamp_ns = t;
-      for (const auto& c : s.cells)
-        e.rss.push_back({c.gnb_id, test::emulator_rssi_dbm(s, c, 0.1 * k, 0, 1)});
+      for (const auto& c : s.cells) e.rss.push_back({c.gnb_id, test::emulator_rssi_dbm(s, c, 0.1 * k, 0, 1)});
       const auto f = bem.add_epoch(e);
       if (f) {
         ++fixes;

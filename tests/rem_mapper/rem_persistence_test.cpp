@@ -20,8 +20,7 @@ void fill(RadioMap& map, const test::Scene& s, uint64_t seed, int n) {
   std::normal_distribution<double> n01(0.0, 3.0);
   for (int i = 0; i < n; ++i) {
     const double x = u(rng), y = u(rng);
-    for (const auto& c : s.cells)
-      map.add(c.gnb_id, {x, y, 1}, test::emulator_rssi_dbm(s, c, x, y, 1.0) + n01(rng));
+    for (const auto& c : s.cells) map.add(c.gnb_id, {x, y, 1}, test::emulator_rssi_dbm(s, c, x, y, 1.0) + n01(rng));
   }
 }
 
@@ -30,8 +29,7 @@ bool tiles_equal(const RadioMap& a, const RadioMap& b) {
     const TileView x = a.tile(id, t), y = b.tile(id, t);
     if (x.mean_dbm.size() != y.mean_dbm.size() ||
         std::memcmp(x.mean_dbm.data(), y.mean_dbm.data(), 4 * x.mean_dbm.size()) != 0 ||
-        std::memcmp(x.var_db2.data(), y.var_db2.data(), 4 * x.var_db2.size()) != 0 ||
-        x.count != y.count)
+        std::memcmp(x.var_db2.data(), y.var_db2.data(), 4 * x.var_db2.size()) != 0 || x.count != y.count)
       return false;
   }
   return true;
@@ -125,8 +123,7 @@ TEST(RemPersistence, RefusesAFileOfAnotherGridCellsOrConfig) {
   fill(mk, k, 5, 10);
   const TileView before = mk.tile(1, 4);
   EXPECT_FALSE(mk.load(path, &err));
-  EXPECT_NE(err.find("file interpolator=kriging vs config interpolator=idw"), std::string::npos)
-      << err;
+  EXPECT_NE(err.find("file interpolator=kriging vs config interpolator=idw"), std::string::npos) << err;
   EXPECT_EQ(mk.tile(1, 4).mean_dbm, before.mean_dbm);  // unchanged
 }
 
@@ -140,8 +137,7 @@ TEST(RemPersistence, RefusesTruncatedAndCorruptFiles) {
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   RadioMap b(s.cfg, s.radio, s.cells);
-  for (std::size_t cut : {std::size_t{0}, std::size_t{5}, std::size_t{20}, bytes.size() / 2,
-                          bytes.size() - 1}) {
+  for (std::size_t cut : {std::size_t{0}, std::size_t{5}, std::size_t{20}, bytes.size() / 2, bytes.size() - 1}) {
     const std::string p = tmp("cut.rem");
     std::ofstream(p, std::ios::binary) << bytes.substr(0, cut);
     EXPECT_FALSE(b.load(p, &err)) << cut;

@@ -38,12 +38,12 @@ TEST(RemPositioning, DefaultIsNoLessAccurateThanTheGaAndHonest) {
     // default solver assumes).
     const Eigen::Vector2d c(uc(rng), uc(rng));
     Eigen::Vector2d d;
-    do d = Eigen::Vector2d(u(rng), u(rng)); while (d.norm() > 1.0);
+    do d = Eigen::Vector2d(u(rng), u(rng));
+    while (d.norm() > 1.0);
     const Eigen::Vector2d truth = c + R * d;
     std::vector<RssiSample> rss;
     for (const auto& cell : s.cells)
-      rss.push_back({cell.gnb_id,
-                     test::emulator_rssi_dbm(s, cell, truth.x(), truth.y(), 1.0) + 2.0 * n01(rng)});
+      rss.push_back({cell.gnb_id, test::emulator_rssi_dbm(s, cell, truth.x(), truth.y(), 1.0) + 2.0 * n01(rng)});
     const Solution2d a = solve_disc(map, rss, c, s.cfg);
     const Solution2d g = solve_ga(map, rss, c, s.cfg, ga_rng);
     ASSERT_TRUE(a.ok);
@@ -60,9 +60,10 @@ TEST(RemPositioning, DefaultIsNoLessAccurateThanTheGaAndHonest) {
   const double rmse_d = std::sqrt(se_d / trials), rmse_ga = std::sqrt(se_ga / trials),
                rmse_c = std::sqrt(se_c / trials);
   nees /= trials;
-  std::printf("RSSI positioning, %d trials, R_s %.0f m: RMSE default %.2f m, GA %.2f m, "
-              "FEB centre %.2f m; default NEES %.2f (2 expected)\n",
-              trials, R, rmse_d, rmse_ga, rmse_c, nees);
+  std::printf(
+      "RSSI positioning, %d trials, R_s %.0f m: RMSE default %.2f m, GA %.2f m, "
+      "FEB centre %.2f m; default NEES %.2f (2 expected)\n",
+      trials, R, rmse_d, rmse_ga, rmse_c, nees);
   EXPECT_LE(rmse_d, rmse_ga);
   EXPECT_LT(rmse_d, rmse_c);
   EXPECT_GT(nees, 1.5);
@@ -94,8 +95,7 @@ TEST(RemPositioning, UninformativeRssiGivesTheDiscCovariance) {
   const test::Scene s = test::small_setup();
   const RadioMap map(s.cfg, s.radio, s.cells);
   std::vector<RssiSample> rss;
-  for (const auto& cell : s.cells)
-    rss.push_back({cell.gnb_id, test::emulator_rssi_dbm(s, cell, 5, 5, 1.0)});
+  for (const auto& cell : s.cells) rss.push_back({cell.gnb_id, test::emulator_rssi_dbm(s, cell, 5, 5, 1.0)});
   const Solution2d a = solve_disc(map, rss, {0, 0}, s.cfg);
   const double R = s.cfg.search_radius_m;
   EXPECT_GT(a.cov(0, 0), 0.7 * R * R / 4);
@@ -107,8 +107,7 @@ TEST(RemPositioning, TooFewValidGnbsFails) {
   const test::Scene s = test::small_setup();
   const RadioMap map(s.cfg, s.radio, s.cells);
   std::mt19937_64 rng(1);
-  const std::vector<RssiSample> rss = {{1, -80}, {2, std::numeric_limits<double>::quiet_NaN()},
-                                       {77, -80}};
+  const std::vector<RssiSample> rss = {{1, -80}, {2, std::numeric_limits<double>::quiet_NaN()}, {77, -80}};
   EXPECT_FALSE(solve_disc(map, rss, {0, 0}, s.cfg).ok);
   EXPECT_FALSE(solve_ga(map, rss, {0, 0}, s.cfg, rng).ok);
 }

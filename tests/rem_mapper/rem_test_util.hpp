@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "nr5g/radio/link_budget.hpp"
 #include "nr5g/common/scenario.hpp"
+#include "nr5g/radio/link_budget.hpp"
 #include "nr5g/radio/path_loss.hpp"
 #include "nr5g/radio/prs.hpp"
 #include "nr5g/rem_mapper/rem_mapper.hpp"
@@ -44,17 +44,16 @@ inline Scene small_setup() {
 
 /// gnb_emulator's RSSI without the random parts (gnb_emulator.cpp): the
 /// link budget, the path loss at the antenna, all taps, plus the noise.
-inline double emulator_rssi_dbm(const Scene& s, const radio::CellConfig& c, double x, double y,
-                                double h_ut, double extra_loss_db = 0.0) {
+inline double emulator_rssi_dbm(const Scene& s, const radio::CellConfig& c, double x, double y, double h_ut,
+                                double extra_loss_db = 0.0) {
   radio::LinkBudget lb = s.radio.link;
   lb.tx_power_dbm = c.tx_power_dbm;
   lb.tx_antenna_gain_dbi = c.antenna_gain_dbi;
   const double d2d = std::hypot(x - c.p_GinW.x(), y - c.p_GinW.y());
-  const double pl = radio::path_loss_db(s.cfg.path_loss, d2d, c.p_GinW.z(), h_ut,
-                                        s.radio.numerology.carrier_hz, s.cfg.rma);
-  const radio::LinkResult link = radio::evaluate_link(lb, pl, s.radio.numerology,
-                                                      radio::prs_re_count(s.radio.prs),
-                                                      extra_loss_db);
+  const double pl =
+      radio::path_loss_db(s.cfg.path_loss, d2d, c.p_GinW.z(), h_ut, s.radio.numerology.carrier_hz, s.cfg.rma);
+  const radio::LinkResult link =
+      radio::evaluate_link(lb, pl, s.radio.numerology, radio::prs_re_count(s.radio.prs), extra_loss_db);
   return radio::linear_to_db(radio::db_to_linear(link.rx_power_dbm) * s.cfg.tap_power_linear +
                              radio::db_to_linear(link.noise_power_dbm));
 }

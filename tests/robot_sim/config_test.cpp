@@ -33,8 +33,7 @@ TEST(RobotSimConfig, EmptyScenarioGivesDefaults) {
 }
 
 TEST(RobotSimConfig, DefaultsFileMatchesBuiltInDefaults) {
-  const Node root =
-      Node::load_file(std::string(NR5G_SOURCE_DIR) + "/config/scenarios/robot_sim_defaults.yaml");
+  const Node root = Node::load_file(std::string(NR5G_SOURCE_DIR) + "/config/scenarios/robot_sim_defaults.yaml");
   const RobotSimConfig c = parse_robot_sim_config(root);
   root.check_unknown();  // the example holds only robot_sim keys
   const RobotSimConfig d;
@@ -83,21 +82,18 @@ TEST(RobotSimConfig, UnknownKeyInTerrainWaveIsReported) {
 TEST(RobotSimConfig, WrongTypesAndBadIntervalsAreRejected) {
   EXPECT_NE(error_of("imu:\n  noise: maybe\n").find("imu.noise"), std::string::npos);
   EXPECT_NE(error_of("seed: -3\n").find("seed"), std::string::npos);
-  EXPECT_NE(error_of("world:\n  field_x_m: [60, -60]\n").find("world.field_x_m"),
-            std::string::npos);
+  EXPECT_NE(error_of("world:\n  field_x_m: [60, -60]\n").find("world.field_x_m"), std::string::npos);
   EXPECT_NE(error_of("world:\n  barn_x_m: [2, 6]\n").find("world.barn_x_m"), std::string::npos);
 }
 
 TEST(RobotSimConfig, PathThatDoesNotFitIsAConfigError) {
-  EXPECT_NE(error_of("trajectory:\n  edge_margin_m: 8\n").find("trajectory.edge_margin_m"),
-            std::string::npos);
-  EXPECT_NE(error_of("trajectory:\n  right_corner_radius_m: 25\n").find("trajectory:"),
-            std::string::npos);
+  EXPECT_NE(error_of("trajectory:\n  edge_margin_m: 8\n").find("trajectory.edge_margin_m"), std::string::npos);
+  EXPECT_NE(error_of("trajectory:\n  right_corner_radius_m: 25\n").find("trajectory:"), std::string::npos);
 }
 
 TEST(RobotSimConfig, NoiseSwitchesAndSeedAreRead) {
-  const RobotSimConfig c = parse_robot_sim_config(
-      Node::from_string("seed: 7\nimu: {noise: false}\nwheel_odom: {noise: false}\n"));
+  const RobotSimConfig c =
+      parse_robot_sim_config(Node::from_string("seed: 7\nimu: {noise: false}\nwheel_odom: {noise: false}\n"));
   EXPECT_EQ(c.seed, 7u);
   EXPECT_FALSE(c.imu.noise);
   EXPECT_FALSE(c.wheel_odom.noise);

@@ -29,9 +29,7 @@ class TempDir {
     fs::remove_all(path_, ec);
   }
   std::string str() const { return path_.string(); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-  }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path_ / name) << text; }
 
  private:
   fs::path path_;
@@ -68,9 +66,8 @@ void expect_same(const SensorEvent& a, const SensorEvent& b, std::size_t i) {
   ASSERT_EQ(stamp_of(a), stamp_of(b)) << "event " << i;
   if (const auto* t = std::get_if<TruthSample>(&a)) {
     const auto& u = std::get<TruthSample>(b);
-    ASSERT_TRUE(bits(t->p_BinW, u.p_BinW) && bits(t->q_BtoW.coeffs(), u.q_BtoW.coeffs()) &&
-                bits(t->v_BinW, u.v_BinW) && bits(t->w_BinB, u.w_BinB) &&
-                bits(t->a_BinW, u.a_BinW))
+    ASSERT_TRUE(bits(t->p_BinW, u.p_BinW) && bits(t->q_BtoW.coeffs(), u.q_BtoW.coeffs()) && bits(t->v_BinW, u.v_BinW) &&
+                bits(t->w_BinB, u.w_BinB) && bits(t->a_BinW, u.a_BinW))
         << "truth event " << i;
   } else if (const auto* m = std::get_if<ImuSample>(&a)) {
     const auto& n = std::get<ImuSample>(b);
@@ -108,8 +105,7 @@ std::string error_of(const std::string& dir) {
 }
 
 void write_valid(const TempDir& d) {
-  d.write("ground_truth.csv", std::string(kGroundTruthCsvHeader) +
-                                  "\n0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n");
+  d.write("ground_truth.csv", std::string(kGroundTruthCsvHeader) + "\n0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0\n");
   d.write("imu.csv", std::string(kImuCsvHeader) + "\n0,0,0,9.8,0,0,0\n5000000,0,0,9.8,0,0,0\n");
   d.write("wheel_odom.csv", std::string(kWheelOdomCsvHeader) + "\n0,0,0,0,0,0,0,0.05,0.02\n");
 }

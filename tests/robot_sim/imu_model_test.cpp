@@ -45,8 +45,7 @@ Errors dead_reckon(const Trajectory& tr, time::Ns t0, double window_s, Fault fau
     ImuSample m1 = ideal_imu(tr.at(t0 + (k + 1) * dt_ns));
     if (fault == Fault::kGyroSign) m1.w_B = -m1.w_B;
     const Eigen::Vector3d a0 = accel_w(r, m0.f_B);
-    const Eigen::Matrix3d r1 =
-        r * test::exp_so3(0.5 * h * (m0.w_B + m1.w_B) + h * h / 12.0 * m0.w_B.cross(m1.w_B));
+    const Eigen::Matrix3d r1 = r * test::exp_so3(0.5 * h * (m0.w_B + m1.w_B) + h * h / 12.0 * m0.w_B.cross(m1.w_B));
     const Eigen::Vector3d a1 = accel_w(r1, m1.f_B);
     p += v * h + h * h * (a0 / 3.0 + a1 / 6.0);
     v += 0.5 * h * (a0 + a1);
@@ -54,8 +53,7 @@ Errors dead_reckon(const Trajectory& tr, time::Ns t0, double window_s, Fault fau
     m0 = m1;
   }
   const TruthSample end = tr.at(t0 + steps * dt_ns);
-  return {(p - end.p_BinW).norm(),
-          test::angle_between(Eigen::Quaterniond(r), end.q_BtoW)};
+  return {(p - end.p_BinW).norm(), test::angle_between(Eigen::Quaterniond(r), end.q_BtoW)};
 }
 
 const Trajectory& trajectory() {
@@ -70,8 +68,7 @@ constexpr double kAngleTolRad = 2e-6;
 
 std::vector<time::Ns> window_starts(const Trajectory& tr) {
   std::vector<time::Ns> out;
-  for (double t0 = 0.0; t0 + kWindowS <= time::to_sec(tr.duration_ns()); t0 += 55.0)
-    out.push_back(time::from_sec(t0));
+  for (double t0 = 0.0; t0 + kWindowS <= time::to_sec(tr.duration_ns()); t0 += 55.0) out.push_back(time::from_sec(t0));
   return out;
 }
 
@@ -85,16 +82,15 @@ TEST(Imu, NoiseFreeIntegrationReproducesGroundTruth) {
     worst_p = std::max(worst_p, e.position_m);
     worst_a = std::max(worst_a, e.angle_rad);
   }
-  std::printf("[ info ] %zu windows of %.0f s: worst position %.3g m, angle %.3g rad\n",
-              window_starts(tr).size(), kWindowS, worst_p, worst_a);
+  std::printf("[ info ] %zu windows of %.0f s: worst position %.3g m, angle %.3g rad\n", window_starts(tr).size(),
+              kWindowS, worst_p, worst_a);
 }
 
 TEST(Imu, IntegrationCheckDetectsSignFrameAndGravityErrors) {
   // The same check fails by a wide margin on each classic mistake.
   const Trajectory& tr = trajectory();
   const time::Ns t0 = time::from_sec(60.0);
-  for (Fault f : {Fault::kNoGravity, Fault::kGyroSign, Fault::kForceInWorld,
-                  Fault::kTransposedRotation}) {
+  for (Fault f : {Fault::kNoGravity, Fault::kGyroSign, Fault::kForceInWorld, Fault::kTransposedRotation}) {
     const Errors e = dead_reckon(tr, t0, kWindowS, f);
     EXPECT_GT(e.position_m, 100 * kPositionTolM) << "fault " << static_cast<int>(f);
   }

@@ -29,8 +29,7 @@ bool identical(const SensorEvent& a, const SensorEvent& b) {
   if (const auto* t = std::get_if<TruthSample>(&a)) {
     const auto& u = std::get<TruthSample>(b);
     return same_bits(t->p_BinW, u.p_BinW) && t->q_BtoW.coeffs() == u.q_BtoW.coeffs() &&
-           same_bits(t->v_BinW, u.v_BinW) && same_bits(t->w_BinB, u.w_BinB) &&
-           same_bits(t->a_BinW, u.a_BinW);
+           same_bits(t->v_BinW, u.v_BinW) && same_bits(t->w_BinB, u.w_BinB) && same_bits(t->a_BinW, u.a_BinW);
   }
   if (const auto* m = std::get_if<ImuSample>(&a)) {
     const auto& n = std::get<ImuSample>(b);
@@ -121,10 +120,9 @@ TEST(SimSource, FullRunGeneratesInUnderTwoSeconds) {
     ++n;
     last = stamp_of(*e);
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[ info ] full run: %zu events over %.1f s of scenario time in %.3f s wall\n", n,
-              time::to_sec(last), wall);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("[ info ] full run: %zu events over %.1f s of scenario time in %.3f s wall\n", n, time::to_sec(last),
+              wall);
   EXPECT_LT(wall, 2.0);
 }
 

@@ -45,8 +45,8 @@ TEST(Trajectory, LengthAndDurationAreInRange) {
   EXPECT_NEAR(end.p.x(), -1.0, 1e-9);
   EXPECT_NEAR(end.p.y(), -3.0, 1e-9);
   EXPECT_LT(tr.at(tr.duration_ns()).p_BinW.head<2>().norm(), 5.0);  // ends near the origin
-  std::printf("[ info ] length %.2f m, duration %.2f s, split %.2f s\n", tr.length_m(),
-              time::to_sec(tr.duration_ns()), time::to_sec(tr.split_ns()));
+  std::printf("[ info ] length %.2f m, duration %.2f s, split %.2f s\n", tr.length_m(), time::to_sec(tr.duration_ns()),
+              time::to_sec(tr.split_ns()));
 }
 
 TEST(Trajectory, SpeedAndAccelerationRespectLimits) {
@@ -74,8 +74,8 @@ TEST(Trajectory, SpeedAndAccelerationRespectLimits) {
   EXPECT_LE(max_lon, c.max_accel_mps2 + 1e-9);
   EXPECT_LE(max_lat, c.max_lateral_accel_mps2);
   EXPECT_GT(max_lat, 0.85 * c.max_lateral_accel_mps2);  // tight corners come close
-  std::printf("[ info ] max planar speed %.4f m/s, longitudinal %.4f m/s^2, lateral %.4f m/s^2\n",
-              max_v, max_lon, max_lat);
+  std::printf("[ info ] max planar speed %.4f m/s, longitudinal %.4f m/s^2, lateral %.4f m/s^2\n", max_v, max_lon,
+              max_lat);
 }
 
 TEST(Trajectory, StandsStillAtStartAndEnd) {

@@ -63,7 +63,7 @@ TEST(WheelOdom, SlipScaleIsSlowOrnsteinUhlenbeck) {
   const WheelOdomConfig cfg;
   WheelOdomModel m(cfg, 5);
   const TruthSample still;
-  const int n = 200000;  // 4000 s = 400 correlation times
+  const int n = 200000;                                                  // 4000 s = 400 correlation times
   const int lag = static_cast<int>(cfg.slip_scale_tau_s * cfg.rate_hz);  // one tau
   std::vector<double> x(n);
   double mean = 0;

@@ -55,8 +55,7 @@ NetnsPair::NetnsPair(const std::string& tag, int subnet) {
     if (!sh({"ip", "-n", ns, "link", "set", "lo", "multicast", "off"}) ||
         !sh({"ip", "-n", ns, "link", "set", "lo", "up"}) ||
         !sh({"ip", "-n", ns, "link", "set", dev, "multicast", "off"}) ||
-        !sh({"ip", "-n", ns, "addr", "add", ip + "/24", "dev", dev}) ||
-        !sh({"ip", "-n", ns, "link", "set", dev, "up"}))
+        !sh({"ip", "-n", ns, "addr", "add", ip + "/24", "dev", dev}) || !sh({"ip", "-n", ns, "link", "set", dev, "up"}))
       return;
   }
   // Fast DDS enumerates interfaces once, when a participant is created, and
@@ -91,7 +90,8 @@ NetnsLink::NetnsLink(const std::string& tag, int subnet) {
   mec_ = "nr5g_m_" + suffix;
   robot_ip_ = "10.77." + std::to_string(subnet) + ".1";
   mec_ip_ = "10.77." + std::to_string(subnet) + ".2";
-  for (const auto& ns : {robot_, link_, mec_}) run({"ip", "netns", "del", ns}, {}, std::chrono::seconds(10));  // leftovers
+  for (const auto& ns : {robot_, link_, mec_})
+    run({"ip", "netns", "del", ns}, {}, std::chrono::seconds(10));  // leftovers
   for (const auto& ns : {robot_, link_, mec_})
     if (!sh_or_explain({"ip", "netns", "add", ns}, error_)) return;
   // No IPv6 in the link namespace, set before its veths exist so they never

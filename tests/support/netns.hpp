@@ -87,7 +87,6 @@ class LoopbackNetns {
   std::string name_, error_;
 };
 
-
 /// True when the process can create network namespaces (root, iproute2).
 bool can_create_netns();
 

@@ -54,9 +54,8 @@ inline PrsObservation obs(uint32_t gnb, int64_t epoch) {
 }
 
 /// Y_k = a·exp(−j2π k Δf τ)·r_k + CN(0,1) with |a|² = SNR_out / N_RE.
-inline std::vector<std::complex<float>> single_path(const std::vector<PrsRe>& ref, double scs_hz,
-                                                    double tau_s, double snr_out_db,
-                                                    std::mt19937_64& rng) {
+inline std::vector<std::complex<float>> single_path(const std::vector<PrsRe>& ref, double scs_hz, double tau_s,
+                                                    double snr_out_db, std::mt19937_64& rng) {
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> ph(0.0, 2.0 * M_PI);
   const double amp = std::sqrt(std::pow(10.0, 0.1 * snr_out_db) / static_cast<double>(ref.size()));

@@ -44,7 +44,7 @@ struct SynthSink {
 /// A 5G fix of the antenna at `p_AinW`: white noise of 5 cm per horizontal
 /// axis and 0.5 m vertically (the 5G geometry's poor z), honest covariance.
 inline nav::PositionFix noisy_fix(time::Ns stamp_ns, const Eigen::Vector3d& p_AinW, std::mt19937_64& rng,
-                                          std::normal_distribution<double>& n01) {
+                                  std::normal_distribution<double>& n01) {
   nav::PositionFix f;
   f.stamp_ns = stamp_ns;
   f.p_inW = p_AinW + Eigen::Vector3d(0.05 * n01(rng), 0.05 * n01(rng), 0.5 * n01(rng));
@@ -69,8 +69,7 @@ inline void run_synthetic(const SynthOptions& o, const SynthSink& sink) {
   auto emit_radio = [&](time::Ns upto) {
     while (next_radio <= upto && next_radio <= end) {
       const double ts = time::to_sec(next_radio);
-      const bool out = o.outage_start_s >= 0 && ts >= o.outage_start_s &&
-                       ts < o.outage_start_s + o.outage_length_s;
+      const bool out = o.outage_start_s >= 0 && ts >= o.outage_start_s && ts < o.outage_start_s + o.outage_length_s;
       const sim::TruthSample t = traj.at(next_radio);
       const Eigen::Vector3d pA = t.p_BinW + t.q_BtoW * o.p_AinB;
       if (!out && sink.ranges) {

@@ -11,8 +11,7 @@ TEST(Genetic, UeReceiverFixIsUnchangedByTheRefactor) {
   using namespace nr5g::ue_receiver;
   std::vector<RangeMeasurement> r;
   const Eigen::Vector3d truth(12.5, -7.25, 1.0);
-  const double g[5][3] = {{800, -800, 25}, {-800, -800, 25}, {1000, 0, 25}, {-700, 700, 25},
-                          {300, 900, 25}};
+  const double g[5][3] = {{800, -800, 25}, {-800, -800, 25}, {1000, 0, 25}, {-700, 700, 25}, {300, 900, 25}};
   std::mt19937_64 nrng(11);
   std::normal_distribution<double> n(0.0, 1.5);
   for (int i = 0; i < 5; ++i) {

@@ -12,8 +12,7 @@ using namespace nr5g::ue_receiver;
 
 namespace {
 
-std::vector<RangeMeasurement> ranges(const Eigen::Vector3d& p, double sigma, double bias,
-                                     std::mt19937_64& rng) {
+std::vector<RangeMeasurement> ranges(const Eigen::Vector3d& p, double sigma, double bias, std::mt19937_64& rng) {
   std::normal_distribution<double> n01(0.0, 1.0);
   std::vector<RangeMeasurement> out;
   uint32_t id = 1;
@@ -35,16 +34,15 @@ TEST(LeastSquaresFix, ReachesSigmaTimesHdopAtPaperGeometry) {
     for (int i = 0; i < n; ++i) {
       // The z prior is itself uncertain: draw it around the truth.
       const double z_prior = truth.z() + z_sigma * std::normal_distribution<double>(0, 1)(rng);
-      const MlatSolution f = solve_least_squares(ranges(truth, sigma, 0.0, rng), cfg,
-                                                Eigen::Vector3d(0, 0, 1), z_prior);
+      const MlatSolution f =
+          solve_least_squares(ranges(truth, sigma, 0.0, rng), cfg, Eigen::Vector3d(0, 0, 1), z_prior);
       ASSERT_TRUE(f.ok);
       se += (f.p_UinW - truth).head<2>().squaredNorm();
     }
     const double rmse = std::sqrt(se / n);
-    const radio::GeometryBound b = radio::position_bound(
-        radio::test::paper_gnbs(), std::vector<double>(5, sigma), truth, false, z_sigma);
-    std::printf("LS at (%.0f, %.0f): 2D RMSE %.4f m, sigma*HDOP %.4f m\n", truth.x(), truth.y(),
-                rmse, b.heb_m);
+    const radio::GeometryBound b =
+        radio::position_bound(radio::test::paper_gnbs(), std::vector<double>(5, sigma), truth, false, z_sigma);
+    std::printf("LS at (%.0f, %.0f): 2D RMSE %.4f m, sigma*HDOP %.4f m\n", truth.x(), truth.y(), rmse, b.heb_m);
     EXPECT_NEAR(rmse, b.heb_m, 0.1 * b.heb_m);
   }
 }
@@ -55,8 +53,8 @@ TEST(LeastSquaresFix, CovarianceIsTheBound) {
   LeastSquaresConfig cfg;
   cfg.z_prior_sigma_m = 0.5;
   const MlatSolution f = solve_least_squares(ranges(truth, 0.2, 0.0, rng), cfg, {0, 0, 1}, 1.0);
-  const radio::GeometryBound b = radio::position_bound(
-      radio::test::paper_gnbs(), std::vector<double>(5, 0.2), f.p_UinW, false, 0.5);
+  const radio::GeometryBound b =
+      radio::position_bound(radio::test::paper_gnbs(), std::vector<double>(5, 0.2), f.p_UinW, false, 0.5);
   EXPECT_TRUE((f.cov_p_m2 - b.cov_p_m2).norm() < 1e-9 * b.cov_p_m2.norm());
 }
 
@@ -88,10 +86,10 @@ TEST(GeneticFix, ConvergesWithinOneCentimetreOnExactRanges) {
   std::mt19937_64 rng(8);
   GeneticConfig cfg;  // population 200, elite 5 %, 100 generations
   double worst = 0.0;
-  for (const Eigen::Vector3d& truth : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(40, -30, 1),
-                                      Eigen::Vector3d(-55, 40, 1)}) {
-    const MlatSolution f = solve_genetic(ranges(truth, 0.0, 0.0, rng), cfg,
-                                        Eigen::Vector3d(truth.x() + 12, truth.y() - 9, 1), rng);
+  for (const Eigen::Vector3d& truth :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(40, -30, 1), Eigen::Vector3d(-55, 40, 1)}) {
+    const MlatSolution f =
+        solve_genetic(ranges(truth, 0.0, 0.0, rng), cfg, Eigen::Vector3d(truth.x() + 12, truth.y() - 9, 1), rng);
     ASSERT_TRUE(f.ok);
     worst = std::max(worst, (f.p_UinW - truth).head<2>().norm());
   }

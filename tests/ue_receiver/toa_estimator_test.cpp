@@ -53,8 +53,8 @@ TEST(ToaEstimator, DefaultUnbiasedAndWithinOnePointFiveCrlbAboveTenDb) {
     }
     const Stats s = stats(err);
     const double crlb = radio::range_crlb_m(est.rms_bandwidth_hz(), radio::db_to_linear(snr_db));
-    std::printf("SNR_out %4.1f dB: bias %+.4f m, std %.4f m, CRLB %.4f m, ratio %.3f\n", snr_db,
-                s.mean, s.std, crlb, s.std / crlb);
+    std::printf("SNR_out %4.1f dB: bias %+.4f m, std %.4f m, CRLB %.4f m, ratio %.3f\n", snr_db, s.mean, s.std, crlb,
+                s.std / crlb);
     if (snr_db < 12.0) continue;
     EXPECT_LT(s.std, 1.5 * crlb) << snr_db;
     EXPECT_LT(std::abs(s.mean), 4.0 * s.std / std::sqrt(n) + 0.05 * crlb) << snr_db;
@@ -98,8 +98,8 @@ TEST(ToaEstimator, ReportedSnrAndSigmaHoldAtHighSnr) {
       snr_sum += e.snr_out_db;
     }
     const double rmse = std::sqrt(se / n), sigma = std::sqrt(s2 / n);
-    std::printf("SNR_out %.0f dB: reported %.2f dB, range RMSE %.3g m, reported sigma %.3g m\n", snr_db,
-                snr_sum / n, rmse, sigma);
+    std::printf("SNR_out %.0f dB: reported %.2f dB, range RMSE %.3g m, reported sigma %.3g m\n", snr_db, snr_sum / n,
+                rmse, sigma);
     EXPECT_NEAR(snr_sum / n, snr_db, 1.0) << snr_db;
     EXPECT_GT(sigma, 0.75 * rmse) << snr_db;
     EXPECT_LT(sigma, 1.33 * rmse) << snr_db;

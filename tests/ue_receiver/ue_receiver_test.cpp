@@ -135,8 +135,7 @@ TEST(UeReceiverPipeline, PaperFr1StraightLineBothProfiles) {
       ++n;
     }
     const double rmse = std::sqrt(se / n);
-    std::printf("paper_fr1 %s: 2D RMSE %.4f m (HEB %.5f m)\n", paper ? "paper" : "default", rmse,
-                std::sqrt(heb2 / n));
+    std::printf("paper_fr1 %s: 2D RMSE %.4f m (HEB %.5f m)\n", paper ? "paper" : "default", rmse, std::sqrt(heb2 / n));
     if (paper) {
       EXPECT_GT(rmse, 0.2);  // whole-sample: ≈ 0.6 m expected
       EXPECT_LT(rmse, 1.2);

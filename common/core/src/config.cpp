@@ -62,8 +62,7 @@ Node::Node(YAML::Node node, std::shared_ptr<const std::string> source, std::stri
       used_(std::make_shared<std::set<std::string>>()),
       children_(std::make_shared<std::vector<Node>>()) {}
 
-Node::Node()
-    : Node(YAML::Node(YAML::NodeType::Map), std::make_shared<const std::string>("<empty>"), "") {}
+Node::Node() : Node(YAML::Node(YAML::NodeType::Map), std::make_shared<const std::string>("<empty>"), "") {}
 
 Node Node::load_file(const std::string& path) {
   YAML::Node root;
@@ -90,24 +89,18 @@ Node Node::from_string(const std::string& yaml, const std::string& source) {
   return Node(root, std::make_shared<const std::string>(source), "");
 }
 
-Node Node::merged_with(const Node& overlay) const {
-  return Node(deep_merge(*node_, *overlay.node_), source_, path_);
-}
+Node Node::merged_with(const Node& overlay) const { return Node(deep_merge(*node_, *overlay.node_), source_, path_); }
 
 Node Node::layered_over(const Node& base) const {
-  return Node(deep_merge(*base.node_, *node_), std::make_shared<const std::string>(*source_ + " (over " + *base.source_ + ")"),
-              path_);
+  return Node(deep_merge(*base.node_, *node_),
+              std::make_shared<const std::string>(*source_ + " (over " + *base.source_ + ")"), path_);
 }
 
-std::string Node::full(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string Node::full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 std::string Node::where(const std::string& key) const { return *source_ + ": " + full(key); }
 
-void Node::fail(const std::string& key, const std::string& what) const {
-  throw ConfigError(where(key) + ": " + what);
-}
+void Node::fail(const std::string& key, const std::string& what) const { throw ConfigError(where(key) + ": " + what); }
 
 bool Node::has(const std::string& key) const {
   return node_->IsMap() && (*node_)[key].IsDefined() && !(*node_)[key].IsNull();
@@ -170,13 +163,11 @@ double Node::number(const std::string& key, double lo, double hi, const char* un
   }
   const std::string u = (unit && *unit) ? std::string(" ") + unit : std::string();
   if (!std::isfinite(v) || v < lo || v > hi)
-    fail(key, "= " + fmt_num(v) + u + " is out of range: allowed [" + fmt_num(lo) + ", " +
-                  fmt_num(hi) + "]" + u);
+    fail(key, "= " + fmt_num(v) + u + " is out of range: allowed [" + fmt_num(lo) + ", " + fmt_num(hi) + "]" + u);
   return v;
 }
 
-double Node::number(const std::string& key, double lo, double hi, double fallback,
-                    const char* unit) const {
+double Node::number(const std::string& key, double lo, double hi, double fallback, const char* unit) const {
   const std::string d = fmt_num(fallback);
   note(key, "number", range_text(lo, hi), unit, &d);
   if (!has(key)) {
@@ -197,8 +188,8 @@ int64_t Node::integer(const std::string& key, int64_t lo, int64_t hi) const {
     fail(key, "must be an integer, got " + describe(n));
   }
   if (v < lo || v > hi)
-    fail(key, "= " + std::to_string(v) + " is out of range: allowed [" + std::to_string(lo) +
-                  ", " + std::to_string(hi) + "]");
+    fail(key, "= " + std::to_string(v) + " is out of range: allowed [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
   return v;
 }
 
@@ -279,8 +270,7 @@ std::vector<double> Node::numbers(const std::string& key, std::size_t size, doub
   YAML::Node n = get_required(key);
   if (!n.IsSequence()) fail(key, "must be a list of numbers, got " + describe(n));
   if (size != 0 && n.size() != size)
-    fail(key, "must have exactly " + std::to_string(size) + " numbers, got " +
-                  std::to_string(n.size()));
+    fail(key, "must have exactly " + std::to_string(size) + " numbers, got " + std::to_string(n.size()));
   if (n.size() == 0) fail(key, "must not be empty");
   std::vector<double> out;
   const std::string u = (unit && *unit) ? std::string(" ") + unit : std::string();
@@ -292,9 +282,8 @@ std::vector<double> Node::numbers(const std::string& key, std::size_t size, doub
       fail(key + "[" + std::to_string(i) + "]", "must be a number, got " + describe(n[i]));
     }
     if (!std::isfinite(v) || v < lo || v > hi)
-      fail(key + "[" + std::to_string(i) + "]", "= " + fmt_num(v) + u +
-                                                    " is out of range: allowed [" + fmt_num(lo) +
-                                                    ", " + fmt_num(hi) + "]" + u);
+      fail(key + "[" + std::to_string(i) + "]",
+           "= " + fmt_num(v) + u + " is out of range: allowed [" + fmt_num(lo) + ", " + fmt_num(hi) + "]" + u);
     out.push_back(v);
   }
   return out;
@@ -306,8 +295,7 @@ std::vector<std::string> Node::texts(const std::string& key) const {
   if (!n.IsSequence()) fail(key, "must be a list of strings, got " + describe(n));
   std::vector<std::string> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar())
-      fail(key + "[" + std::to_string(i) + "]", "must be a string, got " + describe(n[i]));
+    if (!n[i].IsScalar()) fail(key + "[" + std::to_string(i) + "]", "must be a string, got " + describe(n[i]));
     out.push_back(n[i].Scalar());
   }
   return out;
@@ -318,8 +306,7 @@ void Node::check_unknown() const {
   for (const std::string& k : keys())
     if (!used_->count(k)) unknown += (unknown.empty() ? "" : ", ") + full(k);
   if (!unknown.empty())
-    throw ConfigError(*source_ + ": unknown key(s): " + unknown +
-                      " (misspelt? see docs/configuration.md)");
+    throw ConfigError(*source_ + ": unknown key(s): " + unknown + " (misspelt? see docs/configuration.md)");
   for (const Node& c : *children_) c.check_unknown();
 }
 

@@ -8,16 +8,16 @@ namespace {
 
 // Top-level sections and who owns them (docs/configuration.md).
 const std::vector<std::string>& known_sections() {
-  static const std::vector<std::string> s{
-      "base", "name", "description", "seed", "robot_id", "duration_s", "profiles", "ue",
-      // robot_sim
-      "world", "trajectory", "imu", "wheel_odom", "ground_truth", "replay",
-      // gnb_emulator / ue_receiver (radio)
-      "cells", "radio", "channel", "ue_receiver",
-      // estimation and mapping
-      "pose_fusion", "factor_graph", "rem_mapper",
-      // evaluation
-      "evaluation"};
+  static const std::vector<std::string> s{"base", "name", "description", "seed", "robot_id", "duration_s", "profiles",
+                                          "ue",
+                                          // robot_sim
+                                          "world", "trajectory", "imu", "wheel_odom", "ground_truth", "replay",
+                                          // gnb_emulator / ue_receiver (radio)
+                                          "cells", "radio", "channel", "ue_receiver",
+                                          // estimation and mapping
+                                          "pose_fusion", "factor_graph", "rem_mapper",
+                                          // evaluation
+                                          "evaluation"};
   return s;
 }
 
@@ -41,8 +41,8 @@ config::Node load_layered(const std::string& path, std::vector<std::string>& cha
 }  // namespace
 
 std::string scenario_path(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || (name_or_path.size() > 5 &&
-      name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0))
+  if (name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0))
     return name_or_path;
   return std::string(NR5G_SOURCE_DIR) + "/config/scenarios/" + name_or_path + ".yaml";
 }
@@ -65,7 +65,8 @@ Scenario load_scenario(const std::string& file, const std::string& profile) {
   }
   for (const auto& k : root.keys())
     if (std::find(known_sections().begin(), known_sections().end(), k) == known_sections().end())
-      throw config::ConfigError(root.where(k) + ": unknown top-level section (misspelt? see "
+      throw config::ConfigError(root.where(k) +
+                                ": unknown top-level section (misspelt? see "
                                 "docs/configuration.md)");
   Scenario s;  // absent keys keep the members' initialisers (scenario.hpp)
   s.name = root.text("name");

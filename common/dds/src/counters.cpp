@@ -51,8 +51,7 @@ EndpointCounters::Snapshot EndpointCounters::snapshot(double period_s) {
   s.deadline_missed = deadline_missed.load();
   s.incompatible_qos = incompatible_qos.load();
   s.matched = matched.load();
-  s.rate_hz = period_s > 0.0 ? static_cast<double>(s.samples - samples_at_last_snapshot_) / period_s
-                             : 0.0;
+  s.rate_hz = period_s > 0.0 ? static_cast<double>(s.samples - samples_at_last_snapshot_) / period_s : 0.0;
   samples_at_last_snapshot_ = s.samples;
   std::vector<double> lat;
   {

@@ -17,9 +17,7 @@ std::string env_or(const char* name, const std::string& fallback) {
   return (v && *v) ? std::string(v) : fallback;
 }
 
-std::string source_config(const std::string& rel) {
-  return std::string(NR5G_SOURCE_DIR) + "/config/dds/" + rel;
-}
+std::string source_config(const std::string& rel) { return std::string(NR5G_SOURCE_DIR) + "/config/dds/" + rel; }
 
 /// Fast DDS keeps loaded profiles process-wide; load each file once.
 void load_profiles_once(const std::string& file) {
@@ -29,8 +27,7 @@ void load_profiles_once(const std::string& file) {
   for (const auto& f : loaded)
     if (f == file) return;
   if (!std::filesystem::exists(file)) throw DdsError("DDS profiles file not found: " + file);
-  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
-      ReturnCode_t::RETCODE_OK)
+  if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
     throw DdsError("cannot load DDS profiles from " + file + " (invalid XML? see the log above)");
   loaded.push_back(file);
 }
@@ -39,19 +36,32 @@ void load_profiles_once(const std::string& file) {
 
 const char* qos_policy_name(uint32_t id) {
   switch (id) {
-    case fdds::DURABILITY_QOS_POLICY_ID: return "DURABILITY";
-    case fdds::DEADLINE_QOS_POLICY_ID: return "DEADLINE";
-    case fdds::LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
-    case fdds::OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
-    case fdds::LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
-    case fdds::RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
-    case fdds::DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
-    case fdds::HISTORY_QOS_POLICY_ID: return "HISTORY";
-    case fdds::RESOURCELIMITS_QOS_POLICY_ID: return "RESOURCE_LIMITS";
-    case fdds::PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
-    case fdds::PARTITION_QOS_POLICY_ID: return "PARTITION";
-    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
-    default: return "OTHER";
+    case fdds::DURABILITY_QOS_POLICY_ID:
+      return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID:
+      return "DEADLINE";
+    case fdds::LATENCYBUDGET_QOS_POLICY_ID:
+      return "LATENCY_BUDGET";
+    case fdds::OWNERSHIP_QOS_POLICY_ID:
+      return "OWNERSHIP";
+    case fdds::LIVELINESS_QOS_POLICY_ID:
+      return "LIVELINESS";
+    case fdds::RELIABILITY_QOS_POLICY_ID:
+      return "RELIABILITY";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID:
+      return "DESTINATION_ORDER";
+    case fdds::HISTORY_QOS_POLICY_ID:
+      return "HISTORY";
+    case fdds::RESOURCELIMITS_QOS_POLICY_ID:
+      return "RESOURCE_LIMITS";
+    case fdds::PRESENTATION_QOS_POLICY_ID:
+      return "PRESENTATION";
+    case fdds::PARTITION_QOS_POLICY_ID:
+      return "PARTITION";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "DATA_REPRESENTATION";
+    default:
+      return "OTHER";
   }
 }
 
@@ -59,54 +69,55 @@ namespace detail {
 
 void WriterListener::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) {
   c_->matched.store(s.current_count);
-  spdlog::info("{}: writer {} a reader ({} matched)", c_->topic(),
-               s.current_count_change > 0 ? "matched" : "lost", s.current_count);
+  spdlog::info("{}: writer {} a reader ({} matched)", c_->topic(), s.current_count_change > 0 ? "matched" : "lost",
+               s.current_count);
 }
 
 void WriterListener::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& s) {
   c_->deadline_missed.fetch_add(static_cast<uint64_t>(s.total_count_change));
   uint64_t suppressed = 0;
   if (deadline_log_.allow(suppressed))
-    spdlog::debug("{}: offered deadline missed (total {}, {} similar suppressed)", c_->topic(),
-                  s.total_count, suppressed);
+    spdlog::debug("{}: offered deadline missed (total {}, {} similar suppressed)", c_->topic(), s.total_count,
+                  suppressed);
 }
 
 void WriterListener::on_offered_incompatible_qos(fdds::DataWriter*, const fdds::OfferedIncompatibleQosStatus& s) {
   c_->incompatible_qos.fetch_add(static_cast<uint64_t>(s.total_count_change));
-  spdlog::error("{}: QoS MISMATCH - a reader requested an incompatible {} policy; it receives "
-                "nothing from this writer (total {})",
-                c_->topic(), qos_policy_name(s.last_policy_id), s.total_count);
+  spdlog::error(
+      "{}: QoS MISMATCH - a reader requested an incompatible {} policy; it receives "
+      "nothing from this writer (total {})",
+      c_->topic(), qos_policy_name(s.last_policy_id), s.total_count);
 }
 
 void ReaderListenerBase::on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) {
   c_->matched.store(s.current_count);
-  spdlog::info("{}: reader {} a writer ({} matched)", c_->topic(),
-               s.current_count_change > 0 ? "matched" : "lost", s.current_count);
+  spdlog::info("{}: reader {} a writer ({} matched)", c_->topic(), s.current_count_change > 0 ? "matched" : "lost",
+               s.current_count);
 }
 
-void ReaderListenerBase::on_requested_deadline_missed(fdds::DataReader*,
-                                                      const fdds::RequestedDeadlineMissedStatus& s) {
+void ReaderListenerBase::on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& s) {
   c_->deadline_missed.fetch_add(static_cast<uint64_t>(s.total_count_change));
   uint64_t suppressed = 0;
   if (deadline_log_.allow(suppressed))
-    spdlog::debug("{}: requested deadline missed (total {}, {} similar suppressed)", c_->topic(),
-                  s.total_count, suppressed);
+    spdlog::debug("{}: requested deadline missed (total {}, {} similar suppressed)", c_->topic(), s.total_count,
+                  suppressed);
 }
 
 void ReaderListenerBase::on_requested_incompatible_qos(fdds::DataReader*,
                                                        const fdds::RequestedIncompatibleQosStatus& s) {
   c_->incompatible_qos.fetch_add(static_cast<uint64_t>(s.total_count_change));
-  spdlog::error("{}: QoS MISMATCH - a writer offers an incompatible {} policy; this reader "
-                "receives nothing from it (total {})",
-                c_->topic(), qos_policy_name(s.last_policy_id), s.total_count);
+  spdlog::error(
+      "{}: QoS MISMATCH - a writer offers an incompatible {} policy; this reader "
+      "receives nothing from it (total {})",
+      c_->topic(), qos_policy_name(s.last_policy_id), s.total_count);
 }
 
 void ReaderListenerBase::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
   c_->lost.fetch_add(static_cast<uint64_t>(s.total_count_change));
   uint64_t suppressed = 0;
   if (lost_log_.allow(suppressed))
-    spdlog::warn("{}: {} sample(s) lost (total {}, {} similar messages suppressed)", c_->topic(),
-                 s.total_count_change, s.total_count, suppressed);
+    spdlog::warn("{}: {} sample(s) lost (total {}, {} similar messages suppressed)", c_->topic(), s.total_count_change,
+                 s.total_count, suppressed);
 }
 
 void ReaderListenerBase::note_writer(const fdds::SampleInfo& info, uint32_t seq) {
@@ -131,20 +142,17 @@ void AfterSample::run() {
 
 void ReaderListenerBase::on_sample_rejected(fdds::DataReader*, const fdds::SampleRejectedStatus& s) {
   c_->lost.fetch_add(static_cast<uint64_t>(s.total_count_change));
-  spdlog::warn("{}: {} sample(s) rejected by DDS resource limits (total {})", c_->topic(),
-               s.total_count_change, s.total_count);
+  spdlog::warn("{}: {} sample(s) rejected by DDS resource limits (total {})", c_->topic(), s.total_count_change,
+               s.total_count);
 }
 
 }  // namespace detail
 
-Participant::Participant(std::string process_name, const Options& options)
-    : process_name_(std::move(process_name)) {
-  profiles_file_ = !options.profiles_file.empty()
-                       ? options.profiles_file
-                       : env_or("NR5G_DDS_PROFILES", source_config("local.xml"));
-  const std::string profile = !options.participant_profile.empty()
-                                  ? options.participant_profile
-                                  : env_or("NR5G_DDS_PARTICIPANT", "nr5g_local");
+Participant::Participant(std::string process_name, const Options& options) : process_name_(std::move(process_name)) {
+  profiles_file_ =
+      !options.profiles_file.empty() ? options.profiles_file : env_or("NR5G_DDS_PROFILES", source_config("local.xml"));
+  const std::string profile =
+      !options.participant_profile.empty() ? options.participant_profile : env_or("NR5G_DDS_PARTICIPANT", "nr5g_local");
   if (options.domain >= 0) {
     domain_ = options.domain;
   } else {
@@ -161,14 +169,14 @@ Participant::Participant(std::string process_name, const Options& options)
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   participant_ = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(domain_), profile);
   if (!participant_)
-    throw DdsError("cannot create DDS participant from profile '" + profile + "' in " +
-                   profiles_file_ + " (missing profile name?)");
+    throw DdsError("cannot create DDS participant from profile '" + profile + "' in " + profiles_file_ +
+                   " (missing profile name?)");
   // Entity names show up in Fast DDS tools; the process name is the useful one.
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create DDS publisher/subscriber");
-  spdlog::info("DDS participant '{}' on domain {} from profile '{}' ({})", process_name_, domain_,
-               profile, profiles_file_);
+  spdlog::info("DDS participant '{}' on domain {} from profile '{}' ({})", process_name_, domain_, profile,
+               profiles_file_);
 }
 
 Participant::~Participant() {
@@ -207,8 +215,7 @@ fdds::Topic* Participant::find_topic(const std::string& name) {
 }
 
 fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSupport& type) {
-  if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK &&
-      !participant_->find_type(type.get_type_name()))
+  if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK && !participant_->find_type(type.get_type_name()))
     throw DdsError("cannot register DDS type " + type.get_type_name());
   fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (!t) throw DdsError("cannot create DDS topic " + name);
@@ -216,21 +223,19 @@ fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSuppor
   return t;
 }
 
-fdds::DataWriter* Participant::create_writer(const TopicSpec& spec, fdds::Topic* t,
-                                             fdds::DataWriterListener* l) {
+fdds::DataWriter* Participant::create_writer(const TopicSpec& spec, fdds::Topic* t, fdds::DataWriterListener* l) {
   fdds::DataWriter* w = publisher_->create_datawriter_with_profile(t, spec.intent, l, fdds::StatusMask::all());
   if (!w)
-    throw DdsError(std::string("cannot create DDS writer for ") + spec.name + " with QoS profile '" +
-                   spec.intent + "' (is it defined in config/dds/qos.xml?)");
+    throw DdsError(std::string("cannot create DDS writer for ") + spec.name + " with QoS profile '" + spec.intent +
+                   "' (is it defined in config/dds/qos.xml?)");
   return w;
 }
 
-fdds::DataReader* Participant::create_reader(const TopicSpec& spec, fdds::Topic* t,
-                                             fdds::DataReaderListener* l) {
+fdds::DataReader* Participant::create_reader(const TopicSpec& spec, fdds::Topic* t, fdds::DataReaderListener* l) {
   fdds::DataReader* r = subscriber_->create_datareader_with_profile(t, spec.intent, l, fdds::StatusMask::all());
   if (!r)
-    throw DdsError(std::string("cannot create DDS reader for ") + spec.name + " with QoS profile '" +
-                   spec.intent + "' (is it defined in config/dds/qos.xml?)");
+    throw DdsError(std::string("cannot create DDS reader for ") + spec.name + " with QoS profile '" + spec.intent +
+                   "' (is it defined in config/dds/qos.xml?)");
   return r;
 }
 

@@ -15,14 +15,12 @@ Service::Service(std::string name, std::string description)
   app_.add_option("--profile,-p", args_.profile, "processing profile: default | paper")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
-  app_.add_option("--log-level", args_.log_level, "trace|debug|info|warn|error|critical|off")
-      ->capture_default_str();
+  app_.add_option("--log-level", args_.log_level, "trace|debug|info|warn|error|critical|off")->capture_default_str();
   app_.add_option("--dds-profiles", args_.dds.profiles_file,
                   "Fast DDS transport profile file (default $NR5G_DDS_PROFILES or config/dds/local.xml)");
   app_.add_option("--dds-participant", args_.dds.participant_profile,
                   "participant profile name in that file (default $NR5G_DDS_PARTICIPANT or nr5g_local)");
-  app_.add_option("--domain", args_.dds.domain, "DDS domain id (default $NR5G_DOMAIN or 0)")
-      ->check(CLI::Range(0, 232));
+  app_.add_option("--domain", args_.dds.domain, "DDS domain id (default $NR5G_DOMAIN or 0)")->check(CLI::Range(0, 232));
   app_.add_option("--wait", args_.waits,
                   "before subscribing/starting, wait until this process's writer of TOPIC has COUNT "
                   "matched readers (TOPIC:COUNT, repeatable)");
@@ -73,8 +71,8 @@ bool Service::wait_for_readers(const Participant& participant) const {
     while (s.writer->matched.load() < s.count) {
       if (shutdown_requested()) return false;
       if (time::to_sec(time::steady_now_ns() - start) > args_.wait_timeout_s) {
-        spdlog::error("{} has {} of {} expected readers after {:.0f} s: giving up", s.topic,
-                      s.writer->matched.load(), s.count, args_.wait_timeout_s);
+        spdlog::error("{} has {} of {} expected readers after {:.0f} s: giving up", s.topic, s.writer->matched.load(),
+                      s.count, args_.wait_timeout_s);
         return false;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

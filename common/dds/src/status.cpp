@@ -30,8 +30,8 @@ std::unique_ptr<Reader<msg::Progress>> progress_reader(Participant& participant,
   };
   auto state = std::make_shared<State>();
   auto check = std::make_shared<std::function<void()>>([&participant, state, cb = std::move(cb)] {
-    const auto t = state->follower.advance(
-        [&](const std::string& topic) { return participant.received(topic, state->source); });
+    const auto t =
+        state->follower.advance([&](const std::string& topic) { return participant.received(topic, state->source); });
     if (t) cb(*t);
   });
   {
@@ -170,8 +170,8 @@ void StatusPublisher::set_state(const std::string& state, const std::string& not
 
 void StatusPublisher::run() {
   std::unique_lock<std::mutex> lock(mutex_);
-  auto next = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                      std::chrono::duration<double>(period_s_));
+  auto next = std::chrono::steady_clock::now() +
+              std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s_));
   // The trailing edge: a newer scenario time that stayed within one
   // progress step of the last report (the end of input, an outage) is
   // reported after kTrailing of wall time, so no one waits on it for a stall.
@@ -193,7 +193,8 @@ void StatusPublisher::run() {
       lock.unlock();
       write_progress(scenario_ns_.load(std::memory_order_relaxed));
       lock.lock();
-    } else if (const time::Ns last = written_ns_.load(); last != INT64_MIN &&
+    } else if (const time::Ns last = written_ns_.load();
+               last != INT64_MIN &&
                time::steady_now_ns() - written_wall_ns_.load() >= time::from_sec(kProgressHeartbeatS)) {
       // The heartbeat: the same stamp again (never a newer one than was
       // reported), so those who wait for this process know it is alive;

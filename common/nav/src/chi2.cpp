@@ -49,8 +49,6 @@ double chi2_quantile(double p, double dof) {
   return 0.5 * (lo + hi);
 }
 
-AneesBand anees_band_95(double dof) {
-  return {chi2_quantile(0.025, dof) / dof, chi2_quantile(0.975, dof) / dof};
-}
+AneesBand anees_band_95(double dof) { return {chi2_quantile(0.025, dof) / dof, chi2_quantile(0.975, dof) / dof}; }
 
 }  // namespace nr5g::nav

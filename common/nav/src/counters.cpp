@@ -4,30 +4,48 @@ namespace nr5g::nav {
 
 const char* to_string(Stream s) {
   switch (s) {
-    case Stream::Imu: return "imu";
-    case Stream::Fix: return "fix";
-    case Stream::Odom: return "odom";
-    case Stream::Range: return "range";
-    case Stream::RssiPose: return "rssi_pose";
-    case Stream::Gravity: return "gravity";
-    case Stream::kCount: break;
+    case Stream::Imu:
+      return "imu";
+    case Stream::Fix:
+      return "fix";
+    case Stream::Odom:
+      return "odom";
+    case Stream::Range:
+      return "range";
+    case Stream::RssiPose:
+      return "rssi_pose";
+    case Stream::Gravity:
+      return "gravity";
+    case Stream::kCount:
+      break;
   }
   return "?";
 }
 
 const char* to_string(Reason r) {
   switch (r) {
-    case Reason::NonFinite: return "non_finite";
-    case Reason::OutOfOrder: return "out_of_order";
-    case Reason::ImuGap: return "imu_gap";
-    case Reason::BadCovariance: return "bad_covariance";
-    case Reason::Gated: return "gated";
-    case Reason::NotInitialised: return "not_initialised";
-    case Reason::TooFewRanges: return "too_few_ranges";
-    case Reason::TooOld: return "too_old";
-    case Reason::Dynamic: return "dynamic";
-    case Reason::ForcedReset: return "forced_reset";
-    case Reason::kCount: break;
+    case Reason::NonFinite:
+      return "non_finite";
+    case Reason::OutOfOrder:
+      return "out_of_order";
+    case Reason::ImuGap:
+      return "imu_gap";
+    case Reason::BadCovariance:
+      return "bad_covariance";
+    case Reason::Gated:
+      return "gated";
+    case Reason::NotInitialised:
+      return "not_initialised";
+    case Reason::TooFewRanges:
+      return "too_few_ranges";
+    case Reason::TooOld:
+      return "too_old";
+    case Reason::Dynamic:
+      return "dynamic";
+    case Reason::ForcedReset:
+      return "forced_reset";
+    case Reason::kCount:
+      break;
   }
   return "?";
 }

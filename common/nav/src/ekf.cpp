@@ -15,10 +15,8 @@ namespace {
 
 constexpr std::size_t kMaxPendingOdom = 50;  // 1 s of 50 Hz odometry
 
-
 /// The fix point's offset from B, in W.
-Eigen::Vector3d lever_W(const PositionFix& fix, const Eigen::Matrix3d& R_BtoW,
-                        const Eigen::Vector3d& p_AinB) {
+Eigen::Vector3d lever_W(const PositionFix& fix, const Eigen::Matrix3d& R_BtoW, const Eigen::Vector3d& p_AinB) {
   if (fix.point == FixPoint::Antenna) return R_BtoW * p_AinB;
   return Eigen::Vector3d::Zero();
 }
@@ -27,9 +25,8 @@ Eigen::Vector3d lever_W(const PositionFix& fix, const Eigen::Matrix3d& R_BtoW,
 
 Ekf::Ekf(const EkfConfig& cfg) : cfg_(cfg) {
   for (int m = 1; m <= 6; ++m)
-    gate_thresh_[m] = cfg_.gate_probability < 1.0
-                          ? chi2_quantile(cfg_.gate_probability, static_cast<double>(m))
-                          : 1e300;
+    gate_thresh_[m] =
+        cfg_.gate_probability < 1.0 ? chi2_quantile(cfg_.gate_probability, static_cast<double>(m)) : 1e300;
 }
 
 void Ekf::reset(time::Ns stamp_ns, const NavState& x, const Mat15& P, bool heading_known) {
@@ -73,11 +70,10 @@ void Ekf::process_imu(const nav::ImuSample& imu) {
     // Gap policy: no data to integrate, so hold the last sample across the gap
     // with inflated noise; the radio updates that follow pull the state back.
     counters_.count(Stream::Imu, Reason::ImuGap);
-    propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, last_imu_.f_B, last_imu_.w_B, dt, cfg_.imu,
-              cfg_.gap_noise_scale);
+    propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, last_imu_.f_B, last_imu_.w_B, dt, cfg_.imu, cfg_.gap_noise_scale);
   } else if (imu.stamp_ns > stamp_ns_) {
-    propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, imu.f_B, imu.w_B,
-              time::to_sec(imu.stamp_ns - stamp_ns_), cfg_.imu);
+    propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, imu.f_B, imu.w_B, time::to_sec(imu.stamp_ns - stamp_ns_),
+              cfg_.imu);
   }
   // relative heading for the heading initialisation's straight-track test
   gyro_heading_rad_ += (0.5 * (last_imu_.w_B + imu.w_B) - x_.b_g).z() * dt;
@@ -85,13 +81,12 @@ void Ekf::process_imu(const nav::ImuSample& imu) {
   stamp_ns_ = imu.stamp_ns;
   apply_pending_odom();
 
-  if (cfg_.use_gravity && (last_gravity_ns_ < 0 ||
-                           time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
+  if (cfg_.use_gravity &&
+      (last_gravity_ns_ < 0 || time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
     last_gravity_ns_ = imu.stamp_ns;
     const Eigen::Vector3d f = imu.f_B - x_.b_a;
     if (std::fabs(f.norm() - gravity_W().norm()) < cfg_.gravity_max_deviation_mps2 &&
-        (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps &&
-        std::fabs(odom_vx_) < cfg_.gravity_max_speed_mps) {
+        (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps && std::fabs(odom_vx_) < cfg_.gravity_max_speed_mps) {
       const Linearized L = gravity_model(x_, imu.f_B, cfg_.gravity_sigma_mps2);
       update(L.r, L.H, L.R, Stream::Gravity);
     } else {
@@ -112,9 +107,9 @@ void Ekf::initialise_from_fix(const PositionFix& fix, bool reinit) {
     yaw = so3::yaw_of(x_.R_BtoW);
     heading_initialised_ = false;
   } else {
-    const Eigen::Matrix3d level =
-        level_count_ > 0 ? so3::level_from_specific_force(level_sum_ / static_cast<double>(level_count_))
-                         : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d level = level_count_ > 0
+                                      ? so3::level_from_specific_force(level_sum_ / static_cast<double>(level_count_))
+                                      : Eigen::Matrix3d::Identity();
     rp = so3::roll_pitch_of(level);
     heading_initialised_ = cfg_.initial_yaw_rad.has_value();
   }
@@ -204,10 +199,14 @@ double Ekf::horizontal_sigma_m() const {
 
 const char* to_string(EkfHealth h) {
   switch (h) {
-    case EkfHealth::Initialising: return "initialising";
-    case EkfHealth::Ok: return "ok";
-    case EkfHealth::Coasting: return "coasting";
-    case EkfHealth::Diverged: return "diverged";
+    case EkfHealth::Initialising:
+      return "initialising";
+    case EkfHealth::Ok:
+      return "ok";
+    case EkfHealth::Coasting:
+      return "coasting";
+    case EkfHealth::Diverged:
+      return "diverged";
   }
   return "?";
 }
@@ -228,7 +227,8 @@ std::string Ekf::health_reason() const {
   switch (health()) {
     case EkfHealth::Initialising:
       return initialised_ ? "heading not yet initialised (waiting for straight motion)" : "no fix yet";
-    case EkfHealth::Ok: return "";
+    case EkfHealth::Ok:
+      return "";
     case EkfHealth::Coasting:
       std::snprintf(buf, sizeof buf, "coasting: no fix accepted for %.1f s",
                     last_accepted_fix_ns_ < 0 ? 0.0 : time::to_sec(stamp_ns_ - last_accepted_fix_ns_));
@@ -237,8 +237,8 @@ std::string Ekf::health_reason() const {
       if (rejects_since_accept_ >= cfg_.diverged_after_rejects)
         std::snprintf(buf, sizeof buf, "diverged: %d consecutive fixes gated", rejects_since_accept_);
       else
-        std::snprintf(buf, sizeof buf, "diverged: horizontal position sigma %.1f m > %.1f m",
-                      horizontal_sigma_m(), cfg_.diverged_sigma_m);
+        std::snprintf(buf, sizeof buf, "diverged: horizontal position sigma %.1f m > %.1f m", horizontal_sigma_m(),
+                      cfg_.diverged_sigma_m);
       return buf;
   }
   return "";
@@ -259,8 +259,7 @@ void Ekf::try_heading_init(const PositionFix& fix) {
                             0.5 * fix.cov.topLeftCorner<2, 2>().trace(), gyro_heading_rad_});
   // A straight-line fit needs a straight track: keep only the fixes since the
   // (gyro) heading turned by less than heading_init_max_sigma_rad.
-  while (std::fabs(heading_track_.back().psi - heading_track_.front().psi) > max_sig)
-    heading_track_.pop_front();
+  while (std::fabs(heading_track_.back().psi - heading_track_.front().psi) > max_sig) heading_track_.pop_front();
   if (heading_track_.size() < 4) return;
   const double n = static_cast<double>(heading_track_.size());
   double tm = 0.0, sm = 0.0, var_reported = 0.0;
@@ -308,8 +307,8 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   // error (a fix that is held, or lags, while the robot moves shows up here
   // and not in the residuals).
   const double dv = vel.norm() - along;
-  const double sig_vel = std::max(std::sqrt(var / (stt * n_eff_factor)),
-                                  std::sqrt(std::max(0.0, dv * dv - odom_sigma_ * odom_sigma_)));
+  const double sig_vel =
+      std::max(std::sqrt(var / (stt * n_eff_factor)), std::sqrt(std::max(0.0, dv * dv - odom_sigma_ * odom_sigma_)));
   const double sig_noise = sig_vel / along;
   // The regression gives about the mean heading of the track; the heading
   // now differs from it by what the gyro turned since.
@@ -333,8 +332,8 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   P_.block<3, 15>(kV, 0).setZero();
   P_.block<15, 3>(0, kV).setZero();
   const double sv = odom_sigma_, snh = cfg_.nonholonomic_sigma_mps;
-  P_.block<3, 3>(kV, kV) = x_.R_BtoW * Eigen::Vector3d(sv * sv, snh * snh, snh * snh).asDiagonal() *
-                           x_.R_BtoW.transpose();
+  P_.block<3, 3>(kV, kV) =
+      x_.R_BtoW * Eigen::Vector3d(sv * sv, snh * snh, snh * snh).asDiagonal() * x_.R_BtoW.transpose();
   heading_initialised_ = true;
   heading_track_.clear();
 }
@@ -460,17 +459,15 @@ void Ekf::apply_odom(const nav::OdomSample& odom) {
     update(L.r, L.H, L.R, Stream::Odom);
     return;
   }
-  if (last_odom_update_ns_ >= 0 &&
-      time::to_sec(odom.stamp_ns - last_odom_update_ns_) < cfg_.odom_period_s - 1e-6)
+  if (last_odom_update_ns_ >= 0 && time::to_sec(odom.stamp_ns - last_odom_update_ns_) < cfg_.odom_period_s - 1e-6)
     return;
   last_odom_update_ns_ = odom.stamp_ns;
-  const Linearized L = body_velocity_model(x_, odom.v_B, odom_sigma_, cfg_.nonholonomic,
-                                           cfg_.nonholonomic_sigma_mps);
+  const Linearized L = body_velocity_model(x_, odom.v_B, odom_sigma_, cfg_.nonholonomic, cfg_.nonholonomic_sigma_mps);
   update(L.r, L.H, L.R, Stream::Odom);
 }
 
-bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
-                 Stream stream, bool gate, bool consider_tilt_and_biases) {
+bool Ekf::update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R, Stream stream, bool gate,
+                 bool consider_tilt_and_biases) {
   const Eigen::MatrixXd PHt = P_ * H.transpose();
   const Eigen::MatrixXd S = H * PHt + R;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(S);

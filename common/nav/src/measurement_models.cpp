@@ -4,13 +4,11 @@
 
 namespace nr5g::nav {
 
-Linearized position_model(const NavState& x, const PositionFix& fix,
-                          const Eigen::Vector3d& p_AinB, double dt_s, const Eigen::Vector3d& w_B,
-                          const Eigen::Vector3d& a_W) {
+Linearized position_model(const NavState& x, const PositionFix& fix, const Eigen::Vector3d& p_AinB, double dt_s,
+                          const Eigen::Vector3d& w_B, const Eigen::Vector3d& a_W) {
   const bool antenna = fix.point == FixPoint::Antenna;
   // The lever arm in the body attitude at the fix's time, R Exp(w dt).
-  const Eigen::Vector3d lever = antenna ? Eigen::Vector3d(so3::exp_R(w_B * dt_s) * p_AinB)
-                                        : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d lever = antenna ? Eigen::Vector3d(so3::exp_R(w_B * dt_s) * p_AinB) : Eigen::Vector3d::Zero();
   const Eigen::Vector3d h = x.p_BinW + x.v_BinW * dt_s + 0.5 * dt_s * dt_s * a_W + x.R_BtoW * lever;
   Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
   H.block<3, 3>(0, kP).setIdentity();
@@ -25,8 +23,8 @@ Linearized position_model(const NavState& x, const PositionFix& fix,
   return out;
 }
 
-Linearized body_velocity_model(const NavState& x, const Eigen::Vector3d& v_B, double v_sigma,
-                               bool nonholonomic, double nh_sigma) {
+Linearized body_velocity_model(const NavState& x, const Eigen::Vector3d& v_B, double v_sigma, bool nonholonomic,
+                               double nh_sigma) {
   const Eigen::Vector3d h = x.R_BtoW.transpose() * x.v_BinW;
   Linearized out;
   out.H = Eigen::MatrixXd::Zero(3, 15);

@@ -2,16 +2,15 @@
 
 #include <cmath>
 
-#include <Eigen/Dense>
 #include <ceres/ceres.h>
+#include <Eigen/Dense>
 
 namespace nr5g::nav {
 namespace {
 
 // One range (or pseudorange) residual; autodiff is cheap at 4 parameters.
 struct RangeResidual {
-  RangeResidual(const Eigen::Vector3d& s, double rho, double inv_sigma)
-      : s_(s), rho_(rho), inv_sigma_(inv_sigma) {}
+  RangeResidual(const Eigen::Vector3d& s, double rho, double inv_sigma) : s_(s), rho_(rho), inv_sigma_(inv_sigma) {}
   template <typename T>
   bool operator()(const T* p, const T* b, T* r) const {
     const T dx = p[0] - T(s_.x()), dy = p[1] - T(s_.y()), dz = p[2] - T(s_.z());
@@ -45,8 +44,7 @@ MlatSolution solve_least_squares(const std::vector<RangeMeasurement>& ranges, co
   double p[3] = {p_init.x(), p_init.y(), z_prior ? z_prior_m : p_init.z()};
   double b[1] = {0.0};
   if (tdoa) {
-    for (const RangeMeasurement& m : ranges)
-      b[0] += m.range_m - (Eigen::Vector3d(p[0], p[1], p[2]) - m.p_GinW).norm();
+    for (const RangeMeasurement& m : ranges) b[0] += m.range_m - (Eigen::Vector3d(p[0], p[1], p[2]) - m.p_GinW).norm();
     b[0] /= static_cast<double>(ranges.size());
   }
 
@@ -60,9 +58,9 @@ MlatSolution solve_least_squares(const std::vector<RangeMeasurement>& ranges, co
     problem.AddResidualBlock(cost, loss, p, b);
   }
   if (z_prior)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ZPriorResidual, 1, 3>(
-                                 new ZPriorResidual(z_prior_m, 1.0 / cfg.z_prior_sigma_m)),
-                             nullptr, p);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<ZPriorResidual, 1, 3>(new ZPriorResidual(z_prior_m, 1.0 / cfg.z_prior_sigma_m)),
+        nullptr, p);
   if (!tdoa) problem.SetParameterBlockConstant(b);
 
   ceres::Solver::Options opts;

@@ -14,8 +14,7 @@ NavState boxplus(const NavState& x, const Vec15& dx) {
   return y;
 }
 
-Mat15 error_transition(const Eigen::Matrix3d& Rm, const Eigen::Vector3d& acc,
-                       const Eigen::Vector3d& w, double dt) {
+Mat15 error_transition(const Eigen::Matrix3d& Rm, const Eigen::Vector3d& acc, const Eigen::Vector3d& w, double dt) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   Mat15 F = Mat15::Identity();
   F.block<3, 3>(kTh, kTh) = so3::exp_R(w * dt).transpose();
@@ -48,8 +47,8 @@ Mat15 process_noise(double dt, const ImuNoise& noise, double noise_scale) {
 }
 
 void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::Vector3d& w0_B,
-               const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt,
-               const ImuNoise& noise, double noise_scale) {
+               const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt, const ImuNoise& noise,
+               double noise_scale) {
   const Eigen::Vector3d w = 0.5 * (w0_B + w1_B) - x.b_g;
   const Eigen::Matrix3d R0 = x.R_BtoW;
   const Eigen::Matrix3d dR = so3::exp_R(w * dt);

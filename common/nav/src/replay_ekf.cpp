@@ -14,7 +14,6 @@ constexpr time::Ns kNoLate = std::numeric_limits<time::Ns>::max();
 /// Inputs ahead of the IMU kept at most (about 27 s of 25 Hz fixes and 50 Hz odometry).
 constexpr std::size_t kMaxWaiting = 2048;
 
-
 }  // namespace
 
 ReplayEkf::ReplayEkf(const EkfConfig& cfg)
@@ -41,8 +40,8 @@ Counters ReplayEkf::counters() const {
 }
 
 std::size_t ReplayEkf::waiting() const {
-  const auto it = std::partition_point(inputs_.begin(), inputs_.end(),
-                                       [&](const Input& in) { return in.t <= head_ns_; });
+  const auto it =
+      std::partition_point(inputs_.begin(), inputs_.end(), [&](const Input& in) { return in.t <= head_ns_; });
   return static_cast<std::size_t>(inputs_.end() - it);
 }
 
@@ -91,8 +90,7 @@ void ReplayEkf::add_input(Input in, Stream stream) {
     return;
   }
   // Same stream, same stamp: a duplicate (the filter refuses those too).
-  for (auto it = std::partition_point(inputs_.begin(), inputs_.end(),
-                                      [&](const Input& q) { return q.t < t; });
+  for (auto it = std::partition_point(inputs_.begin(), inputs_.end(), [&](const Input& q) { return q.t < t; });
        it != inputs_.end() && it->t == t; ++it) {
     if (it->kind == in.kind) {
       refused_.count(stream, Reason::OutOfOrder);
@@ -176,8 +174,7 @@ void ReplayEkf::replay() const {
   late_from_ = kNoLate;
   // The latest checkpoint from before every input stamped >= t was applied
   // (one exists: add_input refused inputs at or before the oldest one's lo).
-  checkpoints_.erase(checkpoints_.begin() + static_cast<std::ptrdiff_t>(checkpoint_before(t) + 1),
-                     checkpoints_.end());
+  checkpoints_.erase(checkpoints_.begin() + static_cast<std::ptrdiff_t>(checkpoint_before(t) + 1), checkpoints_.end());
   const Checkpoint& c = checkpoints_.back();
   const int64_t from = c.imu_index + 1;
   const time::Ns lo = c.lo, hi = c.hi;
@@ -193,7 +190,8 @@ void ReplayEkf::replay() const {
   }
   // Measurements re-run: those stamped after lo that the IMU has reached.
   const auto a = std::partition_point(inputs_.begin(), inputs_.end(), [&](const Input& in) { return in.t <= lo; });
-  const auto b = std::partition_point(inputs_.begin(), inputs_.end(), [&](const Input& in) { return in.t <= head_ns_; });
+  const auto b =
+      std::partition_point(inputs_.begin(), inputs_.end(), [&](const Input& in) { return in.t <= head_ns_; });
   stats_.replayed_measurements += static_cast<uint64_t>(b - a);
 }
 

@@ -33,11 +33,9 @@ double range_crlb_m(double beta_hz, double snr_out_linear) {
   return kSpeedOfLight_mps * toa_crlb_s(beta_hz, snr_out_linear);
 }
 
-GeometryBound position_bound(const std::vector<Eigen::Vector3d>& p_GinW,
-                             const std::vector<double>& sigma_m, const Eigen::Vector3d& p_UinW,
-                             bool unknown_clock, double z_prior_sigma_m) {
-  if (p_GinW.size() != sigma_m.size())
-    throw std::invalid_argument("position_bound: one sigma per gNB");
+GeometryBound position_bound(const std::vector<Eigen::Vector3d>& p_GinW, const std::vector<double>& sigma_m,
+                             const Eigen::Vector3d& p_UinW, bool unknown_clock, double z_prior_sigma_m) {
+  if (p_GinW.size() != sigma_m.size()) throw std::invalid_argument("position_bound: one sigma per gNB");
   Eigen::Matrix4d info = Eigen::Matrix4d::Zero();
   for (std::size_t i = 0; i < p_GinW.size(); ++i) {
     Eigen::Vector4d h;
@@ -61,11 +59,10 @@ GeometryBound position_bound(const std::vector<Eigen::Vector3d>& p_GinW,
   return b;
 }
 
-Dop dilution_of_precision(const std::vector<Eigen::Vector3d>& p_GinW,
-                          const Eigen::Vector3d& p_UinW, bool unknown_clock,
+Dop dilution_of_precision(const std::vector<Eigen::Vector3d>& p_GinW, const Eigen::Vector3d& p_UinW, bool unknown_clock,
                           double z_prior_sigma_ratio) {
-  const GeometryBound b = position_bound(p_GinW, std::vector<double>(p_GinW.size(), 1.0),
-                                         p_UinW, unknown_clock, z_prior_sigma_ratio);
+  const GeometryBound b =
+      position_bound(p_GinW, std::vector<double>(p_GinW.size(), 1.0), p_UinW, unknown_clock, z_prior_sigma_ratio);
   return {b.heb_m, b.veb_m, b.peb_m};
 }
 

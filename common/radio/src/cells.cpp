@@ -18,9 +18,8 @@ void band_limits_hz(const std::string& band, double& lo, double& hi) {
     double lo_ghz, hi_ghz;
   };
   // TS 38.101-1/-2 operating bands (downlink) that the scenarios use.
-  static constexpr Band kBands[] = {{"n77", 3.3, 4.2},     {"n78", 3.3, 3.8},
-                                    {"n79", 4.4, 5.0},     {"n257", 26.5, 29.5},
-                                    {"n258", 24.25, 27.5}, {"n260", 37.0, 40.0},
+  static constexpr Band kBands[] = {{"n77", 3.3, 4.2},    {"n78", 3.3, 3.8},     {"n79", 4.4, 5.0},
+                                    {"n257", 26.5, 29.5}, {"n258", 24.25, 27.5}, {"n260", 37.0, 40.0},
                                     {"n261", 27.5, 28.35}};
   for (const Band& b : kBands)
     if (band == b.name) {
@@ -28,8 +27,7 @@ void band_limits_hz(const std::string& band, double& lo, double& hi) {
       hi = b.hi_ghz * 1e9;
       return;
     }
-  throw std::invalid_argument("unknown band '" + band +
-                              "' (n77, n78, n79, n257, n258, n260, n261)");
+  throw std::invalid_argument("unknown band '" + band + "' (n77, n78, n79, n257, n258, n260, n261)");
 }
 
 RadioConfig parse_radio(const config::Node& root) {
@@ -83,18 +81,13 @@ std::vector<CellConfig> parse_cells(const config::Node& root, const RadioConfig&
     const double h = c.number("height_m", 1.0, 300.0, cell.p_GinW.z(), "m");
     cell.p_GinW = Eigen::Vector3d(xy[0], xy[1], h);
     cell.n_id = static_cast<uint32_t>(c.integer("n_id", 0, 4095));
-    cell.slot_offset =
-        static_cast<uint32_t>(c.integer("slot_offset", 0, 10239, static_cast<int64_t>(i)));
+    cell.slot_offset = static_cast<uint32_t>(c.integer("slot_offset", 0, 10239, static_cast<int64_t>(i)));
     cell.tx_power_dbm = c.number("tx_power_dbm", -30.0, 80.0, radio.link.tx_power_dbm, "dBm");
-    cell.antenna_gain_dbi =
-        c.number("antenna_gain_dbi", -10.0, 40.0, radio.link.tx_antenna_gain_dbi, "dBi");
-    if (!ids.insert(cell.gnb_id).second)
-      throw config::ConfigError(c.where("id") + ": duplicate gNB id");
-    if (!nids.insert(cell.n_id).second)
-      throw config::ConfigError(c.where("n_id") + ": duplicate PRS n_ID");
+    cell.antenna_gain_dbi = c.number("antenna_gain_dbi", -10.0, 40.0, radio.link.tx_antenna_gain_dbi, "dBi");
+    if (!ids.insert(cell.gnb_id).second) throw config::ConfigError(c.where("id") + ": duplicate gNB id");
+    if (!nids.insert(cell.n_id).second) throw config::ConfigError(c.where("n_id") + ": duplicate PRS n_ID");
     if (!slots.insert(cell.slot_offset).second)
-      throw config::ConfigError(c.where("slot_offset") +
-                                ": two cells in one slot (the paper mutes the others)");
+      throw config::ConfigError(c.where("slot_offset") + ": two cells in one slot (the paper mutes the others)");
     if (static_cast<double>(cell.slot_offset) + 1.0 > epoch_slots)
       throw config::ConfigError(c.where("slot_offset") + ": beyond the epoch (" +
                                 std::to_string(static_cast<int>(epoch_slots)) + " slots)");
@@ -114,8 +107,7 @@ uint32_t prs_slot(const RadioConfig& radio, const CellConfig& cell, int64_t epoc
   return static_cast<uint32_t>(s % radio.numerology.slots_per_frame());
 }
 
-int64_t prs_slot_stamp_ns(const RadioConfig& radio, const CellConfig& cell,
-                          int64_t epoch_stamp_ns) {
+int64_t prs_slot_stamp_ns(const RadioConfig& radio, const CellConfig& cell, int64_t epoch_stamp_ns) {
   const int64_t first = epoch_stamp_ns / slot_ns(radio);
   return (first + cell.slot_offset) * slot_ns(radio);
 }

@@ -9,9 +9,7 @@
 namespace nr5g::radio {
 namespace {
 
-double d3d(double d2d_m, double h_bs_m, double h_ut_m) {
-  return std::hypot(d2d_m, h_bs_m - h_ut_m);
-}
+double d3d(double d2d_m, double h_bs_m, double h_ut_m) { return std::hypot(d2d_m, h_bs_m - h_ut_m); }
 double ghz(double carrier_hz) { return carrier_hz * 1e-9; }
 
 }  // namespace
@@ -35,8 +33,7 @@ double uma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz)
 double uma_nlos_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz) {
   const double h_ut = std::clamp(h_ut_m, 1.5, 22.5);
   const double d = d3d(std::max(d2d_m, 10.0), h_bs_m, h_ut);
-  const double pl_nlos = 13.54 + 39.08 * std::log10(d) + 20.0 * std::log10(ghz(carrier_hz)) -
-                         0.6 * (h_ut - 1.5);
+  const double pl_nlos = 13.54 + 39.08 * std::log10(d) + 20.0 * std::log10(ghz(carrier_hz)) - 0.6 * (h_ut - 1.5);
   return std::max(uma_los_db(d2d_m, h_bs_m, h_ut_m, carrier_hz), pl_nlos);
 }
 
@@ -45,8 +42,7 @@ double uma_los_probability(double d2d_m) {
   return 18.0 / d2d_m + std::exp(-d2d_m / 63.0) * (1.0 - 18.0 / d2d_m);
 }
 
-double rma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
-                  const RmaEnvironment& env) {
+double rma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz, const RmaEnvironment& env) {
   const double h_ut = std::clamp(h_ut_m, 1.0, 10.0);
   const double h_bs = std::clamp(h_bs_m, 10.0, 150.0);
   const double d2 = std::max(d2d_m, 10.0);
@@ -54,9 +50,8 @@ double rma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
   const double h = env.building_height_m;
   const double hp = std::pow(h, 1.72);
   auto pl1 = [&](double d) {
-    return 20.0 * std::log10(40.0 * M_PI * d * fc / 3.0) +
-           std::min(0.03 * hp, 10.0) * std::log10(d) - std::min(0.044 * hp, 14.77) +
-           0.002 * std::log10(h) * d;
+    return 20.0 * std::log10(40.0 * M_PI * d * fc / 3.0) + std::min(0.03 * hp, 10.0) * std::log10(d) -
+           std::min(0.044 * hp, 14.77) + 0.002 * std::log10(h) * d;
   };
   const double d_bp = 2.0 * M_PI * h_bs * h_ut * carrier_hz / kSpeedOfLight_mps;
   const double d = d3d(d2, h_bs, h_ut);
@@ -64,8 +59,7 @@ double rma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
   return pl1(d_bp) + 40.0 * std::log10(d / d_bp);
 }
 
-double rma_nlos_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
-                   const RmaEnvironment& env) {
+double rma_nlos_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz, const RmaEnvironment& env) {
   const double h_ut = std::clamp(h_ut_m, 1.0, 10.0);
   const double h_bs = std::clamp(h_bs_m, 10.0, 150.0);
   const double d = d3d(std::max(d2d_m, 10.0), h_bs, h_ut);
@@ -73,8 +67,8 @@ double rma_nlos_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz
   const double lg = std::log10(11.75 * h_ut);
   const double pl_nlos = 161.04 - 7.1 * std::log10(w) + 7.5 * std::log10(h) -
                          (24.37 - 3.7 * (h / h_bs) * (h / h_bs)) * std::log10(h_bs) +
-                         (43.42 - 3.1 * std::log10(h_bs)) * (std::log10(d) - 3.0) +
-                         20.0 * std::log10(ghz(carrier_hz)) - (3.2 * lg * lg - 4.97);
+                         (43.42 - 3.1 * std::log10(h_bs)) * (std::log10(d) - 3.0) + 20.0 * std::log10(ghz(carrier_hz)) -
+                         (3.2 * lg * lg - 4.97);
   return std::max(rma_los_db(d2d_m, h_bs_m, h_ut_m, carrier_hz, env), pl_nlos);
 }
 
@@ -89,46 +83,57 @@ PathLossModel path_loss_model_from_string(const std::string& name) {
   if (name == "uma_nlos") return PathLossModel::UmaNlos;
   if (name == "rma_los") return PathLossModel::RmaLos;
   if (name == "rma_nlos") return PathLossModel::RmaNlos;
-  throw std::invalid_argument("unknown path-loss model '" + name +
-                              "' (eq13, uma_los, uma_nlos, rma_los, rma_nlos)");
+  throw std::invalid_argument("unknown path-loss model '" + name + "' (eq13, uma_los, uma_nlos, rma_los, rma_nlos)");
 }
 
 const char* to_string(PathLossModel m) {
   switch (m) {
-    case PathLossModel::Eq13: return "eq13";
-    case PathLossModel::UmaLos: return "uma_los";
-    case PathLossModel::UmaNlos: return "uma_nlos";
-    case PathLossModel::RmaLos: return "rma_los";
-    case PathLossModel::RmaNlos: return "rma_nlos";
+    case PathLossModel::Eq13:
+      return "eq13";
+    case PathLossModel::UmaLos:
+      return "uma_los";
+    case PathLossModel::UmaNlos:
+      return "uma_nlos";
+    case PathLossModel::RmaLos:
+      return "rma_los";
+    case PathLossModel::RmaNlos:
+      return "rma_nlos";
   }
   return "?";
 }
 
-double path_loss_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m,
-                    double carrier_hz, const RmaEnvironment& env) {
+double path_loss_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
+                    const RmaEnvironment& env) {
   switch (m) {
-    case PathLossModel::Eq13: return uma_los_eq13_db(d3d(d2d_m, h_bs_m, h_ut_m), carrier_hz);
-    case PathLossModel::UmaLos: return uma_los_db(d2d_m, h_bs_m, h_ut_m, carrier_hz);
-    case PathLossModel::UmaNlos: return uma_nlos_db(d2d_m, h_bs_m, h_ut_m, carrier_hz);
-    case PathLossModel::RmaLos: return rma_los_db(d2d_m, h_bs_m, h_ut_m, carrier_hz, env);
-    case PathLossModel::RmaNlos: return rma_nlos_db(d2d_m, h_bs_m, h_ut_m, carrier_hz, env);
+    case PathLossModel::Eq13:
+      return uma_los_eq13_db(d3d(d2d_m, h_bs_m, h_ut_m), carrier_hz);
+    case PathLossModel::UmaLos:
+      return uma_los_db(d2d_m, h_bs_m, h_ut_m, carrier_hz);
+    case PathLossModel::UmaNlos:
+      return uma_nlos_db(d2d_m, h_bs_m, h_ut_m, carrier_hz);
+    case PathLossModel::RmaLos:
+      return rma_los_db(d2d_m, h_bs_m, h_ut_m, carrier_hz, env);
+    case PathLossModel::RmaNlos:
+      return rma_nlos_db(d2d_m, h_bs_m, h_ut_m, carrier_hz, env);
   }
   return 0.0;
 }
 
-double shadow_sigma_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m,
-                       double carrier_hz) {
+double shadow_sigma_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz) {
   switch (m) {
     case PathLossModel::Eq13:
-    case PathLossModel::UmaLos: return 4.0;
-    case PathLossModel::UmaNlos: return 6.0;
+    case PathLossModel::UmaLos:
+      return 4.0;
+    case PathLossModel::UmaNlos:
+      return 6.0;
     case PathLossModel::RmaLos: {
       const double h_ut = std::clamp(h_ut_m, 1.0, 10.0);
       const double h_bs = std::clamp(h_bs_m, 10.0, 150.0);
       const double d_bp = 2.0 * M_PI * h_bs * h_ut * carrier_hz / kSpeedOfLight_mps;
       return d2d_m <= d_bp ? 4.0 : 6.0;
     }
-    case PathLossModel::RmaNlos: return 8.0;
+    case PathLossModel::RmaNlos:
+      return 8.0;
   }
   return 0.0;
 }
@@ -137,9 +142,12 @@ double shadow_correlation_m(PathLossModel m) {
   switch (m) {
     case PathLossModel::Eq13:
     case PathLossModel::UmaLos:
-    case PathLossModel::RmaLos: return 37.0;
-    case PathLossModel::UmaNlos: return 50.0;
-    case PathLossModel::RmaNlos: return 120.0;
+    case PathLossModel::RmaLos:
+      return 37.0;
+    case PathLossModel::UmaNlos:
+      return 50.0;
+    case PathLossModel::RmaNlos:
+      return 120.0;
   }
   return 37.0;
 }

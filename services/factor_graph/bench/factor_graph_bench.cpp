@@ -49,9 +49,14 @@ void BM_OutputPathPerImuSample(benchmark::State& state) {
   o.duration_s = 16.0;
   test::SynthSink sink;
   sink.imu = [&](const nav::ImuSample& i) {
-    if (i.stamp_ns < 15'000'000'000) fg.add_imu(i); else imu.push_back(i);
+    if (i.stamp_ns < 15'000'000'000)
+      fg.add_imu(i);
+    else
+      imu.push_back(i);
   };
-  sink.odom = [&](const nav::OdomSample& d) { if (d.stamp_ns < 15'000'000'000) fg.add_odom(d); };
+  sink.odom = [&](const nav::OdomSample& d) {
+    if (d.stamp_ns < 15'000'000'000) fg.add_odom(d);
+  };
   sink.ranges = [&](const nav::RangeEpoch& e, const Eigen::Vector3d&) {
     if (e.stamp_ns < 15'000'000'000) fg.add_range_epoch(e);
   };

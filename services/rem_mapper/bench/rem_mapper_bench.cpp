@@ -12,8 +12,8 @@
 #include <random>
 #include <string>
 
-#include "nr5g/rem_mapper/rem_mapper.hpp"
 #include "nr5g/common/scenario.hpp"
+#include "nr5g/rem_mapper/rem_mapper.hpp"
 
 using namespace nr5g;
 using namespace nr5g::rem_mapper;
@@ -43,8 +43,7 @@ void learn(RadioMap& map, const Scene& s, int stride = 1) {
   for (double y = -40; y <= 40; y += 20)
     for (double x = -55; x <= 55; x += 0.04 * stride)  // 1 m/s at 25 Hz
       if (k++ % stride == 0)
-        for (const auto& c : s.cells)
-          map.add(c.gnb_id, {x, y, 1}, map.model_dbm(c.gnb_id, x, y) + n01(rng));
+        for (const auto& c : s.cells) map.add(c.gnb_id, {x, y, 1}, map.model_dbm(c.gnb_id, x, y) + n01(rng));
 }
 
 std::vector<RssiSample> epoch_at(const RadioMap& map, const Scene& s, double x, double y) {
@@ -62,8 +61,7 @@ void BM_Solve(benchmark::State& st) {
   std::mt19937_64 rng(3);
   solve_disc(map, rss, {0, 0}, s.cfg);  // refresh the disc's cells once
   for (auto _ : st) {
-    const Solution2d sol = ga ? solve_ga(map, rss, {0, 0}, s.cfg, rng)
-                              : solve_disc(map, rss, {0, 0}, s.cfg);
+    const Solution2d sol = ga ? solve_ga(map, rss, {0, 0}, s.cfg, rng) : solve_disc(map, rss, {0, 0}, s.cfg);
     benchmark::DoNotOptimize(sol.p_AinW);
   }
   st.SetLabel(ga ? "ga (200 x 20, paper)" : "default (disc 25 m, config step)");
@@ -93,14 +91,12 @@ void BM_Epoch(benchmark::State& st) {
     bem.add_localization(t, {x, 0, 0}, Eigen::Quaterniond::Identity());
     RssiEpoch e;
     e.stamp_ns = t;
-    for (const auto& c : s.cells)
-      e.rss.push_back({c.gnb_id, bem.map().model_dbm(c.gnb_id, x, 0) + n01(rng)});
+    for (const auto& c : s.cells) e.rss.push_back({c.gnb_id, bem.map().model_dbm(c.gnb_id, x, 0) + n01(rng)});
     benchmark::DoNotOptimize(bem.add_epoch(e));
     t += 40'000'000;
     x = x > 55 ? -55 : x + 0.04;
   }
-  st.SetLabel(std::string(to_string(static_cast<Interpolator>(st.range(0)))) +
-              ": solve + 5 measurements");
+  st.SetLabel(std::string(to_string(static_cast<Interpolator>(st.range(0)))) + ": solve + 5 measurements");
 }
 BENCHMARK(BM_Epoch)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
@@ -109,8 +105,7 @@ void BM_TileEncode(benchmark::State& st) {
   RadioMap map(s.cfg, s.radio, s.cells);
   learn(map, s, 5);
   const GridSpec& g = map.grid();
-  const uint32_t tile = static_cast<uint32_t>(((0 - g.origin_y_m) / g.resolution_m) / g.tile_cells) *
-                            g.tiles_x() +
+  const uint32_t tile = static_cast<uint32_t>(((0 - g.origin_y_m) / g.resolution_m) / g.tile_cells) * g.tiles_x() +
                         static_cast<uint32_t>(((0 - g.origin_x_m) / g.resolution_m) / g.tile_cells);
   std::size_t bytes = 0;
   for (auto _ : st) {

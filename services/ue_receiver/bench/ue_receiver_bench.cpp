@@ -9,8 +9,8 @@
 #include <random>
 #include <string>
 
-#include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/common/scenario.hpp"
+#include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
 using namespace nr5g;
@@ -67,9 +67,8 @@ void multilateration(benchmark::State& state, bool genetic) {
     for (std::size_t i = 0; i < g.size(); ++i)
       r.push_back({static_cast<uint32_t>(i + 1), g[i], (truth - g[i]).norm() + 0.5 * n01(rng), 0.5});
     state.ResumeTiming();
-    const ue_receiver::MlatSolution f =
-        genetic ? ue_receiver::solve_genetic(r, ga, {0, 0, 1}, rng)
-                : ue_receiver::solve_least_squares(r, ls, {0, 0, 1}, 1.0);
+    const ue_receiver::MlatSolution f = genetic ? ue_receiver::solve_genetic(r, ga, {0, 0, 1}, rng)
+                                                : ue_receiver::solve_least_squares(r, ls, {0, 0, 1}, 1.0);
     se += (f.p_UinW - truth).head<2>().squaredNorm();
     ++n;
   }
@@ -88,7 +87,7 @@ void straight_line(benchmark::State& state, const std::string& name, bool paper)
     int64_t fixes = 0;
     for (int64_t k = 0; k < n_epochs; ++k) {
       const int64_t t = k * period;
-      const double u = static_cast<double>(t) * 1e-9 / duration_s;  // 0..1
+      const double u = static_cast<double>(t) * 1e-9 / duration_s;       // 0..1
       const Eigen::Vector3d p(-27.0 + 54.0 * u, -12.0 + 24.0 * u, 1.0);  // ~1 m/s, via the barn
       const ue_receiver::FixResult f = rx.process_epoch(emu.epoch(k, t, p), t + 2'000'000, t);
       if (f.reason != ue_receiver::RejectReason::None) continue;
@@ -106,24 +105,23 @@ void straight_line(benchmark::State& state, const std::string& name, bool paper)
 
 int main(int argc, char** argv) {
   for (const char* sc : {"paper_fr1", "paper_fr2", "field_fr1", "field_fr2"}) {
-    benchmark::RegisterBenchmark((std::string("ToaFixEpoch/") + sc + "/default").c_str(),
-                                 [sc](benchmark::State& st) { toa_fix_epoch(st, sc, false); })
-        ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark((std::string("ToaFixEpoch/") + sc + "/paper").c_str(),
-                                 [sc](benchmark::State& st) { toa_fix_epoch(st, sc, true); })
-        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark((std::string("ToaFixEpoch/") + sc + "/default").c_str(), [sc](benchmark::State& st) {
+      toa_fix_epoch(st, sc, false);
+    })->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark((std::string("ToaFixEpoch/") + sc + "/paper").c_str(), [sc](benchmark::State& st) {
+      toa_fix_epoch(st, sc, true);
+    })->Unit(benchmark::kMicrosecond);
   }
-  benchmark::RegisterBenchmark("Multilateration/least_squares",
-                               [](benchmark::State& st) { multilateration(st, false); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("Multilateration/genetic",
-                               [](benchmark::State& st) { multilateration(st, true); })
-      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Multilateration/least_squares", [](benchmark::State& st) {
+    multilateration(st, false);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("Multilateration/genetic", [](benchmark::State& st) {
+    multilateration(st, true);
+  })->Unit(benchmark::kMicrosecond);
   for (const char* sc : {"paper_fr1", "paper_fr2", "field_fr1", "field_fr2"})
     for (const bool paper : {false, true})
-      benchmark::RegisterBenchmark(
-          (std::string("StraightLine/") + sc + (paper ? "/paper" : "/default")).c_str(),
-          [sc, paper](benchmark::State& st) { straight_line(st, sc, paper); })
+      benchmark::RegisterBenchmark((std::string("StraightLine/") + sc + (paper ? "/paper" : "/default")).c_str(),
+                                   [sc, paper](benchmark::State& st) { straight_line(st, sc, paper); })
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);

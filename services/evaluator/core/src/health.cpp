@@ -37,9 +37,12 @@ const std::vector<DegradedFlagRule>& degraded_flag_rules() {
 
 const char* kind_name(HealthCause::Kind k) {
   switch (k) {
-    case HealthCause::Kind::Overload: return "overload";
-    case HealthCause::Kind::Incomplete: return "incomplete";
-    case HealthCause::Kind::Estimate: return "estimate";
+    case HealthCause::Kind::Overload:
+      return "overload";
+    case HealthCause::Kind::Incomplete:
+      return "incomplete";
+    case HealthCause::Kind::Estimate:
+      return "estimate";
   }
   return "?";
 }
@@ -119,8 +122,9 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
   // (a) streams.json: samples lost on the way to the evaluator.
   nlohmann::json streams;
   if (run.streams_json.empty()) {
-    h.notes.push_back("no streams.json (a batch run, or the evaluator did not finish): stream losses and pose "
-                      "flags not checked");
+    h.notes.push_back(
+        "no streams.json (a batch run, or the evaluator did not finish): stream losses and pose "
+        "flags not checked");
   } else {
     try {
       streams = nlohmann::json::parse(run.streams_json);
@@ -161,9 +165,9 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
       }
     }
     if (lost > t.max_lost_samples)
-      cause(K::Overload, "stream_loss", "streams",
-            "DDS lost " + std::to_string(lost) + " samples on the way to the evaluator (header.seq gaps: " + which +
-                ")");
+      cause(
+          K::Overload, "stream_loss", "streams",
+          "DDS lost " + std::to_string(lost) + " samples on the way to the evaluator (header.seq gaps: " + which + ")");
   }
 
   // (a') samples DDS lost inside the stack (nr5g/status of the other
@@ -230,8 +234,8 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
     }
     if (!e || !e->present || e->samples == 0) {
       if (out.required)
-        missing.push_back({K::Incomplete, "output_missing", out.stem,
-                           std::string(out.producer) + " published no " + out.stem});
+        missing.push_back(
+            {K::Incomplete, "output_missing", out.stem, std::string(out.producer) + " published no " + out.stem});
       continue;
     }
     if (out.rate == ExpectedOutput::Rate::PrsEpoch) {
@@ -248,8 +252,8 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
         cause(K::Overload, "output_rate", out.stem,
               std::string(out.producer) + " fell behind: " + pct(frac) + " of fixes missing (" + counts + ")");
       else if (miss > 0)
-        h.notes.push_back(std::string(out.stem) + ": " + pct(frac) + " of fixes missing (" + counts +
-                          "), under the " + pct(t.max_missing_fix_fraction) + " threshold");
+        h.notes.push_back(std::string(out.stem) + ": " + pct(frac) + " of fixes missing (" + counts + "), under the " +
+                          pct(t.max_missing_fix_fraction) + " threshold");
     } else if (out.rate == ExpectedOutput::Rate::ImuSample && e->scored == 0) {
       cause(K::Incomplete, "output_missing", out.stem,
             std::string(out.producer) + " published " + std::to_string(e->samples) + " " + out.stem +
@@ -303,11 +307,10 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
         if (k == 0) continue;
         const double frac = static_cast<double>(k) / n;
         const double allowed = rule.max_fraction + (rule.plus_outage_fraction ? outage_fraction : 0.0);
-        const std::string words = std::string(out.stem) + " " + rule.words + " over " + pct(frac) +
-                                  " of its samples (" + std::to_string(k) + " of " +
-                                  std::to_string(static_cast<std::uint64_t>(n)) + ", flag " + rule.flag +
-                                  "; allowed " + pct(allowed) +
-                                  (rule.plus_outage_fraction ? ", with the scenario's outages" : "") + ")";
+        const std::string words =
+            std::string(out.stem) + " " + rule.words + " over " + pct(frac) + " of its samples (" + std::to_string(k) +
+            " of " + std::to_string(static_cast<std::uint64_t>(n)) + ", flag " + rule.flag + "; allowed " +
+            pct(allowed) + (rule.plus_outage_fraction ? ", with the scenario's outages" : "") + ")";
         if (frac > allowed)
           cause(K::Estimate, "pose_flags", out.stem, words);
         else

@@ -29,8 +29,8 @@ TrackSummary summarize(const std::vector<TumPose>& track) {
 
 bool interpolate(const std::vector<TumPose>& gt, time::Ns t, Eigen::Vector3d& p) {
   if (gt.empty() || t < gt.front().stamp_ns || t > gt.back().stamp_ns) return false;
-  const auto it = std::lower_bound(gt.begin(), gt.end(), t,
-                                   [](const TumPose& a, time::Ns b) { return a.stamp_ns < b; });
+  const auto it =
+      std::lower_bound(gt.begin(), gt.end(), t, [](const TumPose& a, time::Ns b) { return a.stamp_ns < b; });
   if (it->stamp_ns == t || it == gt.begin()) {
     p = it->p;
     return true;
@@ -42,8 +42,7 @@ bool interpolate(const std::vector<TumPose>& gt, time::Ns t, Eigen::Vector3d& p)
   return true;
 }
 
-Error2d error_2d(const std::vector<TumPose>& gt, const std::vector<TumPose>& est, time::Ns t_from,
-                 time::Ns t_to) {
+Error2d error_2d(const std::vector<TumPose>& gt, const std::vector<TumPose>& est, time::Ns t_from, time::Ns t_to) {
   Error2d e;
   std::vector<Eigen::Vector2d> errs;
   for (const auto& pose : est) {

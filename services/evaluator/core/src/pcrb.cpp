@@ -77,7 +77,9 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
     for (int g = 0; g < ng; ++g) d(s_drift(g) - 15) = phi;
 
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
-  P.block<3, 3>(pf::kTh, pf::kTh).diagonal().setConstant(model.prior_attitude_sigma_rad * model.prior_attitude_sigma_rad);
+  P.block<3, 3>(pf::kTh, pf::kTh)
+      .diagonal()
+      .setConstant(model.prior_attitude_sigma_rad * model.prior_attitude_sigma_rad);
   P.block<3, 3>(pf::kP, pf::kP).diagonal().setConstant(model.prior_position_sigma_m * model.prior_position_sigma_m);
   P.block<3, 3>(pf::kV, pf::kV).diagonal().setConstant(model.prior_velocity_sigma_mps * model.prior_velocity_sigma_mps);
   const double sbg = model.sim.imu.gyroscope_bias_sigma0, sba = model.sim.imu.accelerometer_bias_sigma0;

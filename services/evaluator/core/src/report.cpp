@@ -18,10 +18,8 @@ namespace fs = std::filesystem;
 namespace nr5g::eval {
 
 const std::vector<EstimateKind>& estimate_kinds() {
-  static const std::vector<EstimateKind> kinds{{"ue_fix", "5G positioning"},
-                                               {"ue_pose", "EKF"},
-                                               {"localization", "NR5G-SAM"},
-                                               {"rssi_pose", "RSSI"}};
+  static const std::vector<EstimateKind> kinds{
+      {"ue_fix", "5G positioning"}, {"ue_pose", "EKF"}, {"localization", "NR5G-SAM"}, {"rssi_pose", "RSSI"}};
   return kinds;
 }
 
@@ -117,7 +115,8 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
       if (!f.is_regular_file()) continue;
       if (f.path().extension() == ".tum") files.push_back(f.path());
       const std::string fn = f.path().filename().string();
-      if (fn.size() > 9 && fn.compare(fn.size() - 9, 9, ".tum.part") == 0) unfinished.push_back(fn.substr(0, fn.size() - 9));
+      if (fn.size() > 9 && fn.compare(fn.size() - 9, 9, ".tum.part") == 0)
+        unfinished.push_back(fn.substr(0, fn.size() - 9));
     }
     std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) {
       const int ra = rank_of(a.stem().string()), rb = rank_of(b.stem().string());
@@ -240,7 +239,8 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
   const ProfileResult* pp = rep.profile(s, "paper");
   const ProfileResult* pd = rep.profile(s, "default");
   std::ostringstream os;
-  os << "### " << s.name << ": " << (t ? std::string(t->id) + " layout (" + std::string(t->setup) + ")" : "Table 1/2 layout")
+  os << "### " << s.name << ": "
+     << (t ? std::string(t->id) + " layout (" + std::string(t->setup) + ")" : "Table 1/2 layout")
      << ", 2D RMSE ± std of the 2D error, m\n\n";
   os << segment_span(s) << "; split from " << (s.segments.known ? s.segments.source : "-") << ".\n\n";
   // A failed run's column reads FAILED [k]; footnote k below names its causes.
@@ -272,7 +272,9 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
   os << "| LIO-SAM (paper's baseline) | " << paper_cell("LIO-SAM", false) << " | " << na << " | " << na << " | "
      << paper_cell("LIO-SAM", true) << " | " << na << " | " << na << " |\n";
   // One bound.csv per scenario (the last profile run writes it).
-  auto bound = [&](const BoundStats& b) { return s.have_bound && s.segments.known ? m(b.heb_rms_m) : std::string("-"); };
+  auto bound = [&](const BoundStats& b) {
+    return s.have_bound && s.segments.known ? m(b.heb_rms_m) : std::string("-");
+  };
   os << "| HEB bound (RMS, `bound.csv`) | - | " << bound(s.bound_prior) << " | " << bound(s.bound_prior) << " | - | "
      << bound(s.bound_post) << " | " << bound(s.bound_post) << " |\n";
   // The bound of the fused output at the base (IMU, ranges, odometry; pcrb.csv)
@@ -309,7 +311,8 @@ std::string detail_table(const ScenarioResult& s) {
       auto row = [&](const char* seg, const Error2d& x, const BoundStats& b, const PcrbStats& pc) {
         const std::string profile = p.health.ok() ? p.name : p.name + " (FAILED)";
         if (x.count == 0) {
-          os << "| " << profile << " | " << e.name << " | " << seg << " | 0 | - | - | - | - | - | - | - | - | - | - |\n";
+          os << "| " << profile << " | " << e.name << " | " << seg
+             << " | 0 | - | - | - | - | - | - | - | - | - | - |\n";
           return;
         }
         const bool pcrb_ok = e.have_pcrb && std::isfinite(pc.base_rms_m) && pc.base_rms_m > 0;
@@ -350,8 +353,7 @@ std::string streams_table(const ScenarioResult& s) {
       std::string lat = "-";
       if (t.contains("latency_ms") && t["latency_ms"].value("samples", 0) > 0) {
         const auto& l = t["latency_ms"];
-        lat = fmt(2, l.value("p50", 0.0)) + " / " + fmt(2, l.value("p99", 0.0)) + " / " +
-              fmt(2, l.value("max", 0.0));
+        lat = fmt(2, l.value("p50", 0.0)) + " / " + fmt(2, l.value("p99", 0.0)) + " / " + fmt(2, l.value("max", 0.0));
       }
       os << "| " << p.name << " | " << topic << " | " << t.value("samples", 0) << " | "
          << fmt(1, t.value("rate_hz", 0.0)) << " | " << t.value("seq_gaps", 0) << " | "
@@ -388,7 +390,7 @@ nlohmann::ordered_json error_json(const Error2d& e, const BoundStats* b, bool ha
   if (pc != nullptr) {
     j["pcrb_base_rms_m"] = num(pc->base_rms_m);
     j["rmse_over_pcrb"] = c && std::isfinite(pc->base_rms_m) && pc->base_rms_m > 0 ? num(e.rmse_m / pc->base_rms_m)
-                                                                                     : nlohmann::ordered_json();
+                                                                                   : nlohmann::ordered_json();
   }
   return j;
 }
@@ -479,16 +481,18 @@ std::string summary_json(const RunReport& rep) {
     j["health"] = h;
   }
   j["metrics"] = {
-      {"error", "horizontal distance |e_xy| of each estimate sample to the ground truth linearly interpolated at "
-                "its stamp; samples outside the ground truth's span are not scored"},
+      {"error",
+       "horizontal distance |e_xy| of each estimate sample to the ground truth linearly interpolated at "
+       "its stamp; samples outside the ground truth's span are not scored"},
       {"rmse_m", "sqrt(mean |e_xy|^2), paper Eq. 17"},
       {"std_m", "population standard deviation of |e_xy| (our reading of Eq. 18; rmse^2 = mean^2 + std^2)"},
       {"std_x_m/std_y_m", "population standard deviation of each error component"},
       {"eq18_as_printed_m2", "sqrt(mean((e_x-mu_x)^2 (e_y-mu_y)^2)), Eq. 18 as printed: not a deviation, m^2"},
       {"rate_hz", "(count - 1) / (t_last - t_first) of the scored samples"},
       {"heb_rms_m", "sqrt(mean HEB^2) over the finite heb_m of bound.csv's epochs in the segment"},
-      {"pcrb.base_rms_m/antenna_rms_m", "sqrt(mean of the 2D position PCRB variance) over pcrb.csv's 200 Hz samples "
-                                        "in the segment: the radio-inertial bound (IMU, ranges, odometry)"},
+      {"pcrb.base_rms_m/antenna_rms_m",
+       "sqrt(mean of the 2D position PCRB variance) over pcrb.csv's 200 Hz samples "
+       "in the segment: the radio-inertial bound (IMU, ranges, odometry)"},
       {"segments", "prior: stamp < split_ns; post: stamp >= split_ns"}};
   auto& scen = j["scenarios"];
   scen = nlohmann::ordered_json::object();

@@ -115,8 +115,8 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
     o["stamp_out_of_order"] = s.stamp_out_of_order();
     if (s.keeps_latency()) {
       const auto l = s.latency();
-      o["latency_ms"] = {{"samples", l.samples}, {"p50", l.p50_ms}, {"p99", l.p99_ms}, {"max", l.max_ms},
-                         {"mean", l.mean_ms}};
+      o["latency_ms"] = {
+          {"samples", l.samples}, {"p50", l.p50_ms}, {"p99", l.p99_ms}, {"max", l.max_ms}, {"mean", l.mean_ms}};
     }
     if (const auto b = s.behind_imu(); b.samples > 0)
       o["behind_imu_s"] = {{"samples", b.samples}, {"p50", b.p50_s}, {"max", b.max_s}};

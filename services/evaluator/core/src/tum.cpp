@@ -29,8 +29,8 @@ TumWriter::~TumWriter() {
 void TumWriter::write(const TumPose& pose) {
   const Eigen::Quaterniond q = pose.q.normalized();
   // Stamp with ns resolution, positions to 0.1 mm.
-  std::fprintf(file_, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", time::to_sec(pose.stamp_ns), pose.p.x(),
-               pose.p.y(), pose.p.z(), q.x(), q.y(), q.z(), q.w());
+  std::fprintf(file_, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", time::to_sec(pose.stamp_ns), pose.p.x(), pose.p.y(),
+               pose.p.z(), q.x(), q.y(), q.z(), q.w());
   ++count_;
 }
 
@@ -64,7 +64,8 @@ std::vector<TumPose> read_tum(const std::string& path) {
       c = end;
     }
     if (!std::isfinite(v[0])) throw std::runtime_error(path + ":" + std::to_string(n) + ": the stamp is not finite");
-    out.push_back({time::from_sec(v[0]), Eigen::Vector3d(v[1], v[2], v[3]), Eigen::Quaterniond(v[7], v[4], v[5], v[6])});
+    out.push_back(
+        {time::from_sec(v[0]), Eigen::Vector3d(v[1], v[2], v[3]), Eigen::Quaterniond(v[7], v[4], v[5], v[6])});
   }
   return out;
 }

@@ -3,7 +3,10 @@
 namespace nr5g::factor_graph {
 
 FactorGraphNode::FactorGraphNode(const SmootherConfig& cfg, time::Ns epoch_ns, bool tdoa, Sink sink)
-    : smoother_(cfg), epoch_ns_(epoch_ns), tdoa_(tdoa), loose_(cfg.coupling == Coupling::Loose),
+    : smoother_(cfg),
+      epoch_ns_(epoch_ns),
+      tdoa_(tdoa),
+      loose_(cfg.coupling == Coupling::Loose),
       sink_(std::move(sink)) {}
 
 void FactorGraphNode::imu(const nav::ImuSample& s) {

@@ -1,5 +1,5 @@
-#include "nr5g/nav/nav_state.hpp"
 #include "nr5g/factor_graph/imu_factor.hpp"
+#include "nr5g/nav/nav_state.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -26,8 +26,7 @@ ImuFactor::ImuFactor(std::shared_ptr<const Preintegration> pre) : pre_(std::move
 bool ImuFactor::Evaluate(double const* const* par, double* residuals, double** jac) const {
   const Eigen::Map<const Eigen::Quaterniond> qi(par[0]), qj(par[4]);
   const Eigen::Map<const Eigen::Vector3d> pi(par[1]), vi(par[2]), pj(par[5]), vj(par[6]);
-  const Eigen::Map<const Eigen::Vector3d> bgi(par[3]), bai(par[3] + 3), bgj(par[7]),
-      baj(par[7] + 3);
+  const Eigen::Map<const Eigen::Vector3d> bgi(par[3]), bai(par[3] + 3), bgj(par[7]), baj(par[7] + 3);
   const Eigen::Matrix3d Ri = qi.toRotationMatrix(), Rj = qj.toRotationMatrix();
   const Eigen::Matrix3d RiT = Ri.transpose();
   const double T = pre_->dt();

@@ -17,8 +17,8 @@ bool KeyframeHistory::write_tum(const std::string& path, const std::vector<Keyfr
   if (f == nullptr) return false;
   for (const KeyframeState& s : with(window)) {
     const Eigen::Quaterniond q(s.x.R_BtoW);
-    std::fprintf(f, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", time::to_sec(s.stamp_ns),
-                 s.x.p_BinW.x(), s.x.p_BinW.y(), s.x.p_BinW.z(), q.x(), q.y(), q.z(), q.w());
+    std::fprintf(f, "%.9f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", time::to_sec(s.stamp_ns), s.x.p_BinW.x(),
+                 s.x.p_BinW.y(), s.x.p_BinW.z(), q.x(), q.y(), q.z(), q.w());
   }
   return std::fclose(f) == 0;
 }

@@ -88,17 +88,19 @@ KeyframeWindow::KeyframeWindow(const SmootherConfig& cfg, Counters& counters) : 
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   po.enable_fast_removal = true;
   problem_ = std::make_unique<ceres::Problem>(po);
-  for (int m = 1; m <= 3; ++m)
-    rssi_gate_[m] = nav::chi2_quantile(cfg_.rssi_gate_probability, m);
+  for (int m = 1; m <= 3; ++m) rssi_gate_[m] = nav::chi2_quantile(cfg_.rssi_gate_probability, m);
 }
 
 KeyframeWindow::~KeyframeWindow() = default;
 
 ceres::LossFunction* KeyframeWindow::make_loss() const {
   switch (cfg_.robust_loss) {
-    case RobustLoss::Huber: return new ceres::HuberLoss(cfg_.robust_scale);
-    case RobustLoss::Cauchy: return new ceres::CauchyLoss(cfg_.robust_scale);
-    case RobustLoss::None: break;
+    case RobustLoss::Huber:
+      return new ceres::HuberLoss(cfg_.robust_scale);
+    case RobustLoss::Cauchy:
+      return new ceres::CauchyLoss(cfg_.robust_scale);
+    case RobustLoss::None:
+      break;
   }
   return nullptr;
 }
@@ -147,8 +149,7 @@ std::shared_ptr<Preintegration> KeyframeWindow::preintegrate(const Keyframe& ki,
     if (s.stamp_ns <= ki.stamp_ns) continue;
     if (s.stamp_ns >= t) break;
     const double dt = time::to_sec(s.stamp_ns - prev.stamp_ns);
-    pre->integrate(dt, prev.f_B, prev.w_B, s.f_B, s.w_B,
-                   dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
+    pre->integrate(dt, prev.f_B, prev.w_B, s.f_B, s.w_B, dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
     prev = s;
   }
   const nav::ImuSample last = imu.at(t);
@@ -184,14 +185,12 @@ bool KeyframeWindow::add_keyframe(time::Ns t, const RadioEpoch* r, const ImuBuff
 // ---------------------------------------------------------------- factors
 
 void KeyframeWindow::attach_odom(Keyframe& kj, time::Ns t) {
-  if (cfg_.use_odometry && last_odom_ &&
-      std::fabs(time::to_sec(last_odom_->stamp_ns - t)) <= cfg_.odom_max_age_s &&
-      (last_odom_factor_ns_ < 0 ||
-       time::to_sec(t - last_odom_factor_ns_) >= cfg_.odom_period_s - 1e-6)) {
+  if (cfg_.use_odometry && last_odom_ && std::fabs(time::to_sec(last_odom_->stamp_ns - t)) <= cfg_.odom_max_age_s &&
+      (last_odom_factor_ns_ < 0 || time::to_sec(t - last_odom_factor_ns_) >= cfg_.odom_period_s - 1e-6)) {
     last_odom_factor_ns_ = t;
     add_factor(kj,
-               OdomResidual::create(last_odom_->v_B, last_odom_->v_sigma_mps * cfg_.odom_sigma_scale,
-                                    cfg_.nonholonomic, cfg_.nonholonomic_sigma_mps),
+               OdomResidual::create(last_odom_->v_B, last_odom_->v_sigma_mps * cfg_.odom_sigma_scale, cfg_.nonholonomic,
+                                    cfg_.nonholonomic_sigma_mps),
                nullptr, {kj.q, kj.v});
   }
 }
@@ -201,8 +200,8 @@ void KeyframeWindow::attach_radio(Keyframe& kf, const RadioEpoch& r) {
     if (r.epoch.tdoa && !kf.has_clock) {
       kf.has_clock = true;
       // initial clock bias: the mean range excess at the predicted antenna
-      const Eigen::Vector3d pA = Eigen::Map<const Eigen::Vector3d>(kf.p) +
-                                 Eigen::Map<const Eigen::Quaterniond>(kf.q) * cfg_.p_AinB;
+      const Eigen::Vector3d pA =
+          Eigen::Map<const Eigen::Vector3d>(kf.p) + Eigen::Map<const Eigen::Quaterniond>(kf.q) * cfg_.p_AinB;
       double s = 0.0;
       for (const auto& m : r.epoch.ranges) s += m.range_m - (pA - m.p_GinW).norm();
       kf.c[0] = s / static_cast<double>(r.epoch.ranges.size());
@@ -220,17 +219,15 @@ void KeyframeWindow::attach_radio(Keyframe& kf, const RadioEpoch& r) {
       for (auto it = rssi_.begin(); it != rssi_.end(); ++it) {
         if (std::fabs(time::to_sec(it->stamp_ns - r.stamp_ns)) > cfg_.rssi_max_dt_s) continue;
         if (it->cov.topLeftCorner<2, 2>().trace() < r.fix.cov.topLeftCorner<2, 2>().trace()) {
-          add_factor(kf, PositionResidual::create(*it, cfg_.p_AinB,
-                                                  time::to_sec(it->stamp_ns - kf.stamp_ns)),
-                     nullptr, {kf.q, kf.p, kf.v});
+          add_factor(kf, PositionResidual::create(*it, cfg_.p_AinB, time::to_sec(it->stamp_ns - kf.stamp_ns)), nullptr,
+                     {kf.q, kf.p, kf.v});
           counters_.accept(Stream::RssiPose);
           rssi_.erase(it);
           return;
         }
       }
     }
-    add_factor(kf, PositionResidual::create(r.fix, cfg_.p_AinB, 0.0), nullptr,
-               {kf.q, kf.p, kf.v});
+    add_factor(kf, PositionResidual::create(r.fix, cfg_.p_AinB, 0.0), nullptr, {kf.q, kf.p, kf.v});
     counters_.accept(Stream::Fix);
   }
 }
@@ -253,11 +250,10 @@ void KeyframeWindow::attach_rssi(Keyframe& kf, const RadioEpoch* r, const Mat15&
     // Weighted: Mahalanobis gate against the predicted position (the
     // output's covariance: the newest keyframe's, propagated to now).
     const int m = z.planar ? 2 : 3;
-    const Eigen::Vector3d p_pred = Eigen::Map<const Eigen::Vector3d>(kf.p) +
-                                   Eigen::Map<const Eigen::Vector3d>(kf.v) * dt;
+    const Eigen::Vector3d p_pred =
+        Eigen::Map<const Eigen::Vector3d>(kf.p) + Eigen::Map<const Eigen::Vector3d>(kf.v) * dt;
     const Eigen::VectorXd e = (z.p_inW - p_pred).head(m);
-    const Eigen::MatrixXd S =
-        z.cov.topLeftCorner(m, m) + P_out.block(nav::kP, nav::kP, m, m);
+    const Eigen::MatrixXd S = z.cov.topLeftCorner(m, m) + P_out.block(nav::kP, nav::kP, m, m);
     const double d2 = e.dot(S.ldlt().solve(e));
     if (!(d2 <= rssi_gate_[m])) {
       counters_.count(Stream::RssiPose, Reason::Gated);

@@ -51,8 +51,7 @@ bool LinearPrior::Evaluate(double const* const* par, double* residuals, double**
     const PriorBlock& b = blocks_[k];
     const int ts = b.tangent_size();
     if (jac[k] != nullptr) {
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Jk(
-          jac[k], J_.rows(), b.size);
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Jk(jac[k], J_.rows(), b.size);
       if (b.rotation) {
         // d Log(q0^-1 q Exp(e)) / de = Jr^-1(dx)
         const Eigen::Map<const Eigen::Quaterniond> q(par[k]);

@@ -18,8 +18,8 @@ void BlockLayout::add(const PriorBlock& b) {
   dim_ += b.tangent_size();
 }
 
-void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout,
-               Eigen::MatrixXd& H, Eigen::VectorXd& g) {
+void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout, Eigen::MatrixXd& H,
+               Eigen::VectorXd& g) {
   const int n = layout.dim();
   H = Eigen::MatrixXd::Zero(n, n);
   g = Eigen::VectorXd::Zero(n);
@@ -66,9 +66,8 @@ void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout,
   }
 }
 
-std::unique_ptr<LinearPrior> marginalize(const std::vector<FactorRef>& factors,
-                                         const BlockLayout& marg, const BlockLayout& keep,
-                                         double eps) {
+std::unique_ptr<LinearPrior> marginalize(const std::vector<FactorRef>& factors, const BlockLayout& marg,
+                                         const BlockLayout& keep, double eps) {
   BlockLayout all;
   for (const PriorBlock& b : marg.blocks()) all.add(b);
   for (const PriorBlock& b : keep.blocks()) all.add(b);
@@ -79,10 +78,9 @@ std::unique_ptr<LinearPrior> marginalize(const std::vector<FactorRef>& factors,
   const Eigen::MatrixXd Hmm = 0.5 * (H.topLeftCorner(m, m) + H.topLeftCorner(m, m).transpose());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es_m(Hmm);
   const double lmax_m = std::max(es_m.eigenvalues().maxCoeff(), 1e-300);
-  const Eigen::VectorXd inv_l = (es_m.eigenvalues().array() > eps * lmax_m)
-                                    .select(es_m.eigenvalues().cwiseInverse(), 0.0);
-  const Eigen::MatrixXd Hmm_inv = es_m.eigenvectors() * inv_l.asDiagonal() *
-                                  es_m.eigenvectors().transpose();
+  const Eigen::VectorXd inv_l =
+      (es_m.eigenvalues().array() > eps * lmax_m).select(es_m.eigenvalues().cwiseInverse(), 0.0);
+  const Eigen::MatrixXd Hmm_inv = es_m.eigenvectors() * inv_l.asDiagonal() * es_m.eigenvectors().transpose();
   const Eigen::MatrixXd Hkm = H.bottomLeftCorner(k, m);
   Eigen::MatrixXd Hs = H.bottomRightCorner(k, k) - Hkm * Hmm_inv * Hkm.transpose();
   const Eigen::VectorXd gs = g.tail(k) - Hkm * Hmm_inv * g.head(m);
@@ -98,8 +96,7 @@ std::unique_ptr<LinearPrior> marginalize(const std::vector<FactorRef>& factors,
   return std::make_unique<LinearPrior>(keep.blocks(), std::move(J), std::move(r0));
 }
 
-std::unique_ptr<LinearPrior> prior_from_covariance(const std::vector<PriorBlock>& blocks,
-                                                   const Eigen::MatrixXd& cov) {
+std::unique_ptr<LinearPrior> prior_from_covariance(const std::vector<PriorBlock>& blocks, const Eigen::MatrixXd& cov) {
   const Eigen::Index n = cov.rows();
   const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (cov + cov.transpose()));
   Eigen::MatrixXd J = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));

@@ -5,8 +5,8 @@ namespace nr5g::factor_graph {
 void OutputPropagator::propagate(const nav::ImuSample& imu) {
   if (imu.stamp_ns <= stamp_ns_) return;
   const double dt = time::to_sec(imu.stamp_ns - stamp_ns_);
-  nav::propagate(x_, &P_, imu_.f_B, imu_.w_B, imu.f_B, imu.w_B, dt,
-                 cfg_.imu, dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
+  nav::propagate(x_, &P_, imu_.f_B, imu_.w_B, imu.f_B, imu.w_B, dt, cfg_.imu,
+                 dt > cfg_.max_imu_gap_s ? cfg_.gap_noise_scale : 1.0);
   stamp_ns_ = imu.stamp_ns;
   imu_ = imu;
 }

@@ -1,5 +1,5 @@
-#include "nr5g/nav/nav_state.hpp"
 #include "nr5g/factor_graph/preintegration.hpp"
+#include "nr5g/nav/nav_state.hpp"
 
 #include "nr5g/nav/so3.hpp"
 
@@ -8,8 +8,7 @@ namespace nr5g::factor_graph {
 namespace so3 = nav::so3;
 using namespace nav;  // kTh, kP, ... offsets
 
-Preintegration::Preintegration(const ImuNoise& noise, const Eigen::Vector3d& b_g,
-                               const Eigen::Vector3d& b_a)
+Preintegration::Preintegration(const ImuNoise& noise, const Eigen::Vector3d& b_g, const Eigen::Vector3d& b_a)
     : noise_(noise), bg_(b_g), ba_(b_a) {
   reset();
 }
@@ -24,8 +23,7 @@ void Preintegration::reset() {
 }
 
 void Preintegration::integrate(double dt, const Eigen::Vector3d& f0, const Eigen::Vector3d& w0,
-                               const Eigen::Vector3d& f1, const Eigen::Vector3d& w1,
-                               double noise_scale) {
+                               const Eigen::Vector3d& f1, const Eigen::Vector3d& w1, double noise_scale) {
   const Step s{dt, f0, w0, f1, w1, noise_scale};
   steps_.push_back(s);
   step(s);
@@ -60,13 +58,11 @@ Eigen::Matrix3d Preintegration::dR_corrected(const Eigen::Vector3d& b_g) const {
   return dR_ * so3::exp_R(jac_.block<3, 3>(kTh, kBg) * (b_g - bg_));
 }
 
-Eigen::Vector3d Preintegration::dp_corrected(const Eigen::Vector3d& b_g,
-                                             const Eigen::Vector3d& b_a) const {
+Eigen::Vector3d Preintegration::dp_corrected(const Eigen::Vector3d& b_g, const Eigen::Vector3d& b_a) const {
   return dp_ + jac_.block<3, 3>(kP, kBg) * (b_g - bg_) + jac_.block<3, 3>(kP, kBa) * (b_a - ba_);
 }
 
-Eigen::Vector3d Preintegration::dv_corrected(const Eigen::Vector3d& b_g,
-                                             const Eigen::Vector3d& b_a) const {
+Eigen::Vector3d Preintegration::dv_corrected(const Eigen::Vector3d& b_g, const Eigen::Vector3d& b_a) const {
   return dv_ + jac_.block<3, 3>(kV, kBg) * (b_g - bg_) + jac_.block<3, 3>(kV, kBa) * (b_a - ba_);
 }
 
@@ -74,8 +70,7 @@ NavState Preintegration::predict(const NavState& x) const {
   NavState y = x;
   y.R_BtoW = x.R_BtoW * dR_corrected(x.b_g);
   y.v_BinW = x.v_BinW + nav::gravity_W() * dt_ + x.R_BtoW * dv_corrected(x.b_g, x.b_a);
-  y.p_BinW = x.p_BinW + x.v_BinW * dt_ + 0.5 * nav::gravity_W() * dt_ * dt_ +
-             x.R_BtoW * dp_corrected(x.b_g, x.b_a);
+  y.p_BinW = x.p_BinW + x.v_BinW * dt_ + 0.5 * nav::gravity_W() * dt_ * dt_ + x.R_BtoW * dp_corrected(x.b_g, x.b_a);
   return y;
 }
 

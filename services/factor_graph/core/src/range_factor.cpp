@@ -5,10 +5,8 @@
 
 namespace nr5g::factor_graph {
 
-RangeFactor::RangeFactor(const nav::RangeMeasurement& m, const Eigen::Vector3d& p_AinB,
-                         bool tdoa)
-    : p_GinW_(m.p_GinW), p_AinB_(p_AinB), range_m_(m.range_m), inv_sigma_(1.0 / m.sigma_m),
-      tdoa_(tdoa) {
+RangeFactor::RangeFactor(const nav::RangeMeasurement& m, const Eigen::Vector3d& p_AinB, bool tdoa)
+    : p_GinW_(m.p_GinW), p_AinB_(p_AinB), range_m_(m.range_m), inv_sigma_(1.0 / m.sigma_m), tdoa_(tdoa) {
   set_num_residuals(1);
   mutable_parameter_block_sizes()->push_back(4);
   mutable_parameter_block_sizes()->push_back(3);

@@ -11,35 +11,30 @@ SmootherConfig parse_smoother_config(const config::Node& root) {
     c.p_AinB = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   c.coupling = s.pick("coupling", {{"tight", Coupling::Tight}, {"loose", Coupling::Loose}}, c.coupling);
-  c.rssi_policy = s.pick("rssi_policy", {{"weighted", RssiPolicy::Weighted}, {"swap", RssiPolicy::Swap}},
-                         c.rssi_policy);
+  c.rssi_policy =
+      s.pick("rssi_policy", {{"weighted", RssiPolicy::Weighted}, {"swap", RssiPolicy::Swap}}, c.rssi_policy);
   c.window_size = static_cast<int>(s.integer("window_size", 2, 200, c.window_size));
   c.max_iterations = static_cast<int>(s.integer("max_iterations", 1, 100, c.max_iterations));
-  c.robust_loss = s.pick("robust_loss",
-                         {{"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy},
-                          {"none", RobustLoss::None}},
-                         c.robust_loss);
+  c.robust_loss =
+      s.pick("robust_loss", {{"huber", RobustLoss::Huber}, {"cauchy", RobustLoss::Cauchy}, {"none", RobustLoss::None}},
+             c.robust_loss);
   c.robust_scale = s.number("robust_scale", 0.1, 100.0, c.robust_scale, "sigma");
   c.use_odometry = s.flag("use_odometry", c.use_odometry);
   c.nonholonomic = s.flag("nonholonomic", c.nonholonomic);
-  c.nonholonomic_sigma_mps =
-      s.number("nonholonomic_sigma_mps", 1e-4, 10.0, c.nonholonomic_sigma_mps, "m/s");
+  c.nonholonomic_sigma_mps = s.number("nonholonomic_sigma_mps", 1e-4, 10.0, c.nonholonomic_sigma_mps, "m/s");
   c.odom_sigma_scale = s.number("odom_sigma_scale", 0.01, 100.0, c.odom_sigma_scale);
   c.odom_max_age_s = s.number("odom_max_age_s", 0.0, 1.0, c.odom_max_age_s, "s");
   c.odom_period_s = s.number("odom_period_s", 0.0, 10.0, c.odom_period_s, "s");
   c.coast_after_s = s.number("coast_after_s", 0.05, 60.0, c.coast_after_s, "s");
-  c.coast_keyframe_period_s =
-      s.number("coast_keyframe_period_s", 0.01, 10.0, c.coast_keyframe_period_s, "s");
+  c.coast_keyframe_period_s = s.number("coast_keyframe_period_s", 0.01, 10.0, c.coast_keyframe_period_s, "s");
   c.max_imu_gap_s = s.number("max_imu_gap_s", 0.01, 60.0, c.max_imu_gap_s, "s");
   c.gap_noise_scale = s.number("gap_noise_scale", 1.0, 1e4, c.gap_noise_scale);
   c.rssi_max_dt_s = s.number("rssi_max_dt_s", 0.0, 5.0, c.rssi_max_dt_s, "s");
-  c.rssi_gate_probability =
-      s.number("rssi_gate_probability", 0.9, 1.0 - 1e-12, c.rssi_gate_probability);
+  c.rssi_gate_probability = s.number("rssi_gate_probability", 0.9, 1.0 - 1e-12, c.rssi_gate_probability);
   c.init_settle_s = s.number("init_settle_s", 0.0, 60.0, c.init_settle_s, "s");
   c.prior_sigma_scale = s.number("prior_sigma_scale", 1.0, 100.0, c.prior_sigma_scale);
   c.mlat_antenna_z_m = s.number("mlat_antenna_z_m", -1e4, 1e4, c.mlat_antenna_z_m, "m");
-  c.mlat_antenna_z_sigma_m =
-      s.number("mlat_antenna_z_sigma_m", 1e-3, 1e4, c.mlat_antenna_z_sigma_m, "m");
+  c.mlat_antenna_z_sigma_m = s.number("mlat_antenna_z_sigma_m", 1e-3, 1e4, c.mlat_antenna_z_sigma_m, "m");
   s.check_unknown();
   // The start-up EKF takes the pose_fusion section (its own keys and defaults).
   c.init_ekf = nav::parse_ekf_config(root);

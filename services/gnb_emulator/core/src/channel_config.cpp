@@ -17,14 +17,13 @@ std::vector<uint32_t> gnb_ids(const config::Node& n) {
 ChannelConfig parse_channel(const config::Node& root) {
   const config::Node c = root.child("channel");
   ChannelConfig out;
-  out.mode = c.pick("mode", {{"waveform", EmulationMode::Waveform}, {"measurement", EmulationMode::Measurement}},
-                    out.mode);
-  out.seed = static_cast<uint64_t>(
-      c.integer("seed", 0, int64_t{1} << 62, static_cast<int64_t>(out.seed)));
+  out.mode =
+      c.pick("mode", {{"waveform", EmulationMode::Waveform}, {"measurement", EmulationMode::Measurement}}, out.mode);
+  out.seed = static_cast<uint64_t>(c.integer("seed", 0, int64_t{1} << 62, static_cast<int64_t>(out.seed)));
 
   const config::Node pl = c.child("path_loss");
-  out.path_loss = radio::path_loss_model_from_string(
-      pl.choice("model", {"eq13", "uma_los", "uma_nlos", "rma_los", "rma_nlos"}));
+  out.path_loss =
+      radio::path_loss_model_from_string(pl.choice("model", {"eq13", "uma_los", "uma_nlos", "rma_los", "rma_nlos"}));
   out.rma.building_height_m = pl.number("building_height_m", 5.0, 50.0, out.rma.building_height_m, "m");
   out.rma.street_width_m = pl.number("street_width_m", 5.0, 50.0, out.rma.street_width_m, "m");
 
@@ -47,16 +46,14 @@ ChannelConfig parse_channel(const config::Node& root) {
   const config::Node se = c.child_or_empty("sync_error");
   out.sync_static_sigma_ns = se.number("static_sigma_ns", 0.0, 1000.0, out.sync_static_sigma_ns, "ns");
   out.sync_drift_sigma_ns = se.number("drift_sigma_ns", 0.0, 1000.0, out.sync_drift_sigma_ns, "ns");
-  out.sync_drift_time_constant_s =
-      se.number("drift_time_constant_s", 0.1, 1e6, out.sync_drift_time_constant_s, "s");
+  out.sync_drift_time_constant_s = se.number("drift_time_constant_s", 0.1, 1e6, out.sync_drift_time_constant_s, "s");
 
   if (c.has("nlos_zones"))
     for (const config::Node& z : c.list("nlos_zones")) {
       NlosZone zone;
       const auto x = z.numbers("x_m", 2, -1e5, 1e5, "m");
       const auto y = z.numbers("y_m", 2, -1e5, 1e5, "m");
-      if (x[0] >= x[1] || y[0] >= y[1])
-        throw config::ConfigError(z.where("x_m") + ": zone bounds must be [low, high]");
+      if (x[0] >= x[1] || y[0] >= y[1]) throw config::ConfigError(z.where("x_m") + ": zone bounds must be [low, high]");
       zone.x_lo_m = x[0];
       zone.x_hi_m = x[1];
       zone.y_lo_m = y[0];

@@ -14,7 +14,9 @@ EpochScheduler::EpochScheduler(int64_t period_ns, const Eigen::Vector3d& p_AinB)
 std::vector<EpochPose> EpochScheduler::feed(const BasePose& pose) {
   std::vector<EpochPose> out;
   // Explicit return type: an Eigen expression returned by `auto` would dangle.
-  auto antenna = [&](const Eigen::Vector3d& p, const Eigen::Quaterniond& q) -> Eigen::Vector3d { return p + q * p_AinB_; };
+  auto antenna = [&](const Eigen::Vector3d& p, const Eigen::Quaterniond& q) -> Eigen::Vector3d {
+    return p + q * p_AinB_;
+  };
   if (!last_) {
     // Start on the first grid point at or after the first sample.
     next_index_ = (pose.stamp_ns + period_ns_ - 1) / period_ns_;

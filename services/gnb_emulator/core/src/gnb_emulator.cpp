@@ -28,8 +28,7 @@ bool applies(const std::vector<uint32_t>& ids, uint32_t id) {
 
 }  // namespace
 
-GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells,
-                         ChannelConfig channel)
+GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, ChannelConfig channel)
     : radio_(std::move(radio)), cells_(std::move(cells)), channel_(std::move(channel)) {
   radio::validate(radio_.prs);
   beta_hz_ = radio::rms_bandwidth_hz(radio_.prs, radio_.numerology);
@@ -38,12 +37,10 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     const double sigma = channel_.shadow_sigma_db > 0.0
                              ? channel_.shadow_sigma_db
-                             : radio::shadow_sigma_db(channel_.path_loss, 500.0,
-                                                      cells_[i].p_GinW.z(), 1.0,
+                             : radio::shadow_sigma_db(channel_.path_loss, 500.0, cells_[i].p_GinW.z(), 1.0,
                                                       radio_.numerology.carrier_hz);
-    const double corr = channel_.shadow_correlation_m > 0.0
-                            ? channel_.shadow_correlation_m
-                            : radio::shadow_correlation_m(channel_.path_loss);
+    const double corr = channel_.shadow_correlation_m > 0.0 ? channel_.shadow_correlation_m
+                                                            : radio::shadow_correlation_m(channel_.path_loss);
     shadow_.emplace_back(sigma, corr, channel_.shadow_sinusoids,
                          splitmix64(channel_.seed ^ (0x5a5aull + cells_[i].gnb_id)));
     sync_static_s_.push_back(1e-9 * channel_.sync_static_sigma_ns * n01(rng));
@@ -52,19 +49,14 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
   }
 }
 
-int64_t GnbEmulator::epoch_period_ns() const {
-  return static_cast<int64_t>(std::llround(1e9 / radio_.epoch_hz));
-}
+int64_t GnbEmulator::epoch_period_ns() const { return static_cast<int64_t>(std::llround(1e9 / radio_.epoch_hz)); }
 
-double GnbEmulator::sync_error_s(std::size_t i) const {
-  return sync_static_s_.at(i) + sync_drift_s_.at(i);
-}
+double GnbEmulator::sync_error_s(std::size_t i) const { return sync_static_s_.at(i) + sync_drift_s_.at(i); }
 
 const std::vector<radio::PrsRe>& GnbEmulator::reference(std::size_t i, uint32_t slot) {
   auto key = std::make_pair(i, slot);
   auto it = refs_.find(key);
-  if (it == refs_.end())
-    it = refs_.emplace(key, radio::prs_resource_elements(radio_.prs, cells_[i].n_id, slot)).first;
+  if (it == refs_.end()) it = refs_.emplace(key, radio::prs_resource_elements(radio_.prs, cells_[i].n_id, slot)).first;
   return it->second;
 }
 
@@ -75,8 +67,8 @@ double GnbEmulator::advance_sync(std::size_t i, int64_t stamp_ns, uint64_t epoch
     const double phi = std::exp(-dt / channel_.sync_drift_time_constant_s);
     std::mt19937_64 rng(splitmix64(epoch_seed ^ 0xd1f7ull));
     std::normal_distribution<double> n01(0.0, 1.0);
-    sync_drift_s_[i] = phi * sync_drift_s_[i] +
-                       1e-9 * channel_.sync_drift_sigma_ns * std::sqrt(1.0 - phi * phi) * n01(rng);
+    sync_drift_s_[i] =
+        phi * sync_drift_s_[i] + 1e-9 * channel_.sync_drift_sigma_ns * std::sqrt(1.0 - phi * phi) * n01(rng);
   }
   sync_last_ns_[i] = stamp_ns;
   return sync_error_s(i);
@@ -91,14 +83,12 @@ std::vector<radio::PrsObservation> GnbEmulator::epoch(int64_t epoch_index, int64
   return out;
 }
 
-std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t epoch_index,
-                                                          int64_t epoch_stamp_ns,
+std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t epoch_index, int64_t epoch_stamp_ns,
                                                           const Eigen::Vector3d& p_AinW) {
   const radio::CellConfig& cell = cells_.at(i);
   const double t_s = 1e-9 * static_cast<double>(epoch_stamp_ns);
   for (const Outage& o : channel_.outages)
-    if (t_s >= o.start_s && t_s < o.start_s + o.duration_s && applies(o.gnb_ids, cell.gnb_id))
-      return std::nullopt;
+    if (t_s >= o.start_s && t_s < o.start_s + o.duration_s && applies(o.gnb_ids, cell.gnb_id)) return std::nullopt;
 
   const radio::Numerology& num = radio_.numerology;
   const uint64_t seed = splitmix64(channel_.seed ^ splitmix64(static_cast<uint64_t>(epoch_index)) ^
@@ -119,16 +109,16 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   double excess_s = 0.0, extra_loss_db = 0.0;
   bool nlos = false;
   for (const NlosZone& z : channel_.nlos_zones)
-    if (p_AinW.x() >= z.x_lo_m && p_AinW.x() <= z.x_hi_m && p_AinW.y() >= z.y_lo_m &&
-        p_AinW.y() <= z.y_hi_m && applies(z.gnb_ids, cell.gnb_id)) {
+    if (p_AinW.x() >= z.x_lo_m && p_AinW.x() <= z.x_hi_m && p_AinW.y() >= z.y_lo_m && p_AinW.y() <= z.y_hi_m &&
+        applies(z.gnb_ids, cell.gnb_id)) {
       nlos = true;
       excess_s += 1e-9 * z.excess_delay_ns;
       extra_loss_db += z.extra_loss_db;
     }
   const double sync_s = advance_sync(i, obs.stamp_ns, seed);
   const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s;
-  const double pl_db = radio::path_loss_db(channel_.path_loss, d2d_m, cell.p_GinW.z(),
-                                           p_AinW.z(), num.carrier_hz, channel_.rma);
+  const double pl_db =
+      radio::path_loss_db(channel_.path_loss, d2d_m, cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
   const double sf_db = channel_.shadowing ? shadow_[i].at(p_AinW.x(), p_AinW.y()) : 0.0;
   radio::LinkBudget lb = radio_.link;
   lb.tx_power_dbm = cell.tx_power_dbm;
@@ -166,8 +156,7 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
 
   // CSI-RS RSSI: signal (all taps) plus noise over the carrier, then the
   // stated measurement noise.
-  const double rx_mw = radio::db_to_linear(link.rx_power_dbm) * tap_power +
-                       radio::db_to_linear(link.noise_power_dbm);
+  const double rx_mw = radio::db_to_linear(link.rx_power_dbm) * tap_power + radio::db_to_linear(link.noise_power_dbm);
   obs.rssi_dbm = radio::linear_to_db(rx_mw) + channel_.rssi_noise_db * n01(rng);
 
   if (channel_.mode == EmulationMode::Measurement) {

@@ -4,7 +4,9 @@ namespace nr5g::gnb_emulator {
 
 GnbNode::GnbNode(const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells,
                  const ChannelConfig& channel, const Eigen::Vector3d& p_AinB, Sink sink)
-    : cells_(cells), emulator_(radio, cells, channel), scheduler_(emulator_.epoch_period_ns(), p_AinB),
+    : cells_(cells),
+      emulator_(radio, cells, channel),
+      scheduler_(emulator_.epoch_period_ns(), p_AinB),
       sink_(std::move(sink)) {}
 
 void GnbNode::ground_truth(const BasePose& pose) {

@@ -46,16 +46,15 @@ bool write_rem_exports(const RadioMap& map, const std::string& dir, std::string*
       if (error) *error = "rem_mapper: cannot create " + part;
       return false;
     }
-    std::fprintf(f.get(), "# REM of gNB %u (paper Eq. 15): cell centres, %u x %u cells of %g m\n",
-                 id, g.width, g.height, g.resolution_m);
+    std::fprintf(f.get(), "# REM of gNB %u (paper Eq. 15): cell centres, %u x %u cells of %g m\n", id, g.width,
+                 g.height, g.resolution_m);
     std::fprintf(f.get(), "# x_m,y_m,mean_dbm,var_db2,count\n");
     for (uint32_t iy = 0; iy < g.height; ++iy)
       for (uint32_t ix = 0; ix < g.width; ++ix) {
         double var = 0.0;
         uint32_t count = 0;
         const double mean = map.cell_mean_dbm(id, ix, iy, &var, &count);
-        std::fprintf(f.get(), "%.3f,%.3f,%.4f,%.5g,%u\n", g.cell_x_m(ix), g.cell_y_m(iy), mean, var,
-                     count);
+        std::fprintf(f.get(), "%.3f,%.3f,%.4f,%.5g,%u\n", g.cell_x_m(ix), g.cell_y_m(iy), mean, var, count);
       }
     if (!finish(std::move(f), part, path, error)) return false;
   }

@@ -182,26 +182,25 @@ bool RadioMap::load(const std::string& path, std::string* error) {
   uint32_t version = 0;
   if (!r.get(&version)) return fail(error, where + "truncated (no version)");
   if (version != kVersion)
-    return fail(error, where + "format version " + std::to_string(version) + ", this build reads " +
-                           std::to_string(kVersion));
-  if (s.size() < r.pos() + sizeof(uint64_t))
-    return fail(error, where + "truncated");
+    return fail(error,
+                where + "format version " + std::to_string(version) + ", this build reads " + std::to_string(kVersion));
+  if (s.size() < r.pos() + sizeof(uint64_t)) return fail(error, where + "truncated");
   const std::size_t body = s.size() - sizeof(uint64_t);
   uint64_t stored = 0;
   std::memcpy(&stored, s.data() + body, sizeof stored);
   const bool checksum_ok = stored == fnv1a(s, body);
 
   auto truncated = [&](const char* what) {
-    return fail(error, where + "truncated or corrupt (" + what + " at byte " +
-                           std::to_string(r.pos()) + " of " + std::to_string(s.size()) + ")");
+    return fail(error, where + "truncated or corrupt (" + what + " at byte " + std::to_string(r.pos()) + " of " +
+                           std::to_string(s.size()) + ")");
   };
   uint32_t fp_len = 0;
   std::string fp;
   if (!r.get(&fp_len) || fp_len > body || !r.bytes(fp_len, &fp)) return truncated("fingerprint");
   GridSpec g;
   uint32_t n_layers = 0;
-  if (!r.get(&g.origin_x_m) || !r.get(&g.origin_y_m) || !r.get(&g.resolution_m) ||
-      !r.get(&g.width) || !r.get(&g.height) || !r.get(&g.tile_cells) || !r.get(&n_layers))
+  if (!r.get(&g.origin_x_m) || !r.get(&g.origin_y_m) || !r.get(&g.resolution_m) || !r.get(&g.width) ||
+      !r.get(&g.height) || !r.get(&g.tile_cells) || !r.get(&n_layers))
     return truncated("grid header");
   if (!checksum_ok && r.pos() > body) return truncated("grid header");
   struct CellHdr {
@@ -223,50 +222,43 @@ bool RadioMap::load(const std::string& path, std::string* error) {
     if (uint64_t{n} * 16 > body) return truncated("layer cell count");
     lc.resize(n);
     for (MeasuredCell& c : lc)
-      if (!r.get(&c.index) || !r.get(&c.count) || !r.get(&c.sum_residual_db))
-        return truncated("measured cell");
+      if (!r.get(&c.index) || !r.get(&c.count) || !r.get(&c.sum_residual_db)) return truncated("measured cell");
   }
   if (r.pos() != body) return truncated("end of data");
   if (!checksum_ok) return fail(error, where + "corrupt (checksum mismatch)");
 
   // Does the file belong to this map? Name what differs.
   std::ostringstream d;
-  if (g.origin_x_m != m.grid.origin_x_m || g.origin_y_m != m.grid.origin_y_m ||
-      g.resolution_m != m.grid.resolution_m || g.width != m.grid.width ||
-      g.height != m.grid.height || g.tile_cells != m.grid.tile_cells)
-    d << "grid differs (file origin " << g.origin_x_m << ", " << g.origin_y_m << " m, resolution "
-      << g.resolution_m << " m, " << g.width << " x " << g.height << " cells, tiles "
-      << g.tile_cells << "; config origin " << m.grid.origin_x_m << ", " << m.grid.origin_y_m
-      << " m, resolution " << m.grid.resolution_m << " m, " << m.grid.width << " x "
-      << m.grid.height << " cells, tiles " << m.grid.tile_cells << "); ";
+  if (g.origin_x_m != m.grid.origin_x_m || g.origin_y_m != m.grid.origin_y_m || g.resolution_m != m.grid.resolution_m ||
+      g.width != m.grid.width || g.height != m.grid.height || g.tile_cells != m.grid.tile_cells)
+    d << "grid differs (file origin " << g.origin_x_m << ", " << g.origin_y_m << " m, resolution " << g.resolution_m
+      << " m, " << g.width << " x " << g.height << " cells, tiles " << g.tile_cells << "; config origin "
+      << m.grid.origin_x_m << ", " << m.grid.origin_y_m << " m, resolution " << m.grid.resolution_m << " m, "
+      << m.grid.width << " x " << m.grid.height << " cells, tiles " << m.grid.tile_cells << "); ";
   if (n_layers != m.layers.size()) {
     d << "file has " << n_layers << " gNBs, config " << m.layers.size() << "; ";
   } else {
     for (std::size_t i = 0; i < m.layers.size(); ++i) {
       const radio::CellConfig& c = m.layers[i].cell;
-      const double mine[5] = {c.p_GinW.x(), c.p_GinW.y(), c.p_GinW.z(), c.tx_power_dbm,
-                              c.antenna_gain_dbi};
+      const double mine[5] = {c.p_GinW.x(), c.p_GinW.y(), c.p_GinW.z(), c.tx_power_dbm, c.antenna_gain_dbi};
       if (hdr[i].id != c.gnb_id) {
-        d << "gNB " << i << " is id " << hdr[i].id << " in the file, " << c.gnb_id
-          << " in the config; ";
+        d << "gNB " << i << " is id " << hdr[i].id << " in the file, " << c.gnb_id << " in the config; ";
         continue;
       }
       const char* names[5] = {"x", "y", "height", "tx_power_dbm", "antenna_gain_dbi"};
       for (int k = 0; k < 5; ++k)
         if (hdr[i].v[k] != mine[k])
-          d << "gNB " << c.gnb_id << " " << names[k] << " " << hdr[i].v[k] << " in the file, "
-            << mine[k] << " in the config; ";
+          d << "gNB " << c.gnb_id << " " << names[k] << " " << hdr[i].v[k] << " in the file, " << mine[k]
+            << " in the config; ";
     }
   }
   const std::string mine = m.cfg.fingerprint();
   if (fp != mine) d << "config differs: " << diff_fingerprint(fp, mine) << "; ";
-  if (!d.str().empty())
-    return fail(error, where + "does not belong to this map, refused: " + d.str());
+  if (!d.str().empty()) return fail(error, where + "does not belong to this map, refused: " + d.str());
   for (const auto& lc : cells) {
     std::vector<uint8_t> seen(static_cast<std::size_t>(n_cells), 0);
     for (const MeasuredCell& c : lc) {
-      if (c.index >= n_cells || c.count == 0 || !std::isfinite(c.sum_residual_db) ||
-          seen[c.index])
+      if (c.index >= n_cells || c.count == 0 || !std::isfinite(c.sum_residual_db) || seen[c.index])
         return fail(error, where + "corrupt (invalid measured cell " + std::to_string(c.index) + ")");
       seen[c.index] = 1;
     }

@@ -18,20 +18,25 @@ namespace nr5g::rem_mapper {
 
 const char* to_string(Reject r) {
   switch (r) {
-    case Reject::None: return "none";
-    case Reject::NotFinite: return "not_finite";
-    case Reject::OutOfRange: return "out_of_range";
-    case Reject::UnknownGnb: return "unknown_gnb";
-    case Reject::OutsideArea: return "outside_area";
+    case Reject::None:
+      return "none";
+    case Reject::NotFinite:
+      return "not_finite";
+    case Reject::OutOfRange:
+      return "out_of_range";
+    case Reject::UnknownGnb:
+      return "unknown_gnb";
+    case Reject::OutsideArea:
+      return "outside_area";
   }
   return "?";
 }
 
 std::string Counters::summary() const {
   std::ostringstream s;
-  s << "accepted " << accepted << ", rejected: not_finite " << not_finite << ", out_of_range "
-    << out_of_range << ", unknown_gnb " << unknown_gnb << ", outside_area " << outside_area
-    << "; solves " << solves << " (failed " << solve_failures << "), no_pose " << no_pose;
+  s << "accepted " << accepted << ", rejected: not_finite " << not_finite << ", out_of_range " << out_of_range
+    << ", unknown_gnb " << unknown_gnb << ", outside_area " << outside_area << "; solves " << solves << " (failed "
+    << solve_failures << "), no_pose " << no_pose;
   return s.str();
 }
 
@@ -52,11 +57,10 @@ double RadioMap::Impl::model_dbm(const Layer& l, double x_m, double y_m) const {
   // The deterministic part of gnb_emulator's RSSI: link budget with this
   // mapper's path-loss model, all multipath taps' mean power, plus noise.
   const double d2d = std::hypot(x_m - l.cell.p_GinW.x(), y_m - l.cell.p_GinW.y());
-  const double pl = radio::path_loss_db(cfg.path_loss, d2d, l.cell.p_GinW.z(), cfg.ue_height_m,
-                                        radio.numerology.carrier_hz, cfg.rma);
+  const double pl =
+      radio::path_loss_db(cfg.path_loss, d2d, l.cell.p_GinW.z(), cfg.ue_height_m, radio.numerology.carrier_hz, cfg.rma);
   const radio::LinkResult link = radio::evaluate_link(l.lb, pl, radio.numerology, n_re);
-  return radio::linear_to_db(radio::db_to_linear(link.rx_power_dbm) * cfg.tap_power_linear +
-                             l.noise_mw);
+  return radio::linear_to_db(radio::db_to_linear(link.rx_power_dbm) * cfg.tap_power_linear + l.noise_mw);
 }
 
 double RadioMap::Impl::influence_radius_m() const {
@@ -128,10 +132,8 @@ void RadioMap::Impl::refresh(const Layer& l, uint32_t index) const {
       z(static_cast<Eigen::Index>(a)) = ca.sum_residual_db / ca.count;
       for (std::size_t b = 0; b <= a; ++b) {
         const MeasuredCell& cb = l.measured[nb[b].k];
-        const int64_t dx = static_cast<int64_t>(ca.index % grid.width) -
-                           static_cast<int64_t>(cb.index % grid.width);
-        const int64_t dy = static_cast<int64_t>(ca.index / grid.width) -
-                           static_cast<int64_t>(cb.index / grid.width);
+        const int64_t dx = static_cast<int64_t>(ca.index % grid.width) - static_cast<int64_t>(cb.index % grid.width);
+        const int64_t dy = static_cast<int64_t>(ca.index / grid.width) - static_cast<int64_t>(cb.index / grid.width);
         double c = l.cov_by_d2[static_cast<std::size_t>(dx * dx + dy * dy)];
         if (a == b) c += n2 / ca.count;
         C(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = c;
@@ -180,9 +182,8 @@ void RadioMap::Impl::add_to_cell(Layer& l, uint32_t index, uint32_t count, doubl
     l.measured.push_back(m);
   }
   MeasuredCell& m = l.measured[static_cast<std::size_t>(s)];
-  m.count = count > std::numeric_limits<uint32_t>::max() - m.count
-                ? std::numeric_limits<uint32_t>::max()
-                : m.count + count;
+  m.count =
+      count > std::numeric_limits<uint32_t>::max() - m.count ? std::numeric_limits<uint32_t>::max() : m.count + count;
   m.sum_residual_db += sum;
   // Every cell whose neighbourhood may contain this one is stale (a square,
   // a superset of the circle), and so are the tiles it touches.
@@ -211,8 +212,7 @@ void RadioMap::Impl::reset_layers() {
 
 // ---------------------------------------------------------------- RadioMap
 
-RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio,
-                   const std::vector<radio::CellConfig>& cells)
+RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.cfg = cfg;
@@ -243,8 +243,7 @@ RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio,
   const double wd = std::ceil((x1 - x0) / cfg.resolution_m - 1e-9);
   const double hd = std::ceil((y1 - y0) / cfg.resolution_m - 1e-9);
   if (!(wd >= 1 && hd >= 1 && wd * hd <= 64e6))
-    throw std::invalid_argument("rem_mapper: grid of " + std::to_string(wd) + " x " +
-                                std::to_string(hd) +
+    throw std::invalid_argument("rem_mapper: grid of " + std::to_string(wd) + " x " + std::to_string(hd) +
                                 " cells (need 1..64e6 cells: check area and resolution_m)");
   m.grid.origin_x_m = x0;
   m.grid.origin_y_m = y0;
@@ -254,8 +253,7 @@ RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio,
   m.grid.tile_cells = cfg.tile_cells;
 
   std::vector<radio::CellConfig> sorted = cells;
-  std::sort(sorted.begin(), sorted.end(),
-            [](const auto& a, const auto& b) { return a.gnb_id < b.gnb_id; });
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.gnb_id < b.gnb_id; });
   for (std::size_t i = 1; i < sorted.size(); ++i)
     if (sorted[i].gnb_id == sorted[i - 1].gnb_id)
       throw std::invalid_argument("rem_mapper: duplicate gNB id " + std::to_string(sorted[i].gnb_id));
@@ -267,16 +265,14 @@ RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio,
     l.lb = radio.link;
     l.lb.tx_power_dbm = c.tx_power_dbm;
     l.lb.tx_antenna_gain_dbi = c.antenna_gain_dbi;
-    l.noise_mw = radio::db_to_linear(
-        radio::evaluate_link(l.lb, 100.0, radio.numerology, m.n_re).noise_power_dbm);
+    l.noise_mw = radio::db_to_linear(radio::evaluate_link(l.lb, 100.0, radio.numerology, m.n_re).noise_power_dbm);
     const double d_c = std::max(10.0, std::hypot(cx - c.p_GinW.x(), cy - c.p_GinW.y()));
-    const double sigma = cfg.kriging_sigma_db > 0.0
-                             ? cfg.kriging_sigma_db
-                             : radio::shadow_sigma_db(cfg.path_loss, d_c, c.p_GinW.z(),
-                                                      cfg.ue_height_m, radio.numerology.carrier_hz);
+    const double sigma =
+        cfg.kriging_sigma_db > 0.0
+            ? cfg.kriging_sigma_db
+            : radio::shadow_sigma_db(cfg.path_loss, d_c, c.p_GinW.z(), cfg.ue_height_m, radio.numerology.carrier_hz);
     l.sigma2_db2 = sigma * sigma;
-    l.corr_m = cfg.kriging_correlation_m > 0.0 ? cfg.kriging_correlation_m
-                                                : radio::shadow_correlation_m(cfg.path_loss);
+    l.corr_m = cfg.kriging_correlation_m > 0.0 ? cfg.kriging_correlation_m : radio::shadow_correlation_m(cfg.path_loss);
     if (cfg.interpolator == Interpolator::Kriging) {
       // The kriging covariance s2 exp(-d / L) by squared cell distance d2:
       // two cells within the influence radius r (cells) of one query cell
@@ -285,14 +281,13 @@ RadioMap::RadioMap(const RemConfig& cfg, const radio::RadioConfig& radio,
       const int64_t span = 2 * r + 1;
       l.cov_by_d2.resize(static_cast<std::size_t>(2 * span * span + 1));
       for (std::size_t d2 = 0; d2 < l.cov_by_d2.size(); ++d2)
-        l.cov_by_d2[d2] = l.sigma2_db2 *
-                          std::exp(-(m.grid.resolution_m * std::sqrt(static_cast<double>(d2))) / l.corr_m);
+        l.cov_by_d2[d2] =
+            l.sigma2_db2 * std::exp(-(m.grid.resolution_m * std::sqrt(static_cast<double>(d2))) / l.corr_m);
     }
     l.prior_dbm.resize(n);
     for (uint32_t iy = 0; iy < m.grid.height; ++iy)
       for (uint32_t ix = 0; ix < m.grid.width; ++ix)
-        l.prior_dbm[std::size_t{iy} * m.grid.width + ix] =
-            m.model_dbm(l, m.grid.cell_x_m(ix), m.grid.cell_y_m(iy));
+        l.prior_dbm[std::size_t{iy} * m.grid.width + ix] = m.model_dbm(l, m.grid.cell_x_m(ix), m.grid.cell_y_m(iy));
     l.resid_db.assign(n, 0.0);
     l.var_db2.assign(n, l.sigma2_db2);
     l.stale.assign(n, 0);
@@ -309,30 +304,35 @@ RadioMap& RadioMap::operator=(RadioMap&&) noexcept = default;
 Reject RadioMap::check(uint32_t gnb_id, double rssi_dbm) const {
   if (!std::isfinite(rssi_dbm)) return Reject::NotFinite;
   if (impl_->layer_of(gnb_id) < 0) return Reject::UnknownGnb;
-  if (rssi_dbm < impl_->cfg.rssi_min_dbm || rssi_dbm > impl_->cfg.rssi_max_dbm)
-    return Reject::OutOfRange;
+  if (rssi_dbm < impl_->cfg.rssi_min_dbm || rssi_dbm > impl_->cfg.rssi_max_dbm) return Reject::OutOfRange;
   return Reject::None;
 }
 
 Reject RadioMap::add(uint32_t gnb_id, const Eigen::Vector3d& p_AinW, double rssi_dbm) {
   Impl& m = *impl_;
   Reject r = check(gnb_id, rssi_dbm);
-  if (r == Reject::None && !(std::isfinite(p_AinW.x()) && std::isfinite(p_AinW.y())))
-    r = Reject::NotFinite;
+  if (r == Reject::None && !(std::isfinite(p_AinW.x()) && std::isfinite(p_AinW.y()))) r = Reject::NotFinite;
   if (r == Reject::None && !m.grid.contains(p_AinW.x(), p_AinW.y())) r = Reject::OutsideArea;
   switch (r) {
-    case Reject::NotFinite: ++m.counters.not_finite; return r;
-    case Reject::OutOfRange: ++m.counters.out_of_range; return r;
-    case Reject::UnknownGnb: ++m.counters.unknown_gnb; return r;
-    case Reject::OutsideArea: ++m.counters.outside_area; return r;
-    case Reject::None: break;
+    case Reject::NotFinite:
+      ++m.counters.not_finite;
+      return r;
+    case Reject::OutOfRange:
+      ++m.counters.out_of_range;
+      return r;
+    case Reject::UnknownGnb:
+      ++m.counters.unknown_gnb;
+      return r;
+    case Reject::OutsideArea:
+      ++m.counters.outside_area;
+      return r;
+    case Reject::None:
+      break;
   }
   Layer& l = m.layers[static_cast<std::size_t>(m.layer_of(gnb_id))];
   const double res = m.grid.resolution_m;
-  const uint32_t ix = std::min(
-      m.grid.width - 1, static_cast<uint32_t>((p_AinW.x() - m.grid.origin_x_m) / res));
-  const uint32_t iy = std::min(
-      m.grid.height - 1, static_cast<uint32_t>((p_AinW.y() - m.grid.origin_y_m) / res));
+  const uint32_t ix = std::min(m.grid.width - 1, static_cast<uint32_t>((p_AinW.x() - m.grid.origin_x_m) / res));
+  const uint32_t iy = std::min(m.grid.height - 1, static_cast<uint32_t>((p_AinW.y() - m.grid.origin_y_m) / res));
   // The measurement's residual against the model at the exact point (the
   // paper's "expanded using the UMa equations": cell c gets
   // rssi + model(c) - model(p) before interpolation).
@@ -351,8 +351,7 @@ double RadioMap::model_dbm(uint32_t gnb_id, double x_m, double y_m) const {
 
 double RadioMap::prior_var_db2(uint32_t gnb_id) const {
   const int li = impl_->layer_of(gnb_id);
-  return li < 0 ? std::numeric_limits<double>::quiet_NaN()
-                : impl_->layers[static_cast<std::size_t>(li)].sigma2_db2;
+  return li < 0 ? std::numeric_limits<double>::quiet_NaN() : impl_->layers[static_cast<std::size_t>(li)].sigma2_db2;
 }
 
 double RadioMap::predict_dbm(uint32_t gnb_id, double x_m, double y_m, double* var_db2) const {
@@ -449,19 +448,17 @@ TileView RadioMap::tile(uint32_t gnb_id, uint32_t tile_index) const {
       v.mean_dbm[k] = static_cast<float>(l.prior_dbm[c] + l.resid_db[c]);
       v.var_db2[k] = static_cast<float>(l.var_db2[c]);
       const int32_t s = l.slot[c];
-      v.count[k] = s < 0 ? uint16_t{0}
-                         : static_cast<uint16_t>(std::min<uint32_t>(
-                               65535u, l.measured[static_cast<std::size_t>(s)].count));
+      v.count[k] =
+          s < 0 ? uint16_t{0}
+                : static_cast<uint16_t>(std::min<uint32_t>(65535u, l.measured[static_cast<std::size_t>(s)].count));
     }
   return v;
 }
 
-double RadioMap::cell_mean_dbm(uint32_t gnb_id, uint32_t ix, uint32_t iy, double* var_db2,
-                               uint32_t* count) const {
+double RadioMap::cell_mean_dbm(uint32_t gnb_id, uint32_t ix, uint32_t iy, double* var_db2, uint32_t* count) const {
   const Impl& m = *impl_;
   const int li = m.layer_of(gnb_id);
-  if (li < 0 || ix >= m.grid.width || iy >= m.grid.height)
-    return std::numeric_limits<double>::quiet_NaN();
+  if (li < 0 || ix >= m.grid.width || iy >= m.grid.height) return std::numeric_limits<double>::quiet_NaN();
   const Layer& l = m.layers[static_cast<std::size_t>(li)];
   const uint32_t c = iy * m.grid.width + ix;
   m.refresh(l, c);

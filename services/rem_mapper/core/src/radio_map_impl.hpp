@@ -27,12 +27,12 @@ struct Layer {
   double noise_mw = 0.0;   ///< thermal noise + NF over the carrier (mW)
   double sigma2_db2 = 16;  ///< prior (shadowing) variance
   double corr_m = 37.0;
-  std::vector<double> prior_dbm;          ///< model at cell centres
-  mutable std::vector<double> resid_db;   ///< cache: residual estimate
-  mutable std::vector<double> var_db2;    ///< cache: its variance
+  std::vector<double> prior_dbm;         ///< model at cell centres
+  mutable std::vector<double> resid_db;  ///< cache: residual estimate
+  mutable std::vector<double> var_db2;   ///< cache: its variance
   mutable std::vector<uint8_t> stale;
   std::vector<double> cov_by_d2;  ///< kriging: s2 exp(-res sqrt(d2) / L), by squared cell distance
-  std::vector<int32_t> slot;              ///< index into measured, or -1
+  std::vector<int32_t> slot;      ///< index into measured, or -1
   std::vector<MeasuredCell> measured;
   std::vector<uint8_t> tile_dirty;
 };

@@ -53,15 +53,13 @@ std::string RemConfig::fingerprint() const {
   // Everything that shapes the stored content or its meaning: the prior
   // model and the grid. Solver settings are not part of the map.
   std::ostringstream s;
-  s << "path_loss=" << radio::to_string(path_loss) << ";rma_building_height_m="
-    << fmt(rma.building_height_m) << ";rma_street_width_m=" << fmt(rma.street_width_m)
-    << ";ue_height_m=" << fmt(ue_height_m) << ";tap_power_linear=" << fmt(tap_power_linear)
-    << ";resolution_m=" << fmt(resolution_m) << ";interpolator=" << to_string(interpolator)
-    << ";rssi_sigma_db=" << fmt(rssi_sigma_db) << ";idw_power=" << fmt(idw_power)
-    << ";idw_radius_m=" << fmt(idw_radius_m) << ";idw_prior_distance_m="
-    << fmt(idw_prior_distance_m) << ";kriging_sigma_db=" << fmt(kriging_sigma_db)
-    << ";kriging_correlation_m=" << fmt(kriging_correlation_m)
-    << ";kriging_radius_m=" << fmt(kriging_radius_m)
+  s << "path_loss=" << radio::to_string(path_loss) << ";rma_building_height_m=" << fmt(rma.building_height_m)
+    << ";rma_street_width_m=" << fmt(rma.street_width_m) << ";ue_height_m=" << fmt(ue_height_m)
+    << ";tap_power_linear=" << fmt(tap_power_linear) << ";resolution_m=" << fmt(resolution_m)
+    << ";interpolator=" << to_string(interpolator) << ";rssi_sigma_db=" << fmt(rssi_sigma_db)
+    << ";idw_power=" << fmt(idw_power) << ";idw_radius_m=" << fmt(idw_radius_m)
+    << ";idw_prior_distance_m=" << fmt(idw_prior_distance_m) << ";kriging_sigma_db=" << fmt(kriging_sigma_db)
+    << ";kriging_correlation_m=" << fmt(kriging_correlation_m) << ";kriging_radius_m=" << fmt(kriging_radius_m)
     << ";kriging_neighbours=" << kriging_neighbours;
   return s.str();
 }
@@ -127,8 +125,8 @@ RemConfig parse_rem_config(const Node& root) {
     c.rssi_max_dbm = r[1];
   }
 
-  c.interpolator = n.pick("interpolator", {{"idw", Interpolator::Idw}, {"kriging", Interpolator::Kriging}},
-                          c.interpolator);
+  c.interpolator =
+      n.pick("interpolator", {{"idw", Interpolator::Idw}, {"kriging", Interpolator::Kriging}}, c.interpolator);
   const Node idw = n.child_or_empty("idw");
   c.idw_power = idw.number("power", 0.5, 6.0, c.idw_power);
   c.idw_radius_m = idw.number("radius_m", 1.0, 1e4, c.idw_radius_m, "m");

@@ -6,13 +6,11 @@
 
 namespace nr5g::rem_mapper {
 
-RemMapper::RemMapper(const RemConfig& cfg, const radio::RadioConfig& radio,
-                     const std::vector<radio::CellConfig>& cells, const nav::EkfConfig& ekf,
-                     Eigen::Vector3d p_AinB, uint64_t seed)
+RemMapper::RemMapper(const RemConfig& cfg, const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells,
+                     const nav::EkfConfig& ekf, Eigen::Vector3d p_AinB, uint64_t seed)
     : cfg_(cfg), map_(cfg, radio, cells), ekf_(ekf), p_AinB_(std::move(p_AinB)), rng_(seed) {}
 
-void RemMapper::add_localization(time::Ns stamp, const Eigen::Vector3d& p_BinW,
-                                 const Eigen::Quaterniond& q_BtoW) {
+void RemMapper::add_localization(time::Ns stamp, const Eigen::Vector3d& p_BinW, const Eigen::Quaterniond& q_BtoW) {
   if (!p_BinW.allFinite() || !q_BtoW.coeffs().allFinite() || q_BtoW.norm() < 0.5) return;
   if (!poses_.empty() && stamp <= poses_.back().stamp_ns) return;  // out of order: dropped
   poses_.push_back({stamp, p_BinW, q_BtoW.normalized()});
@@ -42,8 +40,8 @@ bool RemMapper::pose_at(time::Ns t, Pose* out) const {
     *out = poses_.back();
     return true;
   }
-  const auto it = std::lower_bound(poses_.begin(), poses_.end(), t,
-                                   [](const Pose& p, time::Ns s) { return p.stamp_ns < s; });
+  const auto it =
+      std::lower_bound(poses_.begin(), poses_.end(), t, [](const Pose& p, time::Ns s) { return p.stamp_ns < s; });
   const Pose& b = *it;
   const Pose& a = *(it - 1);
   if (b.stamp_ns - a.stamp_ns > 2 * gap) {  // a hole in the localization stream: the nearer end
@@ -77,17 +75,14 @@ std::optional<RssiFix> RemMapper::add_epoch(const RssiEpoch& e) {
       due = true;
       // Next due time on a fixed schedule (mean rate = rssi_pose_hz); restart
       // it after a gap.
-      last_solve_ns_ = (!solved_once_ || e.stamp_ns - last_solve_ns_ > period)
-                           ? e.stamp_ns + period
-                           : last_solve_ns_ + period;
+      last_solve_ns_ =
+          (!solved_once_ || e.stamp_ns - last_solve_ns_ > period) ? e.stamp_ns + period : last_solve_ns_ + period;
       solved_once_ = true;
     }
   }
   if (due) {
-    const Solution2d sol =
-        cfg_.profile == Profile::Paper
-            ? solve_ga(map_, e.rss, p_AinW.head<2>(), cfg_, rng_)
-            : solve_disc(map_, e.rss, p_AinW.head<2>(), cfg_);
+    const Solution2d sol = cfg_.profile == Profile::Paper ? solve_ga(map_, e.rss, p_AinW.head<2>(), cfg_, rng_)
+                                                          : solve_disc(map_, e.rss, p_AinW.head<2>(), cfg_);
     if (!sol.ok) {
       ++counters_.solve_failures;
     } else {
@@ -99,8 +94,7 @@ std::optional<RssiFix> RemMapper::add_epoch(const RssiEpoch& e) {
       fix.n_gnbs = sol.n_gnbs;
       // The solver locates the antenna in 2D; the base is the antenna minus
       // the lever arm rotated by the FEB attitude, z is the FEB's.
-      fix.p_BinW = Eigen::Vector3d(sol.p_AinW.x() - lever_W.x(), sol.p_AinW.y() - lever_W.y(),
-                                   pose.p_BinW.z());
+      fix.p_BinW = Eigen::Vector3d(sol.p_AinW.x() - lever_W.x(), sol.p_AinW.y() - lever_W.y(), pose.p_BinW.z());
       fix.cov.setZero();
       fix.cov.topLeftCorner<2, 2>() = sol.cov;
       fix.cov(2, 2) = cfg_.z_variance_m2;

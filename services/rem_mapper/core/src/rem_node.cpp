@@ -8,8 +8,10 @@ RemNode::RemNode(const RemConfig& cfg, const radio::RadioConfig& radio, const st
     : mapper_(cfg, radio, cells, ekf, p_AinB, seed), clocks_(tracker_hold_ns), sink_(std::move(sink)) {}
 
 void RemNode::feed(const Clock& c) {
-  if (const auto* i = std::get_if<nav::ImuSample>(&c)) mapper_.add_imu(*i);
-  else mapper_.add_odom(std::get<nav::OdomSample>(c));
+  if (const auto* i = std::get_if<nav::ImuSample>(&c))
+    mapper_.add_imu(*i);
+  else
+    mapper_.add_odom(std::get<nav::OdomSample>(c));
 }
 
 void RemNode::imu(const nav::ImuSample& s) {
@@ -42,6 +44,8 @@ bool RemNode::measurements(const radio::MeasurementEpoch& m) {
   return refused() == refused_before;
 }
 
-void RemNode::drain() { clocks_.drain([&](const Clock& c) { feed(c); }); }
+void RemNode::drain() {
+  clocks_.drain([&](const Clock& c) { feed(c); });
+}
 
 }  // namespace nr5g::rem_mapper

@@ -30,8 +30,8 @@ double rms_misfit(const RadioMap& map, const std::vector<RssiSample>& rss, doubl
 
 }  // namespace
 
-Solution2d solve_disc(const RadioMap& map, const std::vector<RssiSample>& rss_in,
-                      const Eigen::Vector2d& centre, const RemConfig& cfg) {
+Solution2d solve_disc(const RadioMap& map, const std::vector<RssiSample>& rss_in, const Eigen::Vector2d& centre,
+                      const RemConfig& cfg) {
   Solution2d sol;
   const std::vector<RssiSample> rss = usable(map, rss_in);
   sol.n_gnbs = static_cast<uint32_t>(rss.size());
@@ -82,8 +82,8 @@ Solution2d solve_disc(const RadioMap& map, const std::vector<RssiSample>& rss_in
   return sol;
 }
 
-Solution2d solve_ga(const RadioMap& map, const std::vector<RssiSample>& rss_in,
-                    const Eigen::Vector2d& centre, const RemConfig& cfg, std::mt19937_64& rng) {
+Solution2d solve_ga(const RadioMap& map, const std::vector<RssiSample>& rss_in, const Eigen::Vector2d& centre,
+                    const RemConfig& cfg, std::mt19937_64& rng) {
   Solution2d sol;
   const std::vector<RssiSample> rss = usable(map, rss_in);
   sol.n_gnbs = static_cast<uint32_t>(rss.size());
@@ -104,8 +104,8 @@ Solution2d solve_ga(const RadioMap& map, const std::vector<RssiSample>& rss_in,
     return r > R ? Eigen::Vector2d(centre + d * (R / r)) : v;
   };
   const opt::GeneticResult<2> best = opt::minimize_genetic<2>(
-      [&](const Eigen::Vector2d& x) { return rms_misfit(map, rss, x.x(), x.y()); },
-      Eigen::Vector2d(centre.array() - R), Eigen::Vector2d(centre.array() + R), p, rng, project);
+      [&](const Eigen::Vector2d& x) { return rms_misfit(map, rss, x.x(), x.y()); }, Eigen::Vector2d(centre.array() - R),
+      Eigen::Vector2d(centre.array() + R), p, rng, project);
   if (!best.ok) return sol;
   // Covariance: the REM's Fisher information at the solution (numerical
   // gradients, weights 1/(sigma^2 + var_cell)) plus the disc as a prior of
@@ -116,11 +116,12 @@ Solution2d solve_ga(const RadioMap& map, const std::vector<RssiSample>& rss_in,
   for (const RssiSample& r : rss) {
     double var = 0.0;
     map.predict_dbm(r.gnb_id, best.x.x(), best.x.y(), &var);
-    const Eigen::Vector2d g(
-        (map.predict_dbm(r.gnb_id, best.x.x() + hd, best.x.y()) -
-         map.predict_dbm(r.gnb_id, best.x.x() - hd, best.x.y())) / (2 * hd),
-        (map.predict_dbm(r.gnb_id, best.x.x(), best.x.y() + hd) -
-         map.predict_dbm(r.gnb_id, best.x.x(), best.x.y() - hd)) / (2 * hd));
+    const Eigen::Vector2d g((map.predict_dbm(r.gnb_id, best.x.x() + hd, best.x.y()) -
+                             map.predict_dbm(r.gnb_id, best.x.x() - hd, best.x.y())) /
+                                (2 * hd),
+                            (map.predict_dbm(r.gnb_id, best.x.x(), best.x.y() + hd) -
+                             map.predict_dbm(r.gnb_id, best.x.x(), best.x.y() - hd)) /
+                                (2 * hd));
     info += g * g.transpose() / (n2 + var);
   }
   sol.p_AinW = best.x;

@@ -13,11 +13,9 @@
 
 namespace nr5g::sim {
 
-const char* const kGroundTruthCsvHeader =
-    "stamp_ns,p_x,p_y,p_z,q_x,q_y,q_z,q_w,v_x,v_y,v_z,w_x,w_y,w_z,a_x,a_y,a_z";
+const char* const kGroundTruthCsvHeader = "stamp_ns,p_x,p_y,p_z,q_x,q_y,q_z,q_w,v_x,v_y,v_z,w_x,w_y,w_z,a_x,a_y,a_z";
 const char* const kImuCsvHeader = "stamp_ns,f_x,f_y,f_z,w_x,w_y,w_z";
-const char* const kWheelOdomCsvHeader =
-    "stamp_ns,v_x,v_y,v_z,w_x,w_y,w_z,v_sigma_mps,w_sigma_radps";
+const char* const kWheelOdomCsvHeader = "stamp_ns,v_x,v_y,v_z,w_x,w_y,w_z,v_sigma_mps,w_sigma_radps";
 
 namespace {
 
@@ -38,13 +36,11 @@ class CsvStream {
     path_ = (std::filesystem::path(dir) / kFiles[kind]).string();
     in_.open(path_);
     if (!in_) throw std::runtime_error(path_ + ": cannot open the file");
-    const char* header =
-        kind == 0 ? kGroundTruthCsvHeader : (kind == 1 ? kImuCsvHeader : kWheelOdomCsvHeader);
+    const char* header = kind == 0 ? kGroundTruthCsvHeader : (kind == 1 ? kImuCsvHeader : kWheelOdomCsvHeader);
     std::string line;
     if (!std::getline(in_, line)) fail("empty file, expected the header '" + std::string(header) + "'", 1);
     line_ = 1;
-    if (trim(line) != header)
-      fail("wrong header '" + trim(line) + "', expected '" + std::string(header) + "'", 1);
+    if (trim(line) != header) fail("wrong header '" + trim(line) + "', expected '" + std::string(header) + "'", 1);
     advance();
   }
 
@@ -71,17 +67,14 @@ class CsvStream {
         pos = c + 1;
       }
       if (fields.size() != kValues[kind_] + 1)
-        fail("expected " + std::to_string(kValues[kind_] + 1) + " fields, got " +
-                 std::to_string(fields.size()),
-             line_);
+        fail("expected " + std::to_string(kValues[kind_] + 1) + " fields, got " + std::to_string(fields.size()), line_);
       char* end = nullptr;
       errno = 0;
       const long long stamp = std::strtoll(fields[0].c_str(), &end, 10);
       if (fields[0].empty() || *end != '\0' || errno != 0)
         fail("stamp_ns '" + fields[0] + "' is not an integer", line_);
       if (have_last_ && stamp < last_stamp_)
-        fail("stamp_ns " + std::to_string(stamp) + " goes backwards (previous " +
-                 std::to_string(last_stamp_) + ")",
+        fail("stamp_ns " + std::to_string(stamp) + " goes backwards (previous " + std::to_string(last_stamp_) + ")",
              line_);
       have_last_ = true;
       last_stamp_ = stamp;
@@ -173,9 +166,7 @@ struct File {
   std::FILE* f;
 };
 
-void put3(std::FILE* f, const Eigen::Vector3d& v) {
-  std::fprintf(f, ",%.17g,%.17g,%.17g", v.x(), v.y(), v.z());
-}
+void put3(std::FILE* f, const Eigen::Vector3d& v) { std::fprintf(f, ",%.17g,%.17g,%.17g", v.x(), v.y(), v.z()); }
 
 }  // namespace
 
@@ -197,8 +188,7 @@ void write_csv(const std::string& dir, SensorSource& src) {
     if (const auto* t = std::get_if<TruthSample>(&*e)) {
       std::fprintf(gt.f, "%" PRId64, t->stamp_ns);
       put3(gt.f, t->p_BinW);
-      std::fprintf(gt.f, ",%.17g,%.17g,%.17g,%.17g", t->q_BtoW.x(), t->q_BtoW.y(), t->q_BtoW.z(),
-                   t->q_BtoW.w());
+      std::fprintf(gt.f, ",%.17g,%.17g,%.17g,%.17g", t->q_BtoW.x(), t->q_BtoW.y(), t->q_BtoW.z(), t->q_BtoW.w());
       put3(gt.f, t->v_BinW);
       put3(gt.f, t->w_BinB);
       put3(gt.f, t->a_BinW);

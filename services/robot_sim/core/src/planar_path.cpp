@@ -13,10 +13,10 @@ constexpr double kNodeStepM = 0.25;
 // Integral of (cos psi(u), sin psi(u)) over [a, b], psi(u) = psi0 + k0 u + dk u^2 / 2,
 // by 5-point Gauss-Legendre (psi is a quadratic: on <= 0.25 m the error is ~1e-15 m).
 Eigen::Vector2d integrate_tangent(double psi0, double k0, double dk, double a, double b) {
-  static constexpr double kX[5] = {0.0, -0.5384693101056831, 0.5384693101056831,
-                                   -0.9061798459386640, 0.9061798459386640};
-  static constexpr double kW[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                   0.2369268850561891, 0.2369268850561891};
+  static constexpr double kX[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                                   0.9061798459386640};
+  static constexpr double kW[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+                                   0.2369268850561891};
   const double half = 0.5 * (b - a);
   const double mid = 0.5 * (a + b);
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -32,25 +32,23 @@ Eigen::Vector2d integrate_tangent(double psi0, double k0, double dk, double a, d
 Eigen::Vector2d integrate_long(double psi0, double k0, double dk, double length) {
   const int n = std::max(1, static_cast<int>(std::ceil(length / kNodeStepM)));
   Eigen::Vector2d d = Eigen::Vector2d::Zero();
-  for (int j = 0; j < n; ++j)
-    d += integrate_tangent(psi0, k0, dk, length * j / n, length * (j + 1) / n);
+  for (int j = 0; j < n; ++j) d += integrate_tangent(psi0, k0, dk, length * j / n, length * (j + 1) / n);
   return d;
 }
 
 struct Turn {
-  double delta = 0.0;        // signed deflection (rad), > 0 left
+  double delta = 0.0;  // signed deflection (rad), > 0 left
   double radius = 0.0;
-  double transition = 0.0;   // effective clothoid length
+  double transition = 0.0;  // effective clothoid length
   double arc_length = 0.0;
-  double tangent = 0.0;      // distance from the vertex to the turn's start and end
+  double tangent = 0.0;  // distance from the vertex to the turn's start and end
 };
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 
-PlanarPath::PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorner>& corners,
-                       const Eigen::Vector2d& end)
+PlanarPath::PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorner>& corners, const Eigen::Vector2d& end)
     : start_(start) {
   std::vector<Eigen::Vector2d> pts{start};
   for (const PathCorner& c : corners) pts.push_back(c.p);
@@ -59,8 +57,7 @@ PlanarPath::PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorne
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     const Eigen::Vector2d d = pts[i + 1] - pts[i];
     if (d.norm() < 1e-9)
-      throw std::invalid_argument("path: two consecutive points coincide at index " +
-                                  std::to_string(i));
+      throw std::invalid_argument("path: two consecutive points coincide at index " + std::to_string(i));
     heading.push_back(std::atan2(d.y(), d.x()));
   }
 
@@ -125,9 +122,8 @@ PlanarPath::PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorne
     const double t_out = i < turns.size() ? turns[i].tangent : 0.0;
     const double straight = (pts[i + 1] - pts[i]).norm() - t_in - t_out;
     if (straight < -1e-9)
-      throw std::invalid_argument("path: the turns at points " + std::to_string(i) + " and " +
-                                  std::to_string(i + 1) + " overlap by " +
-                                  std::to_string(-straight) + " m (reduce radii or transitions)");
+      throw std::invalid_argument("path: the turns at points " + std::to_string(i) + " and " + std::to_string(i + 1) +
+                                  " overlap by " + std::to_string(-straight) + " m (reduce radii or transitions)");
     add(std::max(0.0, straight), 0.0, 0.0);
     if (i < turns.size() && turns[i].tangent > 0) {
       const Turn& t = turns[i];
@@ -141,8 +137,7 @@ PlanarPath::PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorne
 }
 
 std::size_t PlanarPath::piece_index(double s) const {
-  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s,
-                             [](double v, const Piece& p) { return v < p.s0; });
+  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s, [](double v, const Piece& p) { return v < p.s0; });
   return it == pieces_.begin() ? 0 : static_cast<std::size_t>(it - pieces_.begin()) - 1;
 }
 
@@ -150,8 +145,7 @@ PlanarPath::Point PlanarPath::at(double s) const {
   s = std::clamp(s, 0.0, length_m_);
   const Piece& p = pieces_[piece_index(s)];
   const double u = std::min(s - p.s0, p.length);
-  const std::size_t j =
-      std::min(static_cast<std::size_t>(u / p.node_step), p.nodes - 1);
+  const std::size_t j = std::min(static_cast<std::size_t>(u / p.node_step), p.nodes - 1);
   const double uj = p.node_step * static_cast<double>(j);
   Point out;
   out.p = nodes_[p.node0 + j] + integrate_tangent(p.psi0, p.kappa0, p.dkappa, uj, u);

@@ -41,9 +41,12 @@ class SimSource final : public SensorSource {
     ++k_[best];
     const TruthSample& truth = truth_at(t);
     switch (best) {
-      case 0: return SensorEvent(truth);
-      case 1: return SensorEvent(imu_.measure(truth));
-      default: return SensorEvent(odom_.measure(truth));
+      case 0:
+        return SensorEvent(truth);
+      case 1:
+        return SensorEvent(imu_.measure(truth));
+      default:
+        return SensorEvent(odom_.measure(truth));
     }
   }
 
@@ -68,8 +71,6 @@ class SimSource final : public SensorSource {
 
 }  // namespace
 
-std::unique_ptr<SensorSource> make_sim_source(const RobotSimConfig& cfg) {
-  return std::make_unique<SimSource>(cfg);
-}
+std::unique_ptr<SensorSource> make_sim_source(const RobotSimConfig& cfg) { return std::make_unique<SimSource>(cfg); }
 
 }  // namespace nr5g::sim

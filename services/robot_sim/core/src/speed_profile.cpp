@@ -10,14 +10,12 @@ constexpr double kGridStepM = 0.1;
 // The moving average lets the speed overshoot the raw curvature limit by
 // O(a_max T / 8) where the acceleration changes: plan with 5 % margin.
 constexpr double kLateralMargin = 0.95;
-}
+}  // namespace
 
 SpeedProfile::SpeedProfile(const PlanarPath& path, double max_speed_mps, double max_accel_mps2,
-                           double max_lateral_accel_mps2, double start_still_s,
-                           double end_still_s)
+                           double max_lateral_accel_mps2, double start_still_s, double end_still_s)
     : start_still_s_(start_still_s), end_still_s_(end_still_s), length_m_(path.length_m()) {
-  const std::size_t n =
-      std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(length_m_ / kGridStepM)));
+  const std::size_t n = std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(length_m_ / kGridStepM)));
   const double ds = length_m_ / static_cast<double>(n);
   auto s_of = [&](std::size_t i) { return ds * static_cast<double>(i); };
 
@@ -29,15 +27,12 @@ SpeedProfile::SpeedProfile(const PlanarPath& path, double max_speed_mps, double 
     double k = std::abs(path.curvature(s_of(i)));
     if (i > 0) k = std::max(k, std::abs(path.curvature(s_of(i - 1))));
     if (i < n) k = std::max(k, std::abs(path.curvature(s_of(i + 1))));
-    v[i] = k > 1e-12 ? std::min(max_speed_mps, std::sqrt(kLateralMargin * max_lateral_accel_mps2 / k))
-                     : max_speed_mps;
+    v[i] = k > 1e-12 ? std::min(max_speed_mps, std::sqrt(kLateralMargin * max_lateral_accel_mps2 / k)) : max_speed_mps;
   }
   v.front() = 0.0;
   v.back() = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    v[i + 1] = std::min(v[i + 1], std::sqrt(v[i] * v[i] + 2.0 * max_accel_mps2 * ds));
-  for (std::size_t i = n; i > 0; --i)
-    v[i - 1] = std::min(v[i - 1], std::sqrt(v[i] * v[i] + 2.0 * max_accel_mps2 * ds));
+  for (std::size_t i = 0; i < n; ++i) v[i + 1] = std::min(v[i + 1], std::sqrt(v[i] * v[i] + 2.0 * max_accel_mps2 * ds));
+  for (std::size_t i = n; i > 0; --i) v[i - 1] = std::min(v[i - 1], std::sqrt(v[i] * v[i] + 2.0 * max_accel_mps2 * ds));
 
   // Constant acceleration on each grid interval: v^2 linear in s.
   double t = 0.0, integral = 0.0;
@@ -56,8 +51,7 @@ SpeedProfile::SpeedProfile(const PlanarPath& path, double max_speed_mps, double 
 SpeedProfile::Raw SpeedProfile::raw(double tau) const {
   if (tau <= 0.0) return {0.0, 0.0, 0.0};
   if (tau >= motion_s_) return {length_m_, 0.0, integral_end_ + length_m_ * (tau - motion_s_)};
-  auto it = std::upper_bound(knots_.begin(), knots_.end(), tau,
-                             [](double x, const Knot& k) { return x < k.t; });
+  auto it = std::upper_bound(knots_.begin(), knots_.end(), tau, [](double x, const Knot& k) { return x < k.t; });
   const Knot& k = *(it - 1);
   const double dt = tau - k.t;
   return {k.s + k.v * dt + 0.5 * k.a * dt * dt, k.v + k.a * dt,

@@ -13,8 +13,7 @@ Terrain::Terrain(const WorldConfig& world) {
   for (const TerrainWave& w : world.terrain_waves) {
     const double k = 2.0 * M_PI / w.wavelength_m;
     const double d = w.direction_deg * kDegToRad;
-    waves_.push_back({w.amplitude_m, Eigen::Vector2d(k * std::cos(d), k * std::sin(d)),
-                      w.phase_deg * kDegToRad});
+    waves_.push_back({w.amplitude_m, Eigen::Vector2d(k * std::cos(d), k * std::sin(d)), w.phase_deg * kDegToRad});
   }
   if (world.terrain_zero_at_origin) offset_m_ = height(0.0, 0.0);
 }
@@ -27,8 +26,7 @@ double Terrain::height(double x, double y) const {
 
 Eigen::Vector2d Terrain::gradient(double x, double y) const {
   Eigen::Vector2d g = Eigen::Vector2d::Zero();
-  for (const Wave& w : waves_)
-    g += w.amplitude_m * std::cos(w.k.x() * x + w.k.y() * y + w.phase_rad) * w.k;
+  for (const Wave& w : waves_) g += w.amplitude_m * std::cos(w.k.x() * x + w.k.y() * y + w.phase_rad) * w.k;
   return g;
 }
 

@@ -33,13 +33,11 @@ PlanarPath make_field_path(const WorldConfig& w, const TrajectoryConfig& c) {
   // clear of the corner turns at both ends.
   const double edge = yr_n - yr_s;
   const double clear = rr + lc + 4.0;
-  const int half_periods =
-      static_cast<int>(std::floor((edge - 2.0 * clear) / c.weave_half_period_m));
+  const int half_periods = static_cast<int>(std::floor((edge - 2.0 * clear) / c.weave_half_period_m));
   if (c.weave_amplitude_m > 0.0 && half_periods >= 2) {
     const double u0 = 0.5 * (edge - half_periods * c.weave_half_period_m);
     for (int j = 0; j <= half_periods; ++j) {
-      const double off =
-          (j == 0 || j == half_periods) ? 0.0 : (j % 2 == 1 ? -1.0 : 1.0) * c.weave_amplitude_m;
+      const double off = (j == 0 || j == half_periods) ? 0.0 : (j % 2 == 1 ? -1.0 : 1.0) * c.weave_amplitude_m;
       v.push_back({{xr1 + off, yr_s + u0 + j * c.weave_half_period_m},
                    c.weave_radius_m,
                    std::min(lc, 0.2 * c.weave_half_period_m)});
@@ -77,18 +75,17 @@ PlanarPath build_path(const RobotSimConfig& cfg) {
 Trajectory::Trajectory(const RobotSimConfig& cfg)
     : path_(build_path(cfg)),
       terrain_(cfg.world),
-      speed_(path_, cfg.trajectory.max_speed_mps, cfg.trajectory.max_accel_mps2,
-             cfg.trajectory.max_lateral_accel_mps2, cfg.trajectory.start_still_s,
-             cfg.trajectory.end_still_s) {
+      speed_(path_, cfg.trajectory.max_speed_mps, cfg.trajectory.max_accel_mps2, cfg.trajectory.max_lateral_accel_mps2,
+             cfg.trajectory.start_still_s, cfg.trajectory.end_still_s) {
   const WorldConfig& w = cfg.world;
   const double m = cfg.trajectory.edge_margin_m;
   for (double s = 0.0; s <= path_.length_m(); s += 0.25) {
     const Eigen::Vector2d p = path_.at(s).p;
-    if (p.x() < w.field_x_min_m + m || p.x() > w.field_x_max_m - m ||
-        p.y() < w.field_y_min_m + m || p.y() > w.field_y_max_m - m) {
+    if (p.x() < w.field_x_min_m + m || p.x() > w.field_x_max_m - m || p.y() < w.field_y_min_m + m ||
+        p.y() > w.field_y_max_m - m) {
       std::ostringstream os;
-      os << "trajectory.edge_margin_m: the path comes within " << m << " m of the field edge at ("
-         << p.x() << ", " << p.y() << ") m; enlarge world.field_x_m/field_y_m or reduce the margin";
+      os << "trajectory.edge_margin_m: the path comes within " << m << " m of the field edge at (" << p.x() << ", "
+         << p.y() << ") m; enlarge world.field_x_m/field_y_m or reduce the margin";
       throw config::ConfigError(os.str());
     }
   }

@@ -14,8 +14,7 @@ OdomSample ideal_odom(const TruthSample& truth, const WheelOdomConfig& cfg) {
   return s;
 }
 
-WheelOdomModel::WheelOdomModel(const WheelOdomConfig& cfg, uint64_t stream_seed)
-    : cfg_(cfg), rng_(stream_seed) {
+WheelOdomModel::WheelOdomModel(const WheelOdomConfig& cfg, uint64_t stream_seed) : cfg_(cfg), rng_(stream_seed) {
   phi_ = std::exp(-time::to_sec(cfg_.period_ns()) / cfg_.slip_scale_tau_s);
   if (cfg_.noise) {
     // Start from the stationary distribution of each OU process.
@@ -35,8 +34,7 @@ OdomSample WheelOdomModel::measure(const TruthSample& truth) {
   for (int i = 0; i < 3; ++i) s.w_B[i] += cfg_.w_noise_radps * normal_(rng_);
   // Exact OU discretisation over one period.
   const double q = std::sqrt(1.0 - phi_ * phi_);
-  slip_ = cfg_.slip_scale_mean + phi_ * (slip_ - cfg_.slip_scale_mean) +
-          cfg_.slip_scale_sigma * q * normal_(rng_);
+  slip_ = cfg_.slip_scale_mean + phi_ * (slip_ - cfg_.slip_scale_mean) + cfg_.slip_scale_sigma * q * normal_(rng_);
   yaw_ = phi_ * yaw_ + cfg_.yaw_scale_sigma * q * normal_(rng_);
   return s;
 }

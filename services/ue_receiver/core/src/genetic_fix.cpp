@@ -22,13 +22,11 @@ double fitness(const Eigen::Vector3d& p, const std::vector<RangeMeasurement>& ra
 }  // namespace
 
 MlatSolution solve_genetic(const std::vector<RangeMeasurement>& ranges, const GeneticConfig& cfg,
-                          const Eigen::Vector3d& p_center, std::mt19937_64& rng) {
+                           const Eigen::Vector3d& p_center, std::mt19937_64& rng) {
   MlatSolution fix;
   if (ranges.size() < 3 || cfg.population < 4) return fix;
-  const Eigen::Vector3d lo(p_center.x() - cfg.search_radius_m, p_center.y() - cfg.search_radius_m,
-                           cfg.z_lo_m);
-  const Eigen::Vector3d hi(p_center.x() + cfg.search_radius_m, p_center.y() + cfg.search_radius_m,
-                           cfg.z_hi_m);
+  const Eigen::Vector3d lo(p_center.x() - cfg.search_radius_m, p_center.y() - cfg.search_radius_m, cfg.z_lo_m);
+  const Eigen::Vector3d hi(p_center.x() + cfg.search_radius_m, p_center.y() + cfg.search_radius_m, cfg.z_hi_m);
   opt::GeneticParams params;
   params.population = cfg.population;
   params.elite_fraction = cfg.elite_fraction;
@@ -36,8 +34,8 @@ MlatSolution solve_genetic(const std::vector<RangeMeasurement>& ranges, const Ge
   params.generations = cfg.generations;
   params.stall_generations = cfg.stall_generations;
   params.tolerance = cfg.tolerance_m2;
-  const opt::GeneticResult<3> best = opt::minimize_genetic<3>(
-      [&](const Eigen::Vector3d& p) { return fitness(p, ranges); }, lo, hi, params, rng);
+  const opt::GeneticResult<3> best =
+      opt::minimize_genetic<3>([&](const Eigen::Vector3d& p) { return fitness(p, ranges); }, lo, hi, params, rng);
 
   fix.p_UinW = best.x;
   fix.cost = best.fitness;

@@ -31,12 +31,10 @@ Eigen::FFT<double>& fft_engine() {
 
 ToaEstimator::ToaEstimator(const radio::RadioConfig& radio, ToaEstimatorConfig cfg)
     : num_(radio.numerology), cfg_(cfg) {
-  if (cfg_.oversample < 1 || cfg_.oversample > 64)
-    throw std::invalid_argument("ToA oversample must be 1..64");
+  if (cfg_.oversample < 1 || cfg_.oversample > 64) throw std::invalid_argument("ToA oversample must be 1..64");
   n_sc_ = radio::kSubcarriersPerPrb * radio.prs.n_prb;
   beta_hz_ = radio::rms_bandwidth_hz(radio.prs, num_);
-  const int n = cfg_.method == ToaMethod::WholeSamplePeak ? num_.n_fft
-                                                           : cfg_.oversample * next_pow2(n_sc_);
+  const int n = cfg_.method == ToaMethod::WholeSamplePeak ? num_.n_fft : cfg_.oversample * next_pow2(n_sc_);
   h_.assign(static_cast<std::size_t>(n_sc_), {});
   count_.assign(static_cast<std::size_t>(n_sc_), 0);
   x_.assign(static_cast<std::size_t>(n), {});
@@ -46,8 +44,7 @@ ToaEstimator::ToaEstimator(const radio::RadioConfig& radio, ToaEstimatorConfig c
 }
 
 ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
-                                   const std::vector<radio::PrsRe>& reference,
-                                   double expected_toa_s) {
+                                   const std::vector<radio::PrsRe>& reference, double expected_toa_s) {
   ToaEstimate out;
   if (res.size() != reference.size() || res.empty()) return out;
   const double scs = num_.scs_hz();
@@ -89,8 +86,7 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
   // Noise floor: the median of an exponential variable is ln2 times its mean;
   // the channel occupies few bins, so the median is the noise's.
   std::copy(p_.begin(), p_.end(), scratch_.begin());
-  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(n / 2),
-                   scratch_.end());
+  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(n / 2), scratch_.end());
   const double noise_mean = std::max(scratch_[n / 2] / std::log(2.0), 1e-300);
 
   double tau_s = 0.0, peak = 0.0;
@@ -193,17 +189,15 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
   return out;
 }
 
-void ToaEstimator::delay_profile(const std::vector<std::complex<double>>& h,
-                                 std::vector<double>& p) {
+void ToaEstimator::delay_profile(const std::vector<std::complex<double>>& h, std::vector<double>& p) {
   std::fill(x_.begin(), x_.end(), std::complex<double>{});
   std::copy(h.begin(), h.end(), x_.begin());
   fft_engine().inv(tmp_.data(), x_.data(), static_cast<Eigen::Index>(x_.size()));
   for (std::size_t i = 0; i < x_.size(); ++i) p[i] = std::norm(tmp_[i]);
 }
 
-double ToaEstimator::refine(const std::vector<std::complex<double>>& h,
-                            const std::vector<double>& p, std::size_t bin, double& peak,
-                            std::complex<double>& g) const {
+double ToaEstimator::refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p, std::size_t bin,
+                            double& peak, std::complex<double>& g) const {
   const std::size_t n = p.size();
   const double scs = num_.scs_hz();
   const double bin_s = 1.0 / (static_cast<double>(n) * scs);

@@ -7,23 +7,33 @@ namespace nr5g::ue_receiver {
 
 const char* to_string(RejectReason r) {
   switch (r) {
-    case RejectReason::None: return "none";
-    case RejectReason::NonFinite: return "non_finite";
-    case RejectReason::Stale: return "stale";
-    case RejectReason::Duplicate: return "duplicate";
-    case RejectReason::Future: return "future";
-    case RejectReason::UnknownGnb: return "unknown_gnb";
-    case RejectReason::BadLayout: return "bad_layout";
-    case RejectReason::LowSnr: return "low_snr";
-    case RejectReason::TooFewGnbs: return "too_few_gnbs";
-    case RejectReason::SolverFailed: return "solver_failed";
-    case RejectReason::Count: break;
+    case RejectReason::None:
+      return "none";
+    case RejectReason::NonFinite:
+      return "non_finite";
+    case RejectReason::Stale:
+      return "stale";
+    case RejectReason::Duplicate:
+      return "duplicate";
+    case RejectReason::Future:
+      return "future";
+    case RejectReason::UnknownGnb:
+      return "unknown_gnb";
+    case RejectReason::BadLayout:
+      return "bad_layout";
+    case RejectReason::LowSnr:
+      return "low_snr";
+    case RejectReason::TooFewGnbs:
+      return "too_few_gnbs";
+    case RejectReason::SolverFailed:
+      return "solver_failed";
+    case RejectReason::Count:
+      break;
   }
   return "?";
 }
 
-UeReceiver::UeReceiver(radio::RadioConfig radio, std::vector<radio::CellConfig> cells,
-                       UeReceiverConfig cfg)
+UeReceiver::UeReceiver(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, UeReceiverConfig cfg)
     : radio_(std::move(radio)), cfg_(cfg), toa_(radio_, cfg_.toa), rng_(cfg_.seed) {
   set_cells(std::move(cells));
 }
@@ -40,18 +50,14 @@ RangeResult UeReceiver::reject(RangeResult r, RejectReason why) {
   return r;
 }
 
-const std::vector<radio::PrsRe>& UeReceiver::reference(const radio::CellConfig& cell,
-                                                       uint32_t slot) {
+const std::vector<radio::PrsRe>& UeReceiver::reference(const radio::CellConfig& cell, uint32_t slot) {
   auto key = std::make_pair(cell.gnb_id, slot);
   auto it = refs_.find(key);
-  if (it == refs_.end())
-    it = refs_.emplace(key, radio::prs_resource_elements(radio_.prs, cell.n_id, slot)).first;
+  if (it == refs_.end()) it = refs_.emplace(key, radio::prs_resource_elements(radio_.prs, cell.n_id, slot)).first;
   return it->second;
 }
 
-Eigen::Vector3d UeReceiver::centre() const {
-  return last_fix_ ? *last_fix_ : cfg_.initial_position_m;
-}
+Eigen::Vector3d UeReceiver::centre() const { return last_fix_ ? *last_fix_ : cfg_.initial_position_m; }
 
 RangeResult UeReceiver::measure(const radio::PrsObservation& obs, int64_t now_ns) {
   RangeResult r;
@@ -64,8 +70,7 @@ RangeResult UeReceiver::measure(const radio::PrsObservation& obs, int64_t now_ns
 
   bool finite = std::isfinite(obs.rssi_dbm);
   if (obs.kind == radio::ObservationKind::Measurement) {
-    finite = finite && std::isfinite(obs.toa_s) && std::isfinite(obs.toa_sigma_s) &&
-             obs.toa_sigma_s > 0.0;
+    finite = finite && std::isfinite(obs.toa_s) && std::isfinite(obs.toa_sigma_s) && obs.toa_sigma_s > 0.0;
   } else {
     for (const auto& y : obs.res)
       if (!std::isfinite(y.real()) || !std::isfinite(y.imag())) {
@@ -77,10 +82,8 @@ RangeResult UeReceiver::measure(const radio::PrsObservation& obs, int64_t now_ns
   if (obs.stamp_ns > now_ns + cfg_.max_future_ns) return reject(r, RejectReason::Future);
   if (now_ns - obs.stamp_ns > cfg_.max_age_ns) return reject(r, RejectReason::Stale);
   const auto last = last_stamp_ns_.find(obs.gnb_id);
-  if (last != last_stamp_ns_.end() && obs.stamp_ns <= last->second)
-    return reject(r, RejectReason::Duplicate);
-  if (obs.kind == radio::ObservationKind::Waveform &&
-      obs.res.size() != radio::prs_re_count(radio_.prs))
+  if (last != last_stamp_ns_.end() && obs.stamp_ns <= last->second) return reject(r, RejectReason::Duplicate);
+  if (obs.kind == radio::ObservationKind::Waveform && obs.res.size() != radio::prs_re_count(radio_.prs))
     return reject(r, RejectReason::BadLayout);
   last_stamp_ns_[obs.gnb_id] = obs.stamp_ns;
 
@@ -140,8 +143,7 @@ FixResult UeReceiver::solve(int64_t epoch_stamp_ns, std::vector<RangeResult> ran
     return out;
   }
   const Eigen::Vector3d p0 = centre();
-  const double z_prior =
-      cfg_.z_prior_mode == ZPriorMode::LastFix && last_fix_ ? last_fix_->z() : cfg_.z_prior_m;
+  const double z_prior = cfg_.z_prior_mode == ZPriorMode::LastFix && last_fix_ ? last_fix_->z() : cfg_.z_prior_m;
   if (cfg_.solver == Solver::LeastSquares) {
     out.fix = solve_least_squares(meas, cfg_.ls, p0, z_prior);
   } else {
@@ -154,15 +156,14 @@ FixResult UeReceiver::solve(int64_t epoch_stamp_ns, std::vector<RangeResult> ran
   }
   const bool tdoa = cfg_.solver == Solver::LeastSquares && cfg_.ls.model == RangeModel::Tdoa;
   out.bound = radio::position_bound(p_g, crlb, out.fix.p_UinW, tdoa,
-                                    cfg_.solver == Solver::LeastSquares ? cfg_.ls.z_prior_sigma_m
-                                                                        : 0.0);
+                                    cfg_.solver == Solver::LeastSquares ? cfg_.ls.z_prior_sigma_m : 0.0);
   last_fix_ = out.fix.p_UinW;
   last_clock_bias_m_ = out.fix.clock_bias_m;
   return out;
 }
 
-FixResult UeReceiver::process_epoch(const std::vector<radio::PrsObservation>& obs,
-                                    int64_t now_ns, int64_t epoch_stamp_ns) {
+FixResult UeReceiver::process_epoch(const std::vector<radio::PrsObservation>& obs, int64_t now_ns,
+                                    int64_t epoch_stamp_ns) {
   std::vector<RangeResult> ranges;
   ranges.reserve(obs.size());
   for (const radio::PrsObservation& o : obs) ranges.push_back(measure(o, now_ns));

@@ -8,8 +8,8 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <initializer_list>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -34,8 +34,8 @@ class ConfigError : public std::runtime_error {
 /// One key a parser read, for the generated key reference
 /// (docs/configuration-keys.md, nr5g_config_keys).
 struct KeyUse {
-  std::string type;      ///< number, integer, flag, text, choice, numbers, texts, map, list
-  std::string allowed;   ///< range or choices, as the error messages state them
+  std::string type;     ///< number, integer, flag, text, choice, numbers, texts, map, list
+  std::string allowed;  ///< range or choices, as the error messages state them
   std::string unit;
   std::string fallback;  ///< the default when absent; empty: required
   bool required = false;
@@ -72,8 +72,7 @@ class Node {
   std::vector<std::string> keys() const;
 
   double number(const std::string& key, double lo, double hi, const char* unit = "") const;
-  double number(const std::string& key, double lo, double hi, double fallback,
-                const char* unit = "") const;
+  double number(const std::string& key, double lo, double hi, double fallback, const char* unit = "") const;
   int64_t integer(const std::string& key, int64_t lo, int64_t hi) const;
   int64_t integer(const std::string& key, int64_t lo, int64_t hi, int64_t fallback) const;
   bool flag(const std::string& key) const;
@@ -88,8 +87,7 @@ class Node {
   /// member (`c.x = n.pick("x", {{"a", X::A}, {"b", X::B}}, c.x)`) so that
   /// the default lives in the struct's initialiser alone.
   template <typename E>
-  E pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
-         E fallback) const;
+  E pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> options, E fallback) const;
   /// A fixed-length list of numbers, each in [lo, hi] (size 0: any length >= 1).
   std::vector<double> numbers(const std::string& key, std::size_t size, double lo, double hi,
                               const char* unit = "") const;
@@ -127,16 +125,14 @@ class Node {
 };
 
 template <typename E>
-E Node::pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
-             E fallback) const {
+E Node::pick(const std::string& key, std::initializer_list<std::pair<const char*, E>> options, E fallback) const {
   std::vector<const char*> names;
   const char* fallback_name = nullptr;
   for (const auto& [name, value] : options) {
     names.push_back(name);
     if (!fallback_name && value == fallback) fallback_name = name;
   }
-  if (!fallback_name)
-    throw std::logic_error(full(key) + ": the default is not one of the parser's choices");
+  if (!fallback_name) throw std::logic_error(full(key) + ": the default is not one of the parser's choices");
   const std::string fallback_text = fallback_name;
   const std::string v = choice_in(key, names, &fallback_text);
   for (const auto& [name, value] : options)

@@ -61,17 +61,17 @@ struct IdentityProjection {
 /// draws) when the population is below 4.
 template <int N, typename Fitness, typename Project = IdentityProjection>
 GeneticResult<N> minimize_genetic(const Fitness& fitness, const Eigen::Matrix<double, N, 1>& lo,
-                                  const Eigen::Matrix<double, N, 1>& hi, const GeneticParams& cfg,
-                                  std::mt19937_64& rng, const Project& project = Project{}) {
+                                  const Eigen::Matrix<double, N, 1>& hi, const GeneticParams& cfg, std::mt19937_64& rng,
+                                  const Project& project = Project{}) {
   using Vec = Eigen::Matrix<double, N, 1>;
   GeneticResult<N> out;
   if (cfg.population < 4) return out;
   const std::size_t pop = static_cast<std::size_t>(cfg.population);
-  const std::size_t n_elite = std::min(
-      pop - 1, static_cast<std::size_t>(std::ceil(cfg.elite_fraction * static_cast<double>(pop))));
+  const std::size_t n_elite =
+      std::min(pop - 1, static_cast<std::size_t>(std::ceil(cfg.elite_fraction * static_cast<double>(pop))));
   const std::size_t n_rest = pop - n_elite;
-  const std::size_t n_cross = static_cast<std::size_t>(
-      std::round(cfg.crossover_fraction * static_cast<double>(n_rest)));
+  const std::size_t n_cross =
+      static_cast<std::size_t>(std::round(cfg.crossover_fraction * static_cast<double>(n_rest)));
 
   const Vec span = hi - lo;
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -98,8 +98,8 @@ GeneticResult<N> minimize_genetic(const Fitness& fitness, const Eigen::Matrix<do
   for (; gen < cfg.generations; ++gen) {
     for (std::size_t i = 0; i < pop; ++i) f[i] = fitness(x[i]);
     std::iota(order.begin(), order.end(), 0);
-    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_elite),
-                      order.end(), [&](std::size_t a, std::size_t c) { return f[a] < f[c]; });
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_elite), order.end(),
+                      [&](std::size_t a, std::size_t c) { return f[a] < f[c]; });
     const double gen_best = f[order[0]];
     if (best - gen_best > cfg.tolerance) {
       stall = 0;
@@ -126,8 +126,7 @@ GeneticResult<N> minimize_genetic(const Fitness& fitness, const Eigen::Matrix<do
     std::swap(x, next);
   }
   for (std::size_t i = 0; i < pop; ++i) f[i] = fitness(x[i]);
-  const std::size_t ib =
-      static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin());
+  const std::size_t ib = static_cast<std::size_t>(std::min_element(f.begin(), f.end()) - f.begin());
   out.x = x[ib];
   out.fitness = f[ib];
   out.generations = gen;

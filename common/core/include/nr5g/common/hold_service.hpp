@@ -22,16 +22,16 @@ inline constexpr double kHoldStallS = 3.0;
 /// of `producer` (with detail(), the service's own state, if given), and
 /// calls release() for what it let go.
 template <class T, class Release, class Detail>
-void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& producer, Release&& release,
-               Detail&& detail) {
+void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& producer, Release&& release, Detail&& detail) {
   if (!hold.enabled()) return;
   std::lock_guard<std::mutex> lock(mutex);
   if (hold.tick(steady_now_ns())) {
     const std::string d = detail();
-    spdlog::warn("lockstep: nothing heard from {} for {:.0f} s at t = {:.3f} s: gone, no longer held until it is back "
-                 "({} held, {:.3f} .. {:.3f} s{}{})",
-                 producer, to_sec(hold.stall()), to_sec(hold.watermark()), hold.size(), to_sec(hold.oldest_held()),
-                 to_sec(hold.newest()), d.empty() ? "" : "; ", d);
+    spdlog::warn(
+        "lockstep: nothing heard from {} for {:.0f} s at t = {:.3f} s: gone, no longer held until it is back "
+        "({} held, {:.3f} .. {:.3f} s{}{})",
+        producer, to_sec(hold.stall()), to_sec(hold.watermark()), hold.size(), to_sec(hold.oldest_held()),
+        to_sec(hold.newest()), d.empty() ? "" : "; ", d);
   }
   release();
 }
@@ -46,10 +46,10 @@ void tick_hold(HoldQueue<T>& hold, std::mutex& mutex, const std::string& produce
 template <class T>
 void log_hold_account(const HoldQueue<T>& hold, const std::string& what, const std::string& producer) {
   if (hold.released_by_horizon() || hold.released_by_stall())
-    spdlog::info("lockstep: {} {} released before {} got there ({:.2f} s of newer input), {} while it was gone "
-                 "({} stalls)",
-                 hold.released_by_horizon(), what, producer, to_sec(hold.horizon()), hold.released_by_stall(),
-                 hold.stalls());
+    spdlog::info(
+        "lockstep: {} {} released before {} got there ({:.2f} s of newer input), {} while it was gone "
+        "({} stalls)",
+        hold.released_by_horizon(), what, producer, to_sec(hold.horizon()), hold.released_by_stall(), hold.stalls());
 }
 
 }  // namespace nr5g::time

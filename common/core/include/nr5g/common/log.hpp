@@ -19,8 +19,7 @@ void init(const std::string& process, const std::string& level = "info");
 /// the next allowed message can say "(N similar suppressed)".
 class RateLimiter {
  public:
-  explicit RateLimiter(std::chrono::milliseconds period = std::chrono::milliseconds(1000))
-      : period_(period) {}
+  explicit RateLimiter(std::chrono::milliseconds period = std::chrono::milliseconds(1000)) : period_(period) {}
   /// True when a message may be logged now; `suppressed` receives the number
   /// of messages dropped since the last allowed one.
   bool allow(uint64_t& suppressed);

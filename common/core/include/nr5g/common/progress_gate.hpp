@@ -77,10 +77,10 @@ class ProgressGate {
  private:
   struct Proc {
     bool reported = false;
-    Ns t = -1;            ///< latest reported scenario time
-    Ns moved_wall = 0;    ///< wall time of the last change of t
-    Ns heard_wall = 0;    ///< wall time of the last report
-    bool idle = false;    ///< not heard for the stall: not waited for until it reports again
+    Ns t = -1;               ///< latest reported scenario time
+    Ns moved_wall = 0;       ///< wall time of the last change of t
+    Ns heard_wall = 0;       ///< wall time of the last report
+    bool idle = false;       ///< not heard for the stall: not waited for until it reports again
     bool rejoining = false;  ///< restarted: not waited for until it has caught up
     uint64_t stalls = 0;
     std::vector<std::string> inputs;

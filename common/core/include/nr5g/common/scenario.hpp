@@ -19,8 +19,8 @@ inline const std::vector<std::string>& profile_names() {
 }
 
 struct Scenario {
-  std::string name;        // `name:` key, e.g. paper_fr1
-  std::string profile;     // default | paper
+  std::string name;     // `name:` key, e.g. paper_fr1
+  std::string profile;  // default | paper
   uint32_t robot_id = 1;
   uint64_t seed = 1;
   /// `duration_s:` - cut the scenario after this much time (0: the whole
@@ -29,7 +29,7 @@ struct Scenario {
   /// `ue.lever_arm_m`: the UE antenna in the base frame (default 1 m above B,
   /// paper sec. 4).
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
-  config::Node root;       // profile overlay applied (default: an empty map)
+  config::Node root;  // profile overlay applied (default: an empty map)
 };
 
 /// Loads `file`, checks `profile`, merges `profiles.<profile>` over the root

@@ -115,8 +115,8 @@ using ParticipantPrefix = std::array<uint8_t, 12>;
 
 /// Where a sample came from and when it arrived (for latency accounting).
 struct ReceiveInfo {
-  time::Ns source_wall_ns;   // writer's DDS source timestamp (system clock)
-  time::Ns receive_wall_ns;  // when our callback took it (system clock)
+  time::Ns source_wall_ns;     // writer's DDS source timestamp (system clock)
+  time::Ns receive_wall_ns;    // when our callback took it (system clock)
   EndpointCounters* counters;  // this reader's counters
   ParticipantPrefix source;    // the writer's participant
   /// Counts a sample the service refused (bad input); shows in nr5g/status.
@@ -277,16 +277,16 @@ class Participant {
 
 // Every typed endpoint is compiled once, in nr5g_dds (src/endpoints_*.cpp),
 // not in each service shell: the shells only call them.
-#define NR5G_DDS_ENDPOINTS(T)                                                                           \
-  extern template class Writer<T>;                                                                      \
-  extern template class Reader<T>;                                                                      \
-  extern template std::unique_ptr<Writer<T>> Participant::writer<T>(const TopicSpec&);                  \
+#define NR5G_DDS_ENDPOINTS(T)                                                          \
+  extern template class Writer<T>;                                                     \
+  extern template class Reader<T>;                                                     \
+  extern template std::unique_ptr<Writer<T>> Participant::writer<T>(const TopicSpec&); \
   extern template std::unique_ptr<Reader<T>> Participant::reader<T>(const TopicSpec&, Reader<T>::Callback);
-#define NR5G_DDS_BATCH_ENDPOINTS(B)                                                                     \
-  NR5G_DDS_ENDPOINTS(B)                                                                                 \
-  extern template class BatchWriter<B>;                                                                 \
-  extern template std::unique_ptr<BatchWriter<B>> Participant::batch_writer<B>(const TopicSpec&);       \
-  extern template std::unique_ptr<Reader<B>> Participant::batch_reader<B>(                               \
+#define NR5G_DDS_BATCH_ENDPOINTS(B)                                                               \
+  NR5G_DDS_ENDPOINTS(B)                                                                           \
+  extern template class BatchWriter<B>;                                                           \
+  extern template std::unique_ptr<BatchWriter<B>> Participant::batch_writer<B>(const TopicSpec&); \
+  extern template std::unique_ptr<Reader<B>> Participant::batch_reader<B>(                        \
       const TopicSpec&, std::function<void(const BatchElement<B>&, const ReceiveInfo&)>, std::function<void()>);
 NR5G_DDS_BATCH_ENDPOINTS(msg::GroundTruthBatch)
 NR5G_DDS_BATCH_ENDPOINTS(msg::ImuBatch)

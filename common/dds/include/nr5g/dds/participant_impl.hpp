@@ -40,8 +40,7 @@ class Reader<T>::Listener : public detail::ReaderListenerBase {
       : ReaderListenerBase(std::move(c)), cb_(std::move(cb)), mutex_(m), after_(after), stream_(stream) {}
   void on_data_available(fdds::DataReader* reader) override {
     fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample_, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (stream_) note_writer(info, sample_.header().seq());
       ReceiveInfo ri{info.source_timestamp.to_ns(), time::system_now_ns(), c_.get(), {}};
@@ -121,25 +120,25 @@ std::unique_ptr<BatchWriter<B>> Participant::batch_writer(const TopicSpec& spec)
 }
 
 template <class B>
-std::unique_ptr<Reader<B>> Participant::batch_reader(const TopicSpec& spec,
-                                                     std::function<void(const BatchElement<B>&, const ReceiveInfo&)> each,
-                                                     std::function<void()> after) {
+std::unique_ptr<Reader<B>> Participant::batch_reader(
+    const TopicSpec& spec, std::function<void(const BatchElement<B>&, const ReceiveInfo&)> each,
+    std::function<void()> after) {
   auto limiter = std::make_shared<log::RateLimiter>();
   const std::string name = spec.name;
-  return reader<B>(spec, [each = std::move(each), after = std::move(after), limiter, name](
-                             const B& batch, const ReceiveInfo& ri) {
-    for (const auto& s : batch.samples()) {
-      try {
-        each(s, ri);
-      } catch (const std::exception& e) {
-        ri.reject();
-        uint64_t suppressed = 0;
-        if (limiter->allow(suppressed))
-          spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", name, e.what(), suppressed);
-      }
-    }
-    if (after) after();
-  });
+  return reader<B>(
+      spec, [each = std::move(each), after = std::move(after), limiter, name](const B& batch, const ReceiveInfo& ri) {
+        for (const auto& s : batch.samples()) {
+          try {
+            each(s, ri);
+          } catch (const std::exception& e) {
+            ri.reject();
+            uint64_t suppressed = 0;
+            if (limiter->allow(suppressed))
+              spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", name, e.what(), suppressed);
+          }
+        }
+        if (after) after();
+      });
 }
 
 template <class T>
@@ -152,19 +151,17 @@ fdds::Topic* Participant::topic_for(const std::string& name) {
 }  // namespace nr5g::dds
 
 // Explicit instantiation definitions, for src/endpoints_*.cpp.
-#define NR5G_DDS_INSTANTIATE_ENDPOINTS(T)                                                        \
-  template class nr5g::dds::Writer<T>;                                                           \
-  template class nr5g::dds::Reader<T>; /* and its Listener */                                   \
-  template std::unique_ptr<nr5g::dds::Writer<T>> nr5g::dds::Participant::writer<T>(              \
-      const nr5g::dds::TopicSpec&);                                                              \
-  template std::unique_ptr<nr5g::dds::Reader<T>> nr5g::dds::Participant::reader<T>(              \
-      const nr5g::dds::TopicSpec&, nr5g::dds::Reader<T>::Callback);
-#define NR5G_DDS_INSTANTIATE_BATCH_ENDPOINTS(B)                                                  \
-  NR5G_DDS_INSTANTIATE_ENDPOINTS(B)                                                              \
-  template class nr5g::dds::BatchWriter<B>;                                                      \
-  template std::unique_ptr<nr5g::dds::BatchWriter<B>> nr5g::dds::Participant::batch_writer<B>(   \
-      const nr5g::dds::TopicSpec&);                                                              \
-  template std::unique_ptr<nr5g::dds::Reader<B>> nr5g::dds::Participant::batch_reader<B>(        \
-      const nr5g::dds::TopicSpec&,                                                               \
-      std::function<void(const nr5g::dds::BatchElement<B>&, const nr5g::dds::ReceiveInfo&)>,    \
-      std::function<void()>);
+#define NR5G_DDS_INSTANTIATE_ENDPOINTS(T)                                                                        \
+  template class nr5g::dds::Writer<T>;                                                                           \
+  template class nr5g::dds::Reader<T>; /* and its Listener */                                                    \
+  template std::unique_ptr<nr5g::dds::Writer<T>> nr5g::dds::Participant::writer<T>(const nr5g::dds::TopicSpec&); \
+  template std::unique_ptr<nr5g::dds::Reader<T>> nr5g::dds::Participant::reader<T>(const nr5g::dds::TopicSpec&,  \
+                                                                                   nr5g::dds::Reader<T>::Callback);
+#define NR5G_DDS_INSTANTIATE_BATCH_ENDPOINTS(B)                                                \
+  NR5G_DDS_INSTANTIATE_ENDPOINTS(B)                                                            \
+  template class nr5g::dds::BatchWriter<B>;                                                    \
+  template std::unique_ptr<nr5g::dds::BatchWriter<B>> nr5g::dds::Participant::batch_writer<B>( \
+      const nr5g::dds::TopicSpec&);                                                            \
+  template std::unique_ptr<nr5g::dds::Reader<B>> nr5g::dds::Participant::batch_reader<B>(      \
+      const nr5g::dds::TopicSpec&,                                                             \
+      std::function<void(const nr5g::dds::BatchElement<B>&, const nr5g::dds::ReceiveInfo&)>, std::function<void()>);

@@ -9,10 +9,10 @@ namespace nr5g::dds {
 template <class T>
 struct TypeSupport;  // undefined for types outside the contract
 
-#define NR5G_DDS_TYPE(T)                         \
-  template <>                                    \
-  struct TypeSupport<nr5g::msg::T> {             \
-    using PubSub = nr5g::msg::T##PubSubType;     \
+#define NR5G_DDS_TYPE(T)                     \
+  template <>                                \
+  struct TypeSupport<nr5g::msg::T> {         \
+    using PubSub = nr5g::msg::T##PubSubType; \
   };
 
 NR5G_DDS_TYPE(GroundTruthBatch)

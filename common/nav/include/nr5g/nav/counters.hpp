@@ -31,17 +31,12 @@ const char* to_string(Reason r);
 
 struct Counters {
   std::array<uint64_t, static_cast<std::size_t>(Stream::kCount)> accepted{};
-  std::array<std::array<uint64_t, static_cast<std::size_t>(Reason::kCount)>,
-             static_cast<std::size_t>(Stream::kCount)>
+  std::array<std::array<uint64_t, static_cast<std::size_t>(Reason::kCount)>, static_cast<std::size_t>(Stream::kCount)>
       events{};
 
   void accept(Stream s) { ++accepted[static_cast<std::size_t>(s)]; }
-  void count(Stream s, Reason r) {
-    ++events[static_cast<std::size_t>(s)][static_cast<std::size_t>(r)];
-  }
-  uint64_t get(Stream s, Reason r) const {
-    return events[static_cast<std::size_t>(s)][static_cast<std::size_t>(r)];
-  }
+  void count(Stream s, Reason r) { ++events[static_cast<std::size_t>(s)][static_cast<std::size_t>(r)]; }
+  uint64_t get(Stream s, Reason r) const { return events[static_cast<std::size_t>(s)][static_cast<std::size_t>(r)]; }
   uint64_t accepted_of(Stream s) const { return accepted[static_cast<std::size_t>(s)]; }
   /// Adds o's counts to these.
   void merge(const Counters& o) {

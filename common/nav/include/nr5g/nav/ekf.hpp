@@ -21,9 +21,9 @@
 #include "nr5g/nav/ekf_config.hpp"
 #include "nr5g/nav/imu_noise.hpp"
 #include "nr5g/nav/measurements.hpp"
-#include "nr5g/nav/validate.hpp"
 #include "nr5g/nav/nav_state.hpp"
 #include "nr5g/nav/samples.hpp"
+#include "nr5g/nav/validate.hpp"
 
 namespace nr5g::nav {
 
@@ -31,8 +31,8 @@ namespace nr5g::nav {
 enum class EkfHealth : uint8_t {
   Initialising,  ///< no fix yet, or the heading not yet known (position valid, yaw not)
   Ok,
-  Coasting,      ///< no fix accepted for longer than coast_after_s
-  Diverged,      ///< position sigma above diverged_sigma_m, or the fixes gated for good: not valid
+  Coasting,  ///< no fix accepted for longer than coast_after_s
+  Diverged,  ///< position sigma above diverged_sigma_m, or the fixes gated for good: not valid
 };
 const char* to_string(EkfHealth h);
 
@@ -72,8 +72,8 @@ class Ekf {
   /// their gain rows are zero, and the Joseph form keeps the covariance exact
   /// for that gain. Used by the fix and 2D updates before the heading is
   /// initialised (docs/estimation.md, "Heading initialisation").
-  bool update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R,
-              Stream stream, bool gate = true, bool consider_tilt_and_biases = false);
+  bool update(const Eigen::VectorXd& r, const Eigen::MatrixXd& H, const Eigen::MatrixXd& R, Stream stream,
+              bool gate = true, bool consider_tilt_and_biases = false);
   /// First initialisation (level from the averaged specific force) or, with
   /// reinit, the re-initialisation after the fixes were gated for good
   /// (roll/pitch kept, everything else from the prior and the fix).
@@ -102,8 +102,8 @@ class Ekf {
   time::Ns last_odom_update_ns_ = -1;
   time::Ns last_gravity_ns_ = -1;
   int consecutive_fix_rejects_ = 0;
-  int rejects_since_accept_ = 0;  ///< gated fixes since the last accepted one (re-anchoring does not reset it)
-  bool reanchored_ = false;  ///< re-anchored since the last accepted fix: next time re-initialise
+  int rejects_since_accept_ = 0;        ///< gated fixes since the last accepted one (re-anchoring does not reset it)
+  bool reanchored_ = false;             ///< re-anchored since the last accepted fix: next time re-initialise
   time::Ns last_accepted_fix_ns_ = -1;  ///< stamp of the last fix that updated (or initialised) the state
   struct Rejected {
     double t;

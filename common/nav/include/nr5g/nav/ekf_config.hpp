@@ -30,24 +30,24 @@ struct EkfConfig {
   /// ReplayEkf: one checkpoint (a copy of the filter) every this many IMU samples.
   int checkpoint_every_imu = 10;
   // Health (docs/estimation.md, "Health")
-  double coast_after_s = 2.0;           ///< coasting: no fix accepted for longer (scenario time)
-  double diverged_sigma_m = 10.0;       ///< diverged: horizontal position sigma above this
+  double coast_after_s = 2.0;      ///< coasting: no fix accepted for longer (scenario time)
+  double diverged_sigma_m = 10.0;  ///< diverged: horizontal position sigma above this
   /// diverged (output withheld): this many gated fixes since the last
   /// accepted one; recovery: re-anchor at max_consecutive_fix_rejects, full
   /// re-initialisation if that did not help
   int diverged_after_rejects = 5;
   // Wheel odometry
   bool use_odometry = true;
-  bool nonholonomic = true;          ///< measure (v_x, 0, 0) instead of v_B
+  bool nonholonomic = true;  ///< measure (v_x, 0, 0) instead of v_B
   double nonholonomic_sigma_mps = 0.05;
-  double odom_sigma_scale = 1.0;     ///< multiplies the sample's v_sigma_mps
+  double odom_sigma_scale = 1.0;  ///< multiplies the sample's v_sigma_mps
   /// Odometry updates at most this often: its slip error is correlated over
   /// seconds (robot_sim: OU, tau 10 s), so fusing every 50 Hz sample as white
   /// noise makes the filter overconfident.
   double odom_period_s = 0.2;
   // Gravity (roll/pitch) from the accelerometer
   bool use_gravity = true;
-  double gravity_sigma_mps2 = 0.3;   ///< covers the robot's accelerations
+  double gravity_sigma_mps2 = 0.3;          ///< covers the robot's accelerations
   double gravity_max_deviation_mps2 = 0.3;  ///< use only when | |f| - g | below this
   double gravity_max_rate_radps = 0.2;      ///< and |w| below this
   double gravity_period_s = 0.1;
@@ -56,18 +56,18 @@ struct EkfConfig {
   /// seconds, so using it while moving makes roll/pitch overconfident.
   double gravity_max_speed_mps = 0.05;
   // Initialisation
-  int level_samples = 20;               ///< IMU samples averaged for the initial roll/pitch
+  int level_samples = 20;  ///< IMU samples averaged for the initial roll/pitch
   /// yaw from the motion once that fit's sigma (noise from the reported
   /// covariance or the residuals, time correlation, odometry speed) is below this
   double heading_init_max_sigma_rad = 0.06;
-  double heading_min_speed_mps = 0.2;   ///< fixes used only while odometry says moving
-  double initial_yaw_sigma_rad = 3.0;   ///< until the heading is initialised
-  double heading_min_sigma_rad = 0.03;  ///< floor of the motion heading's sigma (tilted lever arm, slip)
+  double heading_min_speed_mps = 0.2;     ///< fixes used only while odometry says moving
+  double initial_yaw_sigma_rad = 3.0;     ///< until the heading is initialised
+  double heading_min_sigma_rad = 0.03;    ///< floor of the motion heading's sigma (tilted lever arm, slip)
   std::optional<double> initial_yaw_rad;  ///< known start heading: no motion initialisation
   double initial_velocity_sigma_mps = 0.5;
   // Input validation
-  double max_imu_gap_s = 1.0;       ///< larger gaps: hold the last sample, inflate noise
-  double gap_noise_scale = 30.0;    ///< IMU noise multiplier across a gap
+  double max_imu_gap_s = 1.0;     ///< larger gaps: hold the last sample, inflate noise
+  double gap_noise_scale = 30.0;  ///< IMU noise multiplier across a gap
   // 2D mode: x, y from the fixes; z and v_z held by pseudo-measurements
   bool two_d_mode = false;
   double two_d_z_m = 0.0;

@@ -22,15 +22,14 @@ struct Linearized {
 /// the past (dt_s < 0) is predicted back to second order with the latest
 /// bias-corrected body rate w_B and world acceleration a_W (held constant
 /// over dt): p + v dt + a dt²/2 + R Exp(w dt) p_AinB.
-Linearized position_model(const NavState& x, const PositionFix& fix,
-                          const Eigen::Vector3d& p_AinB, double dt_s,
+Linearized position_model(const NavState& x, const PositionFix& fix, const Eigen::Vector3d& p_AinB, double dt_s,
                           const Eigen::Vector3d& w_B = Eigen::Vector3d::Zero(),
                           const Eigen::Vector3d& a_W = Eigen::Vector3d::Zero());
 
 /// Wheel odometry body velocity v_B = R^T v. nonholonomic: measures
 /// (v_x, 0, 0) with sigma (v_sigma, nh_sigma, nh_sigma) instead of v_B.
-Linearized body_velocity_model(const NavState& x, const Eigen::Vector3d& v_B, double v_sigma,
-                               bool nonholonomic, double nh_sigma);
+Linearized body_velocity_model(const NavState& x, const Eigen::Vector3d& v_B, double v_sigma, bool nonholonomic,
+                               double nh_sigma);
 
 /// Gravity direction from a 6-axis IMU at (near) rest: f_B = R^T (0, 0, g) + b_a.
 /// Observes roll and pitch (and the horizontal accelerometer bias), not yaw.

@@ -35,8 +35,7 @@ NavState boxplus(const NavState& x, const Vec15& dx);
 
 /// First-order transition of the error state over one step: attitude at
 /// mid-interval Rm, bias-corrected specific force acc and rate w (B).
-Mat15 error_transition(const Eigen::Matrix3d& Rm, const Eigen::Vector3d& acc,
-                       const Eigen::Vector3d& w, double dt);
+Mat15 error_transition(const Eigen::Matrix3d& Rm, const Eigen::Vector3d& acc, const Eigen::Vector3d& w, double dt);
 /// Discrete process noise of one step (white noise scaled by noise_scale^2,
 /// bias random walks unscaled).
 Mat15 process_noise(double dt, const ImuNoise& noise, double noise_scale = 1.0);
@@ -47,8 +46,8 @@ Mat15 process_noise(double dt, const ImuNoise& noise, double noise_scale = 1.0);
 /// continuous white-noise and random-walk densities of `noise`, scaled by
 /// noise_scale^2 (the IMU-gap policy inflates it).
 void propagate(NavState& x, Mat15* P, const Eigen::Vector3d& f0_B, const Eigen::Vector3d& w0_B,
-               const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt,
-               const ImuNoise& noise, double noise_scale = 1.0);
+               const Eigen::Vector3d& f1_B, const Eigen::Vector3d& w1_B, double dt, const ImuNoise& noise,
+               double noise_scale = 1.0);
 
 /// The estimator output for state x with error covariance P at `stamp_ns`,
 /// with rates and acceleration from the latest IMU sample (bias-corrected).

@@ -27,9 +27,9 @@ namespace nr5g::nav {
 
 /// What the rewinds cost (for the logs and the tests).
 struct ReplayStats {
-  uint64_t replays = 0;               ///< rewinds (one per late batch of inputs)
-  uint64_t replayed_imu = 0;          ///< IMU samples re-run
-  uint64_t replayed_measurements = 0; ///< fixes and odometry samples re-run (the late ones included)
+  uint64_t replays = 0;                ///< rewinds (one per late batch of inputs)
+  uint64_t replayed_imu = 0;           ///< IMU samples re-run
+  uint64_t replayed_measurements = 0;  ///< fixes and odometry samples re-run (the late ones included)
 };
 
 class ReplayEkf {
@@ -100,7 +100,7 @@ class ReplayEkf {
   void apply_inputs(Ekf& ekf, time::Ns lo, time::Ns hi) const;
   static void apply(Ekf& ekf, const Input& in);
   std::size_t checkpoint_before(time::Ns t) const;  ///< latest with lo < t
-  void replay() const;  ///< if a late input is pending
+  void replay() const;                              ///< if a late input is pending
   void trim();
   time::Ns oldest_replayable_ns() const;
 
@@ -113,10 +113,10 @@ class ReplayEkf {
   time::Ns prev_head_ns_;           ///< the one before
   std::deque<Input> inputs_;        ///< sorted (before()), stamps > the oldest checkpoint's lo
   uint64_t seq_ = 0;
-  Counters refused_;                ///< counted on arrival, never replayed
-  mutable Ekf ekf_;                 ///< the filter at head_ns_
+  Counters refused_;  ///< counted on arrival, never replayed
+  mutable Ekf ekf_;   ///< the filter at head_ns_
   mutable std::deque<Checkpoint> checkpoints_;
-  mutable time::Ns late_from_;      ///< earliest late input not yet applied (INT64_MAX: none)
+  mutable time::Ns late_from_;  ///< earliest late input not yet applied (INT64_MAX: none)
   mutable ReplayStats stats_;
 };
 

@@ -51,8 +51,7 @@ inline Eigen::Matrix3d jr(const Eigen::Vector3d& w) {
   const Eigen::Matrix3d W = skew(w);
   if (th < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * W + W * W / 6.0;
   const double th2 = th * th;
-  return Eigen::Matrix3d::Identity() - (1.0 - std::cos(th)) / th2 * W +
-         (th - std::sin(th)) / (th2 * th) * W * W;
+  return Eigen::Matrix3d::Identity() - (1.0 - std::cos(th)) / th2 * W + (th - std::sin(th)) / (th2 * th) * W * W;
 }
 
 /// Inverse of the right Jacobian: Log(Exp(w) Exp(dw)) ~ w + Jr^-1(w) dw.
@@ -61,8 +60,7 @@ inline Eigen::Matrix3d jr_inv(const Eigen::Vector3d& w) {
   const Eigen::Matrix3d W = skew(w);
   if (th < 1e-6) return Eigen::Matrix3d::Identity() + 0.5 * W + W * W / 12.0;
   const double th2 = th * th;
-  return Eigen::Matrix3d::Identity() + 0.5 * W +
-         (1.0 / th2 - (1.0 + std::cos(th)) / (2.0 * th * std::sin(th))) * W * W;
+  return Eigen::Matrix3d::Identity() + 0.5 * W + (1.0 / th2 - (1.0 + std::cos(th)) / (2.0 * th * std::sin(th))) * W * W;
 }
 
 /// Yaw (rotation about W z) of R_BtoW, ZYX convention.
@@ -70,16 +68,14 @@ inline double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0,
 
 /// R_BtoW from ZYX Euler angles (yaw about z, then pitch about y, then roll about x).
 inline Eigen::Matrix3d from_rpy(double roll, double pitch, double yaw) {
-  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 
 /// Roll and pitch (ZYX) of R_BtoW.
 inline Eigen::Vector2d roll_pitch_of(const Eigen::Matrix3d& R) {
-  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)),
-                         std::asin(std::max(-1.0, std::min(1.0, -R(2, 0)))));
+  return Eigen::Vector2d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::max(-1.0, std::min(1.0, -R(2, 0)))));
 }
 
 /// Rotation with zero yaw whose body z axis points along the measured

@@ -33,16 +33,14 @@ struct GeometryBound {
 
 /// J = Σ u_i u_iᵀ / σ_i² (+ clock column when `unknown_clock`) + e_z e_zᵀ/σ_z²
 /// when z_prior_sigma_m > 0. Returns the inverse's blocks.
-GeometryBound position_bound(const std::vector<Eigen::Vector3d>& p_GinW,
-                             const std::vector<double>& sigma_m, const Eigen::Vector3d& p_UinW,
-                             bool unknown_clock, double z_prior_sigma_m = 0.0);
+GeometryBound position_bound(const std::vector<Eigen::Vector3d>& p_GinW, const std::vector<double>& sigma_m,
+                             const Eigen::Vector3d& p_UinW, bool unknown_clock, double z_prior_sigma_m = 0.0);
 
 struct Dop {
   double hdop = 0.0, vdop = 0.0, pdop = 0.0;
 };
 /// DOP with unit range σ (z prior σ in the same units: z_prior_sigma / σ_range).
-Dop dilution_of_precision(const std::vector<Eigen::Vector3d>& p_GinW,
-                          const Eigen::Vector3d& p_UinW, bool unknown_clock,
+Dop dilution_of_precision(const std::vector<Eigen::Vector3d>& p_GinW, const Eigen::Vector3d& p_UinW, bool unknown_clock,
                           double z_prior_sigma_ratio = 0.0);
 
 }  // namespace nr5g::radio

@@ -20,17 +20,17 @@ namespace nr5g::radio {
 struct RadioConfig {
   std::string band = "n78";
   Numerology numerology;
-  bool nonstandard_scs = false;   // 240 kHz PRS (the paper's FR2), not a legal PRS numerology
+  bool nonstandard_scs = false;  // 240 kHz PRS (the paper's FR2), not a legal PRS numerology
   PrsResource prs;
-  double epoch_hz = 25.0;         // PRS epoch (the paper's 5G rate: 25 Hz FR1, 35 Hz FR2)
-  LinkBudget link;                // defaults for every cell; a cell may override power/gain
+  double epoch_hz = 25.0;  // PRS epoch (the paper's 5G rate: 25 Hz FR1, 35 Hz FR2)
+  LinkBudget link;         // defaults for every cell; a cell may override power/gain
 };
 
 struct CellConfig {
   uint32_t gnb_id = 0;
   Eigen::Vector3d p_GinW{0.0, 0.0, 25.0};  // antenna phase centre in W (z = height, default 25 m)
-  uint32_t n_id = 0;              // PRS sequence ID (TS 38.211 §7.4.1.7.2), 0..4095
-  uint32_t slot_offset = 0;       // PRS slot within the epoch (others muted in it)
+  uint32_t n_id = 0;                       // PRS sequence ID (TS 38.211 §7.4.1.7.2), 0..4095
+  uint32_t slot_offset = 0;                // PRS slot within the epoch (others muted in it)
   double tx_power_dbm = 46.0;
   double antenna_gain_dbi = 15.0;
 };
@@ -68,7 +68,6 @@ void band_limits_hz(const std::string& band, double& lo, double& hi);
 /// epoch starting at `epoch_stamp_ns`.
 uint32_t prs_slot(const RadioConfig& radio, const CellConfig& cell, int64_t epoch_stamp_ns);
 /// Time of that slot's start (ns).
-int64_t prs_slot_stamp_ns(const RadioConfig& radio, const CellConfig& cell,
-                          int64_t epoch_stamp_ns);
+int64_t prs_slot_stamp_ns(const RadioConfig& radio, const CellConfig& cell, int64_t epoch_stamp_ns);
 
 }  // namespace nr5g::radio

@@ -12,10 +12,10 @@ inline constexpr int kSubcarriersPerPrb = 12;
 inline constexpr int kSymbolsPerSlot = 14;  // normal CP
 
 struct Numerology {
-  int scs_khz = 60;        // subcarrier spacing Δf = 15·2^mu kHz
-  int mu = 2;              // numerology index
-  int n_fft = 2048;        // FFT size of the OFDM (de)modulator
-  int n_prb = 132;         // PRBs of the PRS allocation
+  int scs_khz = 60;  // subcarrier spacing Δf = 15·2^mu kHz
+  int mu = 2;        // numerology index
+  int n_fft = 2048;  // FFT size of the OFDM (de)modulator
+  int n_prb = 132;   // PRBs of the PRS allocation
   double carrier_hz = 3.5e9;
 
   double scs_hz() const { return 1e3 * scs_khz; }
@@ -33,7 +33,6 @@ struct Numerology {
 /// Builds and validates a numerology. PRS is defined for 15/30/60/120 kHz
 /// only (TS 38.211 §7.4.1.7); `allow_nonstandard_prs` also admits 240 kHz
 /// (the paper's FR2 setting). Throws std::invalid_argument naming the problem.
-Numerology make_numerology(int scs_khz, int n_fft, int n_prb, double carrier_hz,
-                           bool allow_nonstandard_prs = false);
+Numerology make_numerology(int scs_khz, int n_fft, int n_prb, double carrier_hz, bool allow_nonstandard_prs = false);
 
 }  // namespace nr5g::radio

@@ -18,8 +18,8 @@ enum class ObservationKind : uint8_t {
 struct PrsObservation {
   uint32_t gnb_id = 0;
   int64_t epoch_index = 0;
-  int64_t stamp_ns = 0;            // start of this gNB's PRS slot
-  uint32_t slot = 0;               // n_s,f used for c_init
+  int64_t stamp_ns = 0;  // start of this gNB's PRS slot
+  uint32_t slot = 0;     // n_s,f used for c_init
   ObservationKind kind = ObservationKind::Waveform;
   /// Received REs Y_k = H(f_k)·r_k + n_k, in the order of prs_resource_elements()
   /// (symbol-major, then ascending subcarrier). Scaled so that the noise
@@ -32,14 +32,14 @@ struct PrsObservation {
 
   /// Ground truth for tests and evaluation; the receiver never reads it.
   struct Truth {
-    double range_m = 0.0;          // geometric 3D distance antenna-antenna
-    double toa_s = 0.0;            // first-path delay incl. sync error and NLoS excess
+    double range_m = 0.0;  // geometric 3D distance antenna-antenna
+    double toa_s = 0.0;    // first-path delay incl. sync error and NLoS excess
     double sync_error_s = 0.0;
     double path_loss_db = 0.0;
     double shadow_db = 0.0;
     double snr_re_db = 0.0;
-    double snr_out_db = 0.0;       // after combining all PRS REs
-    double range_crlb_m = 0.0;     // single-path bound at snr_out
+    double snr_out_db = 0.0;    // after combining all PRS REs
+    double range_crlb_m = 0.0;  // single-path bound at snr_out
     bool nlos = false;
   } truth;
 };

@@ -25,11 +25,9 @@ struct RmaEnvironment {
 };
 /// Full RMa LoS (PL1 below dBP = 2π·hBS·hUT·fc/c, PL2 above); d2D >= 10 m,
 /// hUT clamped to 1...10 m, hBS to 10...150 m.
-double rma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
-                  const RmaEnvironment& env = {});
+double rma_los_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz, const RmaEnvironment& env = {});
 /// RMa NLoS: max(RMa LoS, PL′ of Table 7.4.1-1).
-double rma_nlos_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
-                   const RmaEnvironment& env = {});
+double rma_nlos_db(double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz, const RmaEnvironment& env = {});
 /// RMa LoS probability: 1 for d2D <= 10 m, else exp(−(d2D − 10)/1000).
 double rma_los_probability(double d2d_m);
 
@@ -38,12 +36,11 @@ PathLossModel path_loss_model_from_string(const std::string& name);  // eq13, um
 const char* to_string(PathLossModel m);
 
 /// Dispatches on the model.
-double path_loss_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m,
-                    double carrier_hz, const RmaEnvironment& env = {});
+double path_loss_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz,
+                    const RmaEnvironment& env = {});
 /// Shadow-fading σ (dB) of the model at this distance (TR 38.901 Table 7.4.1-1;
 /// Eq13 uses UMa LoS's 4 dB when shadowing is enabled).
-double shadow_sigma_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m,
-                       double carrier_hz);
+double shadow_sigma_db(PathLossModel m, double d2d_m, double h_bs_m, double h_ut_m, double carrier_hz);
 /// Shadow-fading decorrelation distance (TR 38.901 Table 7.5-6): UMa 37/50 m, RMa 37/120 m.
 double shadow_correlation_m(PathLossModel m);
 

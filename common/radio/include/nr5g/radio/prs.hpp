@@ -22,11 +22,11 @@ std::vector<std::complex<float>> qpsk_sequence(uint32_t c_init, std::size_t coun
 
 /// One PRS resource (the frequency/time pattern; n_ID is per cell).
 struct PrsResource {
-  int comb = 6;      // K_comb ∈ {2, 4, 6, 12}
-  int n_symbols = 6; // L
-  int l_start = 0;   // first OFDM symbol in the slot
-  int k_offset = 0;  // RE offset, 0..K-1
-  int n_prb = 132;   // PRS bandwidth in PRBs (24..272, step 4)
+  int comb = 6;       // K_comb ∈ {2, 4, 6, 12}
+  int n_symbols = 6;  // L
+  int l_start = 0;    // first OFDM symbol in the slot
+  int k_offset = 0;   // RE offset, 0..K-1
+  int n_prb = 132;    // PRS bandwidth in PRBs (24..272, step 4)
 };
 
 /// Throws std::invalid_argument naming the problem when (K, L, l_start,
@@ -54,8 +54,7 @@ std::vector<PrsRe> prs_resource_elements(const PrsResource& res, uint32_t n_id, 
 
 /// Number of REs of the resource (12·N_PRB/K per symbol, times L).
 inline std::size_t prs_re_count(const PrsResource& res) {
-  return static_cast<std::size_t>(12 * res.n_prb / res.comb) *
-         static_cast<std::size_t>(res.n_symbols);
+  return static_cast<std::size_t>(12 * res.n_prb / res.comb) * static_cast<std::size_t>(res.n_symbols);
 }
 
 }  // namespace nr5g::radio

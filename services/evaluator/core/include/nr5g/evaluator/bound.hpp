@@ -19,12 +19,11 @@ struct HebSample {
 std::vector<HebSample> read_heb(const std::string& bound_csv);
 
 struct BoundStats {
-  std::size_t epochs = 0;   // epochs with a finite HEB in the span
-  double heb_rms_m = 0.0;   // sqrt(mean HEB^2); NaN when epochs == 0
+  std::size_t epochs = 0;  // epochs with a finite HEB in the span
+  double heb_rms_m = 0.0;  // sqrt(mean HEB^2); NaN when epochs == 0
 };
 
 /// RMS of the finite HEBs with stamps in [t_from, t_to].
-BoundStats heb_rms(const std::vector<HebSample>& heb, time::Ns t_from = INT64_MIN,
-                   time::Ns t_to = INT64_MAX);
+BoundStats heb_rms(const std::vector<HebSample>& heb, time::Ns t_from = INT64_MIN, time::Ns t_to = INT64_MAX);
 
 }  // namespace nr5g::eval

@@ -46,10 +46,10 @@ struct HealthThresholds {
 
 /// One estimate the run is expected to leave, in table order.
 struct ExpectedOutput {
-  const char* stem;       // ue_fix
-  const char* topic;      // nr5g/ue_fix
-  const char* producer;   // ue_receiver
-  bool required;          // a run without it failed
+  const char* stem;      // ue_fix
+  const char* topic;     // nr5g/ue_fix
+  const char* producer;  // ue_receiver
+  bool required;         // a run without it failed
   enum class Rate { PrsEpoch, ImuSample, None } rate;
 };
 const std::vector<ExpectedOutput>& expected_outputs();
@@ -58,24 +58,24 @@ const std::vector<ExpectedOutput>& expected_outputs();
 /// the evaluator into streams.json "flags"; stream_stats.hpp names the bits).
 /// Table-driven: a new flag (e.g. a divergence bit) is one more row.
 struct DegradedFlagRule {
-  const char* flag;            // the name in streams.json "flags"
-  const char* words;           // "coasted without radio"
-  double max_fraction;         // of the topic's samples
-  bool plus_outage_fraction;   // allowance grows by the fraction of PRS epochs without a HEB (outages)
+  const char* flag;           // the name in streams.json "flags"
+  const char* words;          // "coasted without radio"
+  double max_fraction;        // of the topic's samples
+  bool plus_outage_fraction;  // allowance grows by the fraction of PRS epochs without a HEB (outages)
 };
 const std::vector<DegradedFlagRule>& degraded_flag_rules();
 
 /// What the run left for one estimate.
 struct EstimateFacts {
   std::string stem;
-  bool present = false;            // NAME.tum exists
-  bool unfinished = false;         // NAME.tum.part left (the writer never closed it)
-  std::size_t samples = 0;         // lines in NAME.tum
-  std::size_t scored = 0;          // samples inside the ground truth's span
-  time::Ns first_ns = 0;           // the first scored sample's stamp
+  bool present = false;                   // NAME.tum exists
+  bool unfinished = false;                // NAME.tum.part left (the writer never closed it)
+  std::size_t samples = 0;                // lines in NAME.tum
+  std::size_t scored = 0;                 // samples inside the ground truth's span
+  time::Ns first_ns = 0;                  // the first scored sample's stamp
   std::size_t reference_since_first = 0;  // reference samples from first_ns on
-  double limit_m = 0.0;            // the sanity bound on the 2D error
-  std::size_t beyond = 0;          // scored samples with |e_xy| > limit_m or a non-finite position
+  double limit_m = 0.0;                   // the sanity bound on the 2D error
+  std::size_t beyond = 0;                 // scored samples with |e_xy| > limit_m or a non-finite position
 };
 
 /// What the run left, as the checks need it.
@@ -83,11 +83,11 @@ struct RunFacts {
   std::string scenario, profile;
   std::size_t ground_truth_samples = 0;
   time::Ns ground_truth_first_ns = 0, ground_truth_last_ns = 0;
-  bool have_bound = false;          // bound.csv
-  std::size_t prs_epochs = 0;       // its rows
+  bool have_bound = false;            // bound.csv
+  std::size_t prs_epochs = 0;         // its rows
   std::size_t observable_epochs = 0;  // rows with a finite HEB (some gNB transmitted, position observable)
   std::vector<EstimateFacts> estimates;
-  std::string streams_json;         // empty when absent
+  std::string streams_json;  // empty when absent
 };
 
 struct HealthCause {
@@ -104,9 +104,9 @@ struct HealthCause {
 const char* kind_name(HealthCause::Kind k);  // overload | incomplete | estimate
 
 struct RunHealth {
-  bool checked = false;              // false: never assessed (a default-constructed result)
-  std::vector<HealthCause> causes;   // upstream first (losses, rates, missing, then estimates)
-  std::vector<std::string> notes;    // below the thresholds, or a check that could not run
+  bool checked = false;             // false: never assessed (a default-constructed result)
+  std::vector<HealthCause> causes;  // upstream first (losses, rates, missing, then estimates)
+  std::vector<std::string> notes;   // below the thresholds, or a check that could not run
   bool ok() const { return causes.empty(); }
 };
 

@@ -28,23 +28,25 @@ struct Row {  // one estimator: prior, post
 };
 
 struct Table {
-  std::string_view id;      // "Table 1"
-  std::string_view setup;   // "FR1"
+  std::string_view id;     // "Table 1"
+  std::string_view setup;  // "FR1"
   std::string_view caption;
   std::array<Row, 3> rows;  // 5G Positioning, NR5G-SAM, LIO-SAM
 };
 
-inline constexpr Table kTable1{
-    "Table 1", "FR1", "FR1 (3.5 GHz, 60 kHz SCS), paper sec. 5",
-    {{{"5G Positioning", {0.90, 0.66}, {0.91, 0.65}},
-      {"NR5G-SAM", {0.55, 0.47}, {0.52, 0.46}},
-      {"LIO-SAM", {0.12, 0.26}, {52.87, 106.84}}}}};
+inline constexpr Table kTable1{"Table 1",
+                               "FR1",
+                               "FR1 (3.5 GHz, 60 kHz SCS), paper sec. 5",
+                               {{{"5G Positioning", {0.90, 0.66}, {0.91, 0.65}},
+                                 {"NR5G-SAM", {0.55, 0.47}, {0.52, 0.46}},
+                                 {"LIO-SAM", {0.12, 0.26}, {52.87, 106.84}}}}};
 
-inline constexpr Table kTable2{
-    "Table 2", "FR2", "FR2 (29.5 GHz, 240 kHz SCS), paper sec. 5",
-    {{{"5G Positioning", {0.22, 0.16}, {0.22, 0.16}},
-      {"NR5G-SAM", {0.23, 0.22}, {0.19, 0.19}},
-      {"LIO-SAM", {0.12, 0.26}, {52.87, 106.84}}}}};
+inline constexpr Table kTable2{"Table 2",
+                               "FR2",
+                               "FR2 (29.5 GHz, 240 kHz SCS), paper sec. 5",
+                               {{{"5G Positioning", {0.22, 0.16}, {0.22, 0.16}},
+                                 {"NR5G-SAM", {0.23, 0.22}, {0.19, 0.19}},
+                                 {"LIO-SAM", {0.12, 0.26}, {52.87, 106.84}}}}};
 
 /// The paper's table for a scenario: the FR is read from the name
 /// (paper_fr1, field_fr2, ...); nullptr when the name has neither.

@@ -49,13 +49,13 @@ struct RangeBoundEpoch {
 std::vector<RangeBoundEpoch> read_range_bounds(const std::string& bound_csv);
 
 struct PcrbModel {
-  sim::RobotSimConfig sim;                 ///< trajectory and the IMU's truth noise
+  sim::RobotSimConfig sim;                  ///< trajectory and the IMU's truth noise
   std::map<uint32_t, Eigen::Vector3d> gnb;  ///< id -> antenna position in W
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
-  double sync_static_sigma_m = 0.0;        ///< per-gNB constant range offset σ
-  double sync_drift_sigma_m = 0.0;         ///< stationary σ of its Gauss–Markov drift
+  double sync_static_sigma_m = 0.0;  ///< per-gNB constant range offset σ
+  double sync_drift_sigma_m = 0.0;   ///< stationary σ of its Gauss–Markov drift
   double sync_drift_tau_s = 60.0;
-  time::Ns end_ns = 0;                     ///< last stamp (0: the trajectory's duration)
+  time::Ns end_ns = 0;  ///< last stamp (0: the trajectory's duration)
   /// Wheel-odometry body velocity at its rate: y, z with robot_sim's white
   /// noise (the truth has no lateral or vertical body velocity, so this is
   /// also what a non-holonomic constraint knows); x with the white noise and
@@ -89,7 +89,7 @@ std::vector<PcrbSample> read_pcrb_csv(const std::string& path);
 
 struct PcrbStats {
   std::size_t samples = 0;
-  double base_rms_m = 0.0;     ///< sqrt(mean base_xy^2): the RMSE bound over the span
+  double base_rms_m = 0.0;  ///< sqrt(mean base_xy^2): the RMSE bound over the span
   double antenna_rms_m = 0.0;
 };
 /// Samples whose heading bound is above this are not scored: before the

@@ -10,8 +10,8 @@
 
 #include "nr5g/evaluator/bound.hpp"
 #include "nr5g/evaluator/health.hpp"
-#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/evaluator/metrics.hpp"
+#include "nr5g/evaluator/pcrb.hpp"
 #include "nr5g/evaluator/segments.hpp"
 
 namespace nr5g::eval {
@@ -25,9 +25,9 @@ struct EstimateKind {
 const std::vector<EstimateKind>& estimate_kinds();
 
 struct EstimateResult {
-  std::string name;        // file stem, e.g. localization
-  std::string reference;   // ground_truth.tum | ground_truth_antenna.tum
-  TrackSummary track;      // the whole file
+  std::string name;       // file stem, e.g. localization
+  std::string reference;  // ground_truth.tum | ground_truth_antenna.tum
+  TrackSummary track;     // the whole file
   Error2d whole, prior, post;
   /// The PCRB over the same scored spans (base-point estimates, pcrb.csv present).
   bool have_pcrb = false;
@@ -35,23 +35,23 @@ struct EstimateResult {
 };
 
 struct ProfileResult {
-  std::string name;                     // default | paper
+  std::string name;  // default | paper
   std::vector<EstimateResult> estimates;
-  std::string streams_json;             // streams.json's text, empty when absent
-  RunHealth health;                     // health.hpp: the run's checks; !ok() marks its cells FAILED
+  std::string streams_json;  // streams.json's text, empty when absent
+  RunHealth health;          // health.hpp: the run's checks; !ok() marks its cells FAILED
 };
 
 struct ScenarioResult {
   std::string name;
   TrackSummary ground_truth;
   time::Ns gt_first_ns = 0, gt_last_ns = 0;
-  bool have_antenna = false;            // ground_truth_antenna.tum present
+  bool have_antenna = false;  // ground_truth_antenna.tum present
   Segments segments;
   bool have_bound = false;
   BoundStats bound_whole, bound_prior, bound_post;
-  bool have_pcrb = false;               // pcrb.csv present (docs/evaluation.md, "PCRB")
+  bool have_pcrb = false;                       // pcrb.csv present (docs/evaluation.md, "PCRB")
   PcrbStats pcrb_whole, pcrb_prior, pcrb_post;  // over the whole ground truth span
-  std::vector<ProfileResult> profiles;  // sorted by name
+  std::vector<ProfileResult> profiles;          // sorted by name
 };
 
 struct RunReport {

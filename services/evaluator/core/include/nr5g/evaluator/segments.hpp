@@ -17,10 +17,10 @@
 namespace nr5g::eval {
 
 struct Segments {
-  bool known = false;          // false: no split available, prior/post not scored
-  time::Ns split_ns = 0;       // first stamp of the post segment
-  double barn_x_min_m = 0.0;   // the rule's threshold (for the record)
-  std::string source;          // where the split came from (file or config)
+  bool known = false;         // false: no split available, prior/post not scored
+  time::Ns split_ns = 0;      // first stamp of the post segment
+  double barn_x_min_m = 0.0;  // the rule's threshold (for the record)
+  std::string source;         // where the split came from (file or config)
 };
 
 /// The scenario's split, from its robot_sim configuration (parsed once by

@@ -21,7 +21,7 @@ namespace nr5g::eval {
 /// service checks at compile time that they match) with their streams.json
 /// names. A new bit is one more row; unnamed bits are counted as "bit<k>".
 struct PoseFlagBit {
-  int bit;           // mask 1 << bit
+  int bit;  // mask 1 << bit
   const char* name;
 };
 inline constexpr std::array<PoseFlagBit, 2> kPoseFlagBits{{{0, "no_radio"}, {1, "initialising"}}};

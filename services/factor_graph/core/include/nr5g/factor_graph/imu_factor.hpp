@@ -16,8 +16,7 @@ namespace nr5g::factor_graph {
 class ImuFactor final : public ceres::SizedCostFunction<15, 4, 3, 3, 6, 4, 3, 3, 6> {
  public:
   explicit ImuFactor(std::shared_ptr<const Preintegration> pre);
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override;
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
   const Preintegration& preintegration() const { return *pre_; }
 
  private:

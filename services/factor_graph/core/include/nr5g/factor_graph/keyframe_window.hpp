@@ -21,8 +21,8 @@
 #include "nr5g/factor_graph/keyframe_history.hpp"
 #include "nr5g/factor_graph/smoother_config.hpp"
 #include "nr5g/factor_graph/so3_manifold.hpp"
-#include "nr5g/factor_graph/update_stats.hpp"
 #include "nr5g/factor_graph/startup_initialiser.hpp"
+#include "nr5g/factor_graph/update_stats.hpp"
 #include "nr5g/nav/nav_state.hpp"
 #include "nr5g/nav/samples.hpp"
 
@@ -72,8 +72,7 @@ class KeyframeWindow {
   void attach_odom(Keyframe& kj, time::Ns t);
   void attach_radio(Keyframe& kf, const RadioEpoch& r);
   void attach_rssi(Keyframe& kf, const RadioEpoch* r, const nav::Mat15& P_out);
-  void add_factor(Keyframe& owner, ceres::CostFunction* cost, ceres::LossFunction* loss,
-                  std::vector<double*> blocks);
+  void add_factor(Keyframe& owner, ceres::CostFunction* cost, ceres::LossFunction* loss, std::vector<double*> blocks);
   nav::Mat15 newest_covariance();
   ceres::LossFunction* make_loss() const;
 

@@ -24,8 +24,7 @@ class LinearPrior final : public ceres::CostFunction {
  public:
   /// x0 taken from the blocks' current values.
   LinearPrior(std::vector<PriorBlock> blocks, Eigen::MatrixXd J, Eigen::VectorXd r0);
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override;
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
   const std::vector<PriorBlock>& blocks() const { return blocks_; }
   std::vector<double*> parameter_pointers() const;
 

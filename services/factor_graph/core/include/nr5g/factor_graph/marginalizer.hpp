@@ -43,19 +43,17 @@ class BlockLayout {
 
 /// Gauss-Newton system of 1/2 sum |r|^2 at the blocks' current values:
 /// H = J^T J, g = J^T r over `layout`; blocks outside it are held constant.
-void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout,
-               Eigen::MatrixXd& H, Eigen::VectorXd& g);
+void linearize(const std::vector<FactorRef>& factors, const BlockLayout& layout, Eigen::MatrixXd& H,
+               Eigen::VectorXd& g);
 
 /// Marginalises the blocks of `marg` out of `factors` (which may also touch
 /// the blocks of `keep`, and nothing else); returns the prior on `keep`
 /// linearised at their current values. Eigenvalues below eps * max are
 /// dropped (the gauge or unobserved directions stay unconstrained).
-std::unique_ptr<LinearPrior> marginalize(const std::vector<FactorRef>& factors,
-                                         const BlockLayout& marg, const BlockLayout& keep,
-                                         double eps = 1e-10);
+std::unique_ptr<LinearPrior> marginalize(const std::vector<FactorRef>& factors, const BlockLayout& marg,
+                                         const BlockLayout& keep, double eps = 1e-10);
 
 /// The prior r = J (x (-) x0) with J^T J = inverse(cov) on `blocks`.
-std::unique_ptr<LinearPrior> prior_from_covariance(const std::vector<PriorBlock>& blocks,
-                                                   const Eigen::MatrixXd& cov);
+std::unique_ptr<LinearPrior> prior_from_covariance(const std::vector<PriorBlock>& blocks, const Eigen::MatrixXd& cov);
 
 }  // namespace nr5g::factor_graph

@@ -24,8 +24,7 @@ struct OdomResidual {
     for (int i = 0; i < 3; ++i) res[i] = (vb[i] - T(z[i])) * T(inv_sigma[i]);
     return true;
   }
-  static ceres::CostFunction* create(const Eigen::Vector3d& v_B, double v_sigma,
-                                     bool nonholonomic, double nh_sigma) {
+  static ceres::CostFunction* create(const Eigen::Vector3d& v_B, double v_sigma, bool nonholonomic, double nh_sigma) {
     return new ceres::AutoDiffCostFunction<OdomResidual, 3, 4, 3>(
         new OdomResidual(v_B, v_sigma, nonholonomic, nh_sigma));
   }

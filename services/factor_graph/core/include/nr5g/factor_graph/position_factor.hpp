@@ -20,8 +20,7 @@ struct PositionResidual {
       : z(fix.p_inW), dt(dt_s), m(fix.planar ? 2 : 3) {
     lever = fix.point == nav::FixPoint::Antenna ? p_AinB : Eigen::Vector3d::Zero();
     const Eigen::MatrixXd C = fix.cov.topLeftCorner(m, m);
-    const Eigen::MatrixXd Linv =
-        Eigen::LLT<Eigen::MatrixXd>(C).matrixL().solve(Eigen::MatrixXd::Identity(m, m));
+    const Eigen::MatrixXd Linv = Eigen::LLT<Eigen::MatrixXd>(C).matrixL().solve(Eigen::MatrixXd::Identity(m, m));
     sqrt_info.setZero();
     sqrt_info.topLeftCorner(m, m) = Linv;
   }
@@ -34,8 +33,7 @@ struct PositionResidual {
     for (int i = 0; i < m; ++i) res[i] = w[i];
     return true;
   }
-  static ceres::CostFunction* create(const nav::PositionFix& fix,
-                                     const Eigen::Vector3d& p_AinB, double dt_s) {
+  static ceres::CostFunction* create(const nav::PositionFix& fix, const Eigen::Vector3d& p_AinB, double dt_s) {
     auto* f = new PositionResidual(fix, p_AinB, dt_s);
     return new ceres::AutoDiffCostFunction<PositionResidual, ceres::DYNAMIC, 4, 3, 3>(f, f->m);
   }

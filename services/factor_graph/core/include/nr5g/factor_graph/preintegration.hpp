@@ -23,13 +23,12 @@ using nav::NavState;
 
 class Preintegration {
  public:
-  Preintegration(const nav::ImuNoise& noise, const Eigen::Vector3d& b_g,
-                 const Eigen::Vector3d& b_a);
+  Preintegration(const nav::ImuNoise& noise, const Eigen::Vector3d& b_g, const Eigen::Vector3d& b_a);
 
   /// One step between two IMU readings dt seconds apart (f in B, m/s^2; w in B,
   /// rad/s). noise_scale multiplies the white-noise sigmas (IMU-gap policy).
-  void integrate(double dt, const Eigen::Vector3d& f0, const Eigen::Vector3d& w0,
-                 const Eigen::Vector3d& f1, const Eigen::Vector3d& w1, double noise_scale = 1.0);
+  void integrate(double dt, const Eigen::Vector3d& f0, const Eigen::Vector3d& w0, const Eigen::Vector3d& f1,
+                 const Eigen::Vector3d& w1, double noise_scale = 1.0);
   /// Re-integrates every stored step about a new bias linearisation point.
   void repropagate(const Eigen::Vector3d& b_g, const Eigen::Vector3d& b_a);
 

@@ -15,8 +15,7 @@ namespace nr5g::factor_graph {
 class RangeFactor final : public ceres::CostFunction {
  public:
   RangeFactor(const nav::RangeMeasurement& m, const Eigen::Vector3d& p_AinB, bool tdoa);
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override;
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
  private:
   Eigen::Vector3d p_GinW_, p_AinB_;

@@ -25,20 +25,20 @@ enum class RobustLoss { None, Huber, Cauchy };
 struct SmootherConfig {
   nav::ImuNoise imu;
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
-  Coupling coupling = Coupling::Tight;        ///< default: ranges; paper: position fixes
+  Coupling coupling = Coupling::Tight;  ///< default: ranges; paper: position fixes
   RssiPolicy rssi_policy = RssiPolicy::Weighted;
-  int window_size = 10;                       ///< keyframes in the window
-  int max_iterations = 5;                     ///< Levenberg-Marquardt iterations per keyframe
+  int window_size = 10;    ///< keyframes in the window
+  int max_iterations = 5;  ///< Levenberg-Marquardt iterations per keyframe
   RobustLoss robust_loss = RobustLoss::Huber;
-  double robust_scale = 3.0;                  ///< in sigmas of the whitened residual
+  double robust_scale = 3.0;  ///< in sigmas of the whitened residual
   bool use_odometry = true;
   bool nonholonomic = true;
   double nonholonomic_sigma_mps = 0.05;
   double odom_sigma_scale = 1.0;
-  double odom_max_age_s = 0.05;               ///< odometry older than this is not attached
-  double odom_period_s = 0.2;                 ///< at most one odometry factor per period (slip is correlated)
-  double coast_after_s = 0.5;                 ///< no radio for this long: coasting
-  double coast_keyframe_period_s = 0.2;       ///< keyframes while coasting
+  double odom_max_age_s = 0.05;          ///< odometry older than this is not attached
+  double odom_period_s = 0.2;            ///< at most one odometry factor per period (slip is correlated)
+  double coast_after_s = 0.5;            ///< no radio for this long: coasting
+  double coast_keyframe_period_s = 0.2;  ///< keyframes while coasting
   double max_imu_gap_s = 1.0;
   double gap_noise_scale = 30.0;
   double rssi_max_dt_s = 0.2;
@@ -47,9 +47,9 @@ struct SmootherConfig {
   double init_settle_s = 0.5;
   /// inflates the EKF covariance of the first prior (1: as the start-up EKF reports it)
   double prior_sigma_scale = 1.0;
-  double mlat_antenna_z_m = 1.0;              ///< antenna height prior of the start-up multilateration
+  double mlat_antenna_z_m = 1.0;  ///< antenna height prior of the start-up multilateration
   double mlat_antenna_z_sigma_m = 2.0;
-  nav::EkfConfig init_ekf;            ///< the start-up filter (imu, lever arm shared)
+  nav::EkfConfig init_ekf;  ///< the start-up filter (imu, lever arm shared)
 };
 
 /// Reads the `factor_graph` section (all keys optional, check_unknown on it).

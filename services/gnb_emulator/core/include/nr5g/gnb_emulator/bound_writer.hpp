@@ -30,5 +30,4 @@ class BoundWriter {
   std::FILE* f_ = nullptr;
 };
 
-
 }  // namespace nr5g::gnb_emulator

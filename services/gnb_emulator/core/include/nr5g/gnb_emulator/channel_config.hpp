@@ -45,16 +45,16 @@ struct ChannelConfig {
   radio::PathLossModel path_loss = radio::PathLossModel::Eq13;
   radio::RmaEnvironment rma;
   bool shadowing = false;
-  double shadow_sigma_db = 0.0;        // <= 0: the model's σ (TR 38.901)
-  double shadow_correlation_m = 0.0;   // <= 0: the model's decorrelation distance
+  double shadow_sigma_db = 0.0;       // <= 0: the model's σ (TR 38.901)
+  double shadow_correlation_m = 0.0;  // <= 0: the model's decorrelation distance
   int shadow_sinusoids = 64;
   std::vector<MultipathTap> taps;
-  double sync_static_sigma_ns = 0.0;   // per gNB constant offset, drawn once
-  double sync_drift_sigma_ns = 0.0;    // stationary σ of a Gauss-Markov drift
+  double sync_static_sigma_ns = 0.0;  // per gNB constant offset, drawn once
+  double sync_drift_sigma_ns = 0.0;   // stationary σ of a Gauss-Markov drift
   double sync_drift_time_constant_s = 60.0;
   std::vector<NlosZone> nlos_zones;
   std::vector<Outage> outages;
-  double rssi_noise_db = 0.0;          // Gaussian RSSI measurement noise (stated per scenario)
+  double rssi_noise_db = 0.0;  // Gaussian RSSI measurement noise (stated per scenario)
 };
 
 /// Reads `channel:` from the scenario root and calls check_unknown() on it.

@@ -55,8 +55,8 @@ struct EpochBound {
   std::vector<uint32_t> gnb_ids;
   std::vector<double> range_crlb_m;  // per gNB, single-path CRLB at the true output SNR
   std::vector<double> snr_out_db;
-  double peb_m = 0.0;                // sqrt(tr J^-1), ToA, z free
-  double heb_m = 0.0;                // horizontal part
+  double peb_m = 0.0;  // sqrt(tr J^-1), ToA, z free
+  double heb_m = 0.0;  // horizontal part
   bool observable = false;
 };
 

@@ -27,8 +27,7 @@ namespace nr5g::gnb_emulator {
 
 class GnbEmulator {
  public:
-  GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells,
-              ChannelConfig channel);
+  GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, ChannelConfig channel);
 
   /// Observations of every gNB not in outage for the epoch starting at
   /// `epoch_stamp_ns`, with the UE antenna at p_AinW (the caller adds the
@@ -37,11 +36,9 @@ class GnbEmulator {
   /// Deterministic: the randomness of (epoch_index, gNB) depends on the seed
   /// only, not on the call order (except the sync drift, a Markov process
   /// advanced in time order).
-  std::vector<radio::PrsObservation> epoch(int64_t epoch_index, int64_t epoch_stamp_ns,
-                                           const Eigen::Vector3d& p_AinW);
+  std::vector<radio::PrsObservation> epoch(int64_t epoch_index, int64_t epoch_stamp_ns, const Eigen::Vector3d& p_AinW);
   /// One gNB; empty during its outage.
-  std::optional<radio::PrsObservation> observe(std::size_t cell_index, int64_t epoch_index,
-                                               int64_t epoch_stamp_ns,
+  std::optional<radio::PrsObservation> observe(std::size_t cell_index, int64_t epoch_index, int64_t epoch_stamp_ns,
                                                const Eigen::Vector3d& p_AinW);
 
   int64_t epoch_period_ns() const;

@@ -15,9 +15,9 @@
 namespace nr5g::gnb_emulator {
 
 struct NetworkEpoch {
-  EpochPose pose;                               ///< where the UE antenna truly was
+  EpochPose pose;  ///< where the UE antenna truly was
   std::vector<radio::PrsObservation> observations;
-  EpochBound bound;                             ///< bound.csv's row
+  EpochBound bound;  ///< bound.csv's row
 };
 
 class GnbNode {
@@ -26,8 +26,8 @@ class GnbNode {
     std::function<void(const NetworkEpoch&)> epoch;
   };
 
-  GnbNode(const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells,
-          const ChannelConfig& channel, const Eigen::Vector3d& p_AinB, Sink sink);
+  GnbNode(const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells, const ChannelConfig& channel,
+          const Eigen::Vector3d& p_AinB, Sink sink);
 
   /// The cells the network announces (each with their number, cells().size()).
   const std::vector<radio::CellConfig>& cells() const { return cells_; }

@@ -32,10 +32,10 @@ struct RemConfig {
   // Prior: the deterministic model of the RSSI the UE reports.
   radio::PathLossModel path_loss = radio::PathLossModel::Eq13;  ///< default: channel.path_loss.model
   radio::RmaEnvironment rma;
-  double ue_height_m = 1.0;            ///< antenna height above ground for the prior
-  double tap_power_linear = 1.0;       ///< 1 + sum of channel.multipath tap powers (RSSI sums all taps)
+  double ue_height_m = 1.0;       ///< antenna height above ground for the prior
+  double tap_power_linear = 1.0;  ///< 1 + sum of channel.multipath tap powers (RSSI sums all taps)
   // Measurements
-  double rssi_sigma_db = 2.0;          ///< default: channel.rssi_noise_db (floored at 0.5 dB)
+  double rssi_sigma_db = 2.0;  ///< default: channel.rssi_noise_db (floored at 0.5 dB)
   double rssi_min_dbm = -160.0, rssi_max_dbm = 0.0;
   // Residual interpolation (docs/rem_mapper.md)
   Interpolator interpolator = Interpolator::Kriging;  ///< the scenarios' paper overlay: Idw
@@ -47,18 +47,19 @@ struct RemConfig {
   double kriging_radius_m = 100.0;     ///< neighbourhood radius
   uint32_t kriging_neighbours = 16;    ///< nearest measured cells used per prediction
   // RSSI positioning
-  double search_radius_m = 25.0;       ///< R_s around the FEB estimate
-  double grid_step_m = 2.5;            ///< default solver: disc evaluation step (1.0 m: same RMSE on paper_fr1, 1.87 vs 1.89 m, 25 % slower batch)
-  uint32_t min_gnbs = 2;               ///< valid RSSI samples needed for a solve
-  uint32_t ga_population = 200;        ///< paper sec. 3.4
+  double search_radius_m = 25.0;  ///< R_s around the FEB estimate
+  double grid_step_m =
+      2.5;  ///< default solver: disc evaluation step (1.0 m: same RMSE on paper_fr1, 1.87 vs 1.89 m, 25 % slower batch)
+  uint32_t min_gnbs = 2;         ///< valid RSSI samples needed for a solve
+  uint32_t ga_population = 200;  ///< paper sec. 3.4
   double ga_elite_fraction = 0.05;
   uint32_t ga_generations = 20;
   double ga_crossover_fraction = 0.8;
-  double rssi_pose_hz = 3.0;           ///< paper profile: solve (and publish) rate
-  double publish_hz = 3.0;             ///< tile publication rate (used by the shell)
-  double max_pose_gap_s = 0.1;         ///< epoch vs nearest localization stamp
-  double pose_buffer_s = 2.0;          ///< localization history kept
-  double z_variance_m2 = 100.0;        ///< the RSSI pose's z variance (z from the FEB)
+  double rssi_pose_hz = 3.0;     ///< paper profile: solve (and publish) rate
+  double publish_hz = 3.0;       ///< tile publication rate (used by the shell)
+  double max_pose_gap_s = 0.1;   ///< epoch vs nearest localization stamp
+  double pose_buffer_s = 2.0;    ///< localization history kept
+  double z_variance_m2 = 100.0;  ///< the RSSI pose's z variance (z from the FEB)
 
   /// Canonical "key=value;..." text of everything that shapes the map
   /// (persisted; a file whose text differs is refused, naming the keys).

@@ -31,10 +31,10 @@
 #include "nr5g/common/time.hpp"
 #include "nr5g/nav/ekf.hpp"
 #include "nr5g/nav/replay_ekf.hpp"
+#include "nr5g/nav/samples.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/path_loss.hpp"
 #include "nr5g/rem_mapper/rem_config.hpp"
-#include "nr5g/nav/samples.hpp"
 
 namespace nr5g::rem_mapper {
 
@@ -49,14 +49,14 @@ struct Counters {
   uint64_t outside_area = 0;
   uint64_t solves = 0;
   uint64_t solve_failures = 0;
-  uint64_t no_pose = 0;   ///< epochs without a localization within max_pose_gap_s (not mapped)
+  uint64_t no_pose = 0;  ///< epochs without a localization within max_pose_gap_s (not mapped)
   std::string summary() const;
 };
 
 struct GridSpec {
   double origin_x_m = 0.0, origin_y_m = 0.0;  ///< lower-left corner of cell (0, 0)
   double resolution_m = 5.0;
-  uint32_t width = 0, height = 0;             ///< cells along x, y
+  uint32_t width = 0, height = 0;  ///< cells along x, y
   uint32_t tile_cells = 64;
   uint32_t tiles_x() const { return (width + tile_cells - 1) / tile_cells; }
   uint32_t tiles_y() const { return (height + tile_cells - 1) / tile_cells; }
@@ -161,12 +161,11 @@ struct Solution2d {
 };
 /// default: exhaustive discrete posterior over the R_s disc (bilinear REM,
 /// per-gNB weight 1/(sigma^2 + var_cell), uniform prior); mean and covariance.
-Solution2d solve_disc(const RadioMap&, const std::vector<RssiSample>&,
-                      const Eigen::Vector2d& centre, const RemConfig&);
+Solution2d solve_disc(const RadioMap&, const std::vector<RssiSample>&, const Eigen::Vector2d& centre, const RemConfig&);
 /// paper: the GA minimising the RMS misfit in the R_s disc (box + radial
 /// projection); covariance from the REM's Fisher information plus the disc.
-Solution2d solve_ga(const RadioMap&, const std::vector<RssiSample>&, const Eigen::Vector2d& centre,
-                    const RemConfig&, std::mt19937_64& rng);
+Solution2d solve_ga(const RadioMap&, const std::vector<RssiSample>&, const Eigen::Vector2d& centre, const RemConfig&,
+                    std::mt19937_64& rng);
 
 /// The BEB: owns the map, the solver and (paper) the smoothing EKF.
 class RemMapper {
@@ -174,9 +173,8 @@ class RemMapper {
   RemMapper(const RemConfig&, const radio::RadioConfig&, const std::vector<radio::CellConfig>&,
             const nav::EkfConfig& ekf, Eigen::Vector3d p_AinB, uint64_t seed);
   /// FEB estimate (nr5g/localization). Kept pose_buffer_s; out-of-order stamps dropped.
-  void add_localization(time::Ns stamp, const Eigen::Vector3d& p_BinW,
-                        const Eigen::Quaterniond& q_BtoW);
-  void add_imu(const nav::ImuSample&);   ///< paper smoothing EKF
+  void add_localization(time::Ns stamp, const Eigen::Vector3d& p_BinW, const Eigen::Quaterniond& q_BtoW);
+  void add_imu(const nav::ImuSample&);  ///< paper smoothing EKF
   void add_odom(const nav::OdomSample&);
   /// One 5G epoch's RSSI vector: the pose at the epoch stamp (interpolated
   /// between the bracketing localizations; else the nearest within

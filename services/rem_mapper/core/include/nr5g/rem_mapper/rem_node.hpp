@@ -25,8 +25,7 @@ class RemNode {
   /// `tracker_hold_ns`: how far the tracker's IMU and odometry may be held
   /// for the epochs (0: each goes in at once, in arrival order).
   RemNode(const RemConfig& cfg, const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells,
-          const nav::EkfConfig& ekf, const Eigen::Vector3d& p_AinB, uint64_t seed, time::Ns tracker_hold_ns,
-          Sink sink);
+          const nav::EkfConfig& ekf, const Eigen::Vector3d& p_AinB, uint64_t seed, time::Ns tracker_hold_ns, Sink sink);
 
   /// The paper's tracker runs: it needs IMU and odometry.
   bool tracks() const { return mapper_.config().profile == Profile::Paper; }

@@ -25,7 +25,7 @@ std::vector<TerrainWave> default_terrain_waves();
 struct WorldConfig {
   double field_x_min_m = -60.0, field_x_max_m = 60.0;  ///< paper sec. 4: 120 x 90 m
   double field_y_min_m = -45.0, field_y_max_m = 45.0;
-  double barn_x_min_m = -6.0, barn_x_max_m = 6.0;      ///< barn joining the two halves
+  double barn_x_min_m = -6.0, barn_x_max_m = 6.0;  ///< barn joining the two halves
   double barn_y_min_m = -8.0, barn_y_max_m = 8.0;
   bool terrain_enabled = true;
   bool terrain_zero_at_origin = true;  ///< offset h so that h(0, 0) = 0

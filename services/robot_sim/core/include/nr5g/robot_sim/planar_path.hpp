@@ -29,8 +29,7 @@ class PlanarPath {
 
   /// Throws std::invalid_argument when two turns overlap (a straight would be
   /// negative) or a corner is degenerate.
-  PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorner>& corners,
-             const Eigen::Vector2d& end);
+  PlanarPath(const Eigen::Vector2d& start, const std::vector<PathCorner>& corners, const Eigen::Vector2d& end);
 
   double length_m() const { return length_m_; }
   /// s is clamped to [0, length].

@@ -22,8 +22,8 @@ class SpeedProfile {
   struct State {
     double s, v, a;  ///< arc length, speed, longitudinal acceleration
   };
-  SpeedProfile(const PlanarPath& path, double max_speed_mps, double max_accel_mps2,
-               double max_lateral_accel_mps2, double start_still_s, double end_still_s);
+  SpeedProfile(const PlanarPath& path, double max_speed_mps, double max_accel_mps2, double max_lateral_accel_mps2,
+               double start_still_s, double end_still_s);
 
   /// t in seconds of scenario time (clamped to the run).
   State at(double t_s) const;

@@ -31,11 +31,11 @@ struct GeneticConfig {
   double search_radius_m = 30.0;  // xy box half-size around the centre (last fix)
   double z_lo_m = -10.0, z_hi_m = 30.0;
   double fitness_cov_scale = 1.0;
-  double sigma_floor_m = 0.05;    // floor of σ̂ for the fitness-scaled covariance
-  double z_variance_m2 = 100.0;   // z excluded, as in the paper
+  double sigma_floor_m = 0.05;   // floor of σ̂ for the fitness-scaled covariance
+  double z_variance_m2 = 100.0;  // z excluded, as in the paper
 };
 
 MlatSolution solve_genetic(const std::vector<RangeMeasurement>& ranges, const GeneticConfig& cfg,
-                          const Eigen::Vector3d& p_center, std::mt19937_64& rng);
+                           const Eigen::Vector3d& p_center, std::mt19937_64& rng);
 
 }  // namespace nr5g::ue_receiver

@@ -22,11 +22,11 @@ namespace nr5g::ue_receiver {
 
 struct ReceiverEpoch {
   int64_t epoch_index = 0;
-  int64_t stamp_ns = 0;                 ///< epoch_index · the epoch period
-  radio::MeasurementEpoch measurements; ///< every gNB heard but unknown or non-finite ones
-  FixResult result;                     ///< result.reason None: result.fix is the fix
-  FixQuality quality;                   ///< valid when the fix is
-  std::vector<uint32_t> heard;          ///< the gNBs of the epoch's observations
+  int64_t stamp_ns = 0;                  ///< epoch_index · the epoch period
+  radio::MeasurementEpoch measurements;  ///< every gNB heard but unknown or non-finite ones
+  FixResult result;                      ///< result.reason None: result.fix is the fix
+  FixQuality quality;                    ///< valid when the fix is
+  std::vector<uint32_t> heard;           ///< the gNBs of the epoch's observations
   bool has_fix() const { return result.reason == RejectReason::None; }
 };
 

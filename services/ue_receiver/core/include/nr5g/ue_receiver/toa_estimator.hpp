@@ -37,9 +37,9 @@ struct ToaEstimatorConfig {
 struct ToaEstimate {
   bool ok = false;
   double toa_s = std::numeric_limits<double>::quiet_NaN();  // unwrapped when expected given
-  double snr_out_db = 0.0;      // estimated, after combining all REs
-  double range_crlb_m = 0.0;    // the bound at the estimated SNR
-  double range_sigma_m = 0.0;   // reported σ: max(floor, bound) (+ Δ/√12 for whole-sample)
+  double snr_out_db = 0.0;                                  // estimated, after combining all REs
+  double range_crlb_m = 0.0;                                // the bound at the estimated SNR
+  double range_sigma_m = 0.0;  // reported σ: max(floor, bound) (+ Δ/√12 for whole-sample)
 };
 
 class ToaEstimator {
@@ -50,8 +50,7 @@ class ToaEstimator {
   /// is ambiguous modulo T_u = 1/Δf; when expected_toa_s is finite the
   /// estimate is unwrapped to the nearest candidate (3GPP's expected RSTD
   /// and its uncertainty play this role in LPP assistance data).
-  ToaEstimate estimate(const std::vector<std::complex<float>>& res,
-                       const std::vector<radio::PrsRe>& reference,
+  ToaEstimate estimate(const std::vector<std::complex<float>>& res, const std::vector<radio::PrsRe>& reference,
                        double expected_toa_s = std::numeric_limits<double>::quiet_NaN());
 
   const ToaEstimatorConfig& config() const { return cfg_; }
@@ -69,8 +68,8 @@ class ToaEstimator {
   std::vector<double> p_, scratch_;
   std::vector<std::complex<double>> h_res_;
 
-  double refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p,
-                std::size_t bin, double& peak, std::complex<double>& g) const;
+  double refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p, std::size_t bin, double& peak,
+                std::complex<double>& g) const;
   void delay_profile(const std::vector<std::complex<double>>& h, std::vector<double>& p);
 };
 

@@ -27,15 +27,15 @@ namespace nr5g::ue_receiver {
 
 enum class RejectReason : uint8_t {
   None = 0,
-  NonFinite,    // NaN/inf in REs, ToA, σ or RSSI
-  Stale,        // older than gate.max_age
-  Duplicate,    // not newer than the last accepted sample of that gNB
-  Future,       // later than now + gate.max_future
-  UnknownGnb,   // not in the cell table
-  BadLayout,    // RE count does not match the cell's PRS resource
-  LowSnr,       // estimated output SNR below toa.min_snr_db (no detection)
-  TooFewGnbs,   // fewer than min_gnbs usable ranges in the epoch
-  SolverFailed, // the solver returned no usable solution
+  NonFinite,     // NaN/inf in REs, ToA, σ or RSSI
+  Stale,         // older than gate.max_age
+  Duplicate,     // not newer than the last accepted sample of that gNB
+  Future,        // later than now + gate.max_future
+  UnknownGnb,    // not in the cell table
+  BadLayout,     // RE count does not match the cell's PRS resource
+  LowSnr,        // estimated output SNR below toa.min_snr_db (no detection)
+  TooFewGnbs,    // fewer than min_gnbs usable ranges in the epoch
+  SolverFailed,  // the solver returned no usable solution
   Count
 };
 const char* to_string(RejectReason r);
@@ -57,14 +57,13 @@ struct FixResult {
   RejectReason reason = RejectReason::None;  // None: `fix` is valid
   int64_t stamp_ns = 0;
   MlatSolution fix;
-  std::vector<RangeResult> ranges;   // all of the epoch, usable and rejected
-  radio::GeometryBound bound;        // PEB at the fix with the ranges' CRLBs
+  std::vector<RangeResult> ranges;  // all of the epoch, usable and rejected
+  radio::GeometryBound bound;       // PEB at the fix with the ranges' CRLBs
 };
 
 class UeReceiver {
  public:
-  UeReceiver(radio::RadioConfig radio, std::vector<radio::CellConfig> cells,
-             UeReceiverConfig cfg);
+  UeReceiver(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, UeReceiverConfig cfg);
 
   /// Replaces the cell table (from nr5g/cell_info).
   void set_cells(std::vector<radio::CellConfig> cells);
@@ -74,13 +73,10 @@ class UeReceiver {
   /// Fix from the usable ranges (one per gNB, the newest) of an epoch.
   FixResult solve(int64_t epoch_stamp_ns, std::vector<RangeResult> ranges);
   /// measure() every observation, then solve().
-  FixResult process_epoch(const std::vector<radio::PrsObservation>& obs, int64_t now_ns,
-                          int64_t epoch_stamp_ns);
+  FixResult process_epoch(const std::vector<radio::PrsObservation>& obs, int64_t now_ns, int64_t epoch_stamp_ns);
 
   /// Rejections so far, indexed by RejectReason.
-  const std::array<uint64_t, static_cast<std::size_t>(RejectReason::Count)>& rejects() const {
-    return rejects_;
-  }
+  const std::array<uint64_t, static_cast<std::size_t>(RejectReason::Count)>& rejects() const { return rejects_; }
   const UeReceiverConfig& config() const { return cfg_; }
   std::optional<Eigen::Vector3d> last_fix() const { return last_fix_; }
 

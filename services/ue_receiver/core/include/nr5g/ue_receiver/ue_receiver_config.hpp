@@ -23,12 +23,12 @@ struct UeReceiverConfig {
   LeastSquaresConfig ls;
   GeneticConfig ga;
   ZPriorMode z_prior_mode = ZPriorMode::Fixed;
-  double z_prior_m = 1.0;        // terrain height + antenna height (flat field)
+  double z_prior_m = 1.0;  // terrain height + antenna height (flat field)
   Eigen::Vector3d initial_position_m{0.0, 0.0, 1.0};
   int min_gnbs = 3;
   int64_t max_age_ns = 200'000'000;
   int64_t max_future_ns = 5'000'000;
-  uint64_t seed = 7;             // GA
+  uint64_t seed = 7;  // GA
 };
 
 /// Reads `ue_receiver:` from the scenario root; an absent key keeps the
