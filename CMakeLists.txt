@@ -12,8 +12,12 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # Paths hashed relative to the source tree and the build directory left
+  # out of the hash: a clean clone elsewhere (CI, a git worktree) hits the
+  # objects an earlier build of the same sources left in the cache.
+  set(NR5G_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${NR5G_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${NR5G_CCACHE})
 endif()
 
 option(NR5G_WERROR "Treat warnings in our code as errors" OFF)
