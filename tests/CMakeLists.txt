@@ -3,12 +3,17 @@ add_subdirectory(support)
 add_subdirectory(common)
 # ctest labels (./nr5g test -L unit): unit = one process, no DDS, seconds;
 # dds = processes over DDS on loopback; netns = network namespaces (root).
+# The target `unit_tests` builds every unit-test executable (what
+# ./nr5g sanitize builds under ASan + UBSan): this list is the one place.
+add_custom_target(unit_tests)
 set(NR5G_UNIT_DIRS common nav robot_sim radio gnb_emulator ue_receiver evaluator launcher factor_graph rem_mapper pipeline)
 foreach(dir nav robot_sim radio gnb_emulator ue_receiver evaluator launcher dds factor_graph rem_mapper pipeline multihost cyclone deploy e2e faults)
   if(NOT dir IN_LIST NR5G_SKIP_DIRS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
     if(dir IN_LIST NR5G_UNIT_DIRS)
       set_property(DIRECTORY ${dir} PROPERTY LABELS unit)
+      get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+      add_dependencies(unit_tests ${targets})
     elseif(dir STREQUAL "multihost")
       # labelled per test there: it holds a unit test too
     else()
@@ -17,3 +22,5 @@ foreach(dir nav robot_sim radio gnb_emulator ue_receiver evaluator launcher dds 
   endif()
 endforeach()
 set_property(DIRECTORY common PROPERTY LABELS unit)
+get_property(targets DIRECTORY common PROPERTY BUILDSYSTEM_TARGETS)
+add_dependencies(unit_tests ${targets})

@@ -16,6 +16,7 @@ target_link_libraries(link_impairment_tests PRIVATE nr5g_link_impairment GTest::
 add_test(NAME link_impairment_model COMMAND link_impairment_tests)
 # One process, no DDS, no root: a unit test (labels per test in this folder).
 set_tests_properties(link_impairment_model PROPERTIES LABELS unit)
+add_dependencies(unit_tests link_impairment_tests)
 
 add_executable(multihost_tests multihost_test.cpp)
 target_link_libraries(multihost_tests PRIVATE nr5g_test_netns nr5g_test_support nr5g::evaluator_core GTest::gtest_main

@@ -58,30 +58,30 @@ int main(int argc, char** argv) {
     std::vector<std::shared_ptr<void>> readers;
     using nr5g::dds::ReceiveInfo;
     namespace topic = nr5g::dds::topic;
-    for (const auto& name : topics) {
-      Count& c = counts[name];
-      if (name == topic::kImu.name) {
+    for (const auto& topic_name : topics) {
+      Count& c = counts[topic_name];
+      if (topic_name == topic::kImu.name) {
         readers.push_back(participant.batch_reader<nr5g::msg::ImuBatch>(
             topic::kImu, [&c](const nr5g::msg::Imu& m, const ReceiveInfo&) {
               c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
             }));
-      } else if (name == topic::kLocalization.name) {
+      } else if (topic_name == topic::kLocalization.name) {
         readers.push_back(participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
             topic::kLocalization, [&c](const nr5g::msg::PoseEstimate& m, const ReceiveInfo&) {
               c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
             }));
-      } else if (name == topic::kRadioMap.name) {
+      } else if (topic_name == topic::kRadioMap.name) {
         readers.push_back(participant.reader<nr5g::msg::RadioMapTile>(
             topic::kRadioMap, [&c](const nr5g::msg::RadioMapTile& m, const ReceiveInfo&) {
               c.add(m.header().stamp_ns(), {m.robot_id(), m.layer(), m.tile_index()});
             }));
-      } else if (name == topic::kGroundTruth.name) {
+      } else if (topic_name == topic::kGroundTruth.name) {
         readers.push_back(participant.batch_reader<nr5g::msg::GroundTruthBatch>(
             topic::kGroundTruth, [&c](const nr5g::msg::GroundTruth& m, const ReceiveInfo&) {
               c.add(m.header().stamp_ns(), {m.robot_id(), 0, 0});
             }));
       } else {
-        std::cerr << "nr5g_topic_probe: topic " << name << " not supported\n";
+        std::cerr << "nr5g_topic_probe: topic " << topic_name << " not supported\n";
         return 2;
       }
     }
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
       while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(1000))) {
       }
     std::lock_guard<std::mutex> lock(participant.callback_mutex());
-    for (const auto& [name, c] : counts)
-      std::cout << "probe " << name << " samples " << c.samples << " instances " << c.instances.size()
+    for (const auto& [topic_name, c] : counts)
+      std::cout << "probe " << topic_name << " samples " << c.samples << " instances " << c.instances.size()
                 << " first_stamp_s " << static_cast<double>(c.first_ns) * 1e-9 << " last_stamp_s "
                 << static_cast<double>(c.last_ns) * 1e-9 << std::endl;
   } catch (const nr5g::dds::DdsError& e) {

@@ -111,7 +111,9 @@ TEST(PoseFusionNode, ReportsEachHealthChangeOnceAndCoastsThroughAnOutage) {
   };
   sink.health = [&](nav::EkfHealth from, nav::EkfHealth to, const std::string&, time::Ns t) {
     EXPECT_NE(from, to);
-    if (!changes.empty()) EXPECT_EQ(changes.back().second, from);  // a chain, nothing repeated
+    if (!changes.empty()) {
+      EXPECT_EQ(changes.back().second, from);  // a chain, nothing repeated
+    }
     changes.push_back({from, to});
     if (to == nav::EkfHealth::Coasting) coasting_at.push_back(t);
   };
@@ -175,7 +177,9 @@ TEST(FactorGraphNode, TightTakesTheRangesOfKnownCellsAndReportsCoastingOnce) {
       ++refused;
       for (std::size_t g = 0; g < gnbs.size(); ++g) node.cell(static_cast<uint32_t>(g), gnbs[g]);
     }
-    if (refused > 0) EXPECT_TRUE(node.measurements(as_measurements(e)));
+    if (refused > 0) {
+      EXPECT_TRUE(node.measurements(as_measurements(e)));
+    }
   };
   test::run_synthetic(o, s);
   EXPECT_EQ(refused, 1u);

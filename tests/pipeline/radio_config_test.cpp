@@ -23,9 +23,6 @@ std::string error_of(const config::Node& root) {
   }
   return "";
 }
-config::Node with(const std::string& file, const std::string& overlay) {
-  return radio::test::scenario(file).merged_with(config::Node::from_string(overlay));
-}
 }  // namespace
 
 TEST(RadioConfig, AllScenarioSnippetsParse) {
@@ -44,8 +41,10 @@ TEST(RadioConfig, AllScenarioSnippetsParse) {
 }
 
 TEST(RadioConfig, RejectsUnknownKey) {
-  EXPECT_NE(error_of(with("paper_fr1.yaml", "channel: {shadowng: {enabled: true}}")).find("channel.shadowng"),
+  EXPECT_NE(error_of(radio::test::scenario_with("paper_fr1.yaml", "channel: {shadowng: {enabled: true}}"))
+                .find("channel.shadowng"),
             std::string::npos);
-  EXPECT_NE(error_of(with("paper_fr1.yaml", "ue_receiver: {toa: {oversampl: 3}}")).find("oversampl"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(radio::test::scenario_with("paper_fr1.yaml", "ue_receiver: {toa: {oversampl: 3}}")).find("oversampl"),
+      std::string::npos);
 }

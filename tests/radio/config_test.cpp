@@ -19,23 +19,20 @@ std::string error_of(const config::Node& root) {
   }
   return "";
 }
-config::Node with(const std::string& file, const std::string& overlay) {
-  return radio::test::scenario(file).merged_with(config::Node::from_string(overlay));
-}
 }  // namespace
 
 TEST(RadioConfig, RejectsInvalidCombSymbolsWithTheKey) {
-  const std::string e = error_of(with("paper_fr1.yaml", "radio: {prs: {comb: 4, n_symbols: 6}}"));
+  const std::string e = error_of(radio::test::scenario_with("paper_fr1.yaml", "radio: {prs: {comb: 4, n_symbols: 6}}"));
   EXPECT_NE(e.find("radio.prs"), std::string::npos) << e;
   EXPECT_NE(e.find("(K=4, L=6)"), std::string::npos) << e;
 }
 
 TEST(RadioConfig, RejectsNonStandardScsUnlessAllowed) {
-  const std::string e = error_of(with("paper_fr2.yaml", "radio: {allow_nonstandard_scs: false}"));
+  const std::string e = error_of(radio::test::scenario_with("paper_fr2.yaml", "radio: {allow_nonstandard_scs: false}"));
   EXPECT_NE(e.find("240 kHz"), std::string::npos) << e;
 }
 
 TEST(RadioConfig, RejectsCarrierOutsideBand) {
-  const std::string e = error_of(with("paper_fr1.yaml", "radio: {carrier_hz: 2.6e9}"));
+  const std::string e = error_of(radio::test::scenario_with("paper_fr1.yaml", "radio: {carrier_hz: 2.6e9}"));
   EXPECT_NE(e.find("radio.carrier_hz"), std::string::npos) << e;
 }

@@ -45,6 +45,11 @@ inline config::Node scenario(const std::string& name) {
   return load_scenario(std::string(NR5G_SCENARIO_DIR) + "/" + name, "default").root;
 }
 
+/// A shipped scenario with a YAML overlay merged over it (`radio: {prs: {comb: 4}}`).
+inline config::Node scenario_with(const std::string& name, const std::string& overlay) {
+  return scenario(name).merged_with(config::Node::from_string(overlay));
+}
+
 /// An observation of `gnb` at `epoch`, nothing else set (epoch scheduling and assembly).
 inline PrsObservation obs(uint32_t gnb, int64_t epoch) {
   PrsObservation o;

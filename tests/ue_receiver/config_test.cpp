@@ -11,9 +11,6 @@
 using namespace nr5g;
 
 namespace {
-config::Node with(const std::string& file, const std::string& overlay) {
-  return radio::test::scenario(file).merged_with(config::Node::from_string(overlay));
-}
 std::string error_of(const config::Node& root) {
   try {
     ue_receiver::parse_ue_receiver(root);
@@ -34,10 +31,11 @@ TEST(RadioConfig, PaperOverlaySelectsWholeSampleAndGenetic) {
     EXPECT_EQ(p.toa.method, ue_receiver::ToaMethod::WholeSamplePeak) << f;
     EXPECT_EQ(p.solver, ue_receiver::Solver::Genetic) << f;
   }
-  const auto c = ue_receiver::parse_ue_receiver(
-      with("paper_fr1.yaml", "ue_receiver: {toa: {method: whole_sample}, multilateration: {solver: genetic}}"));
+  const auto c = ue_receiver::parse_ue_receiver(radio::test::scenario_with(
+      "paper_fr1.yaml", "ue_receiver: {toa: {method: whole_sample}, multilateration: {solver: genetic}}"));
   EXPECT_EQ(c.toa.method, ue_receiver::ToaMethod::WholeSamplePeak);
   EXPECT_EQ(c.solver, ue_receiver::Solver::Genetic);
-  EXPECT_NE(error_of(with("paper_fr1.yaml", "ue_receiver: {profile: paper}")).find("ue_receiver.profile"),
+  EXPECT_NE(error_of(radio::test::scenario_with("paper_fr1.yaml", "ue_receiver: {profile: paper}"))
+                .find("ue_receiver.profile"),
             std::string::npos);
 }
