@@ -208,11 +208,13 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
     rx->close_through(e.pose.epoch_index);
   };
 
+  // The network first: every other node knows the gNBs from what it
+  // announces (nr5g/cell_info: surveyed positions), never from `cells:`.
+  nr5g::gnb_emulator::GnbNode gnb(run.radio, run.cells, run.channel, scenario.p_AinB, gnb_sink);
   fg.emplace(run.smoother, run.epoch_ns(), run.tdoa(), fg_sink);
-  rem.emplace(run.rem, run.radio, run.cells, run.ekf, scenario.p_AinB, scenario.seed, 0, rem_sink);
+  rem.emplace(run.rem, run.radio, gnb.cells(), run.ekf, scenario.p_AinB, scenario.seed, 0, rem_sink);
   pf.emplace(run.ekf, pf_sink);
   rx.emplace(run.radio, run.rx, run.epoch_ns(), run.tdoa(), rx_sink);
-  nr5g::gnb_emulator::GnbNode gnb(run.radio, run.cells, run.channel, scenario.p_AinB, gnb_sink);
   for (const auto& c : gnb.cells()) {  // nr5g/cell_info
     rx->cell(c, static_cast<uint32_t>(gnb.cells().size()));
     fg->cell(c.gnb_id, c.p_GinW);

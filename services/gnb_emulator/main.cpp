@@ -30,17 +30,6 @@ int main(int argc, char** argv) {
     nr5g::dds::StatusPublisher status(participant);
     auto cell_w = participant.writer<nr5g::msg::CellInfo>(nr5g::dds::topic::kCellInfo);
     auto prs_w = participant.writer<nr5g::msg::PrsObservation>(nr5g::dds::topic::kPrs);
-    for (const auto& c : cells) {
-      auto m = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(cells.size()), 0);
-      cell_w->write(m);
-    }
-    spdlog::info("{} cells on {} ({} at {:.3f} GHz, {} kHz SCS, {} PRBs{}), PRS epochs at {:.1f} Hz", cells.size(),
-                 nr5g::dds::topic::kCellInfo.name, radio.band, radio.numerology.carrier_hz * 1e-9,
-                 radio.numerology.scs_khz, radio.prs.n_prb,
-                 radio.nonstandard_scs ? ", NON-STANDARD PRS numerology (the paper's)" : "", radio.epoch_hz);
-    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
-    status.set_state("running");
-
     nr5g::msg::PrsObservation m;
     nr5g::gnb_emulator::GnbNode::Sink sink;
     sink.epoch = [&](const nr5g::gnb_emulator::NetworkEpoch& e) {
@@ -51,6 +40,18 @@ int main(int argc, char** argv) {
       if (bound) bound->write(e.bound);
     };
     nr5g::gnb_emulator::GnbNode node(radio, cells, run.channel, scenario.p_AinB, sink);
+    // The surveyed positions (channel.survey_error), not the truth.
+    for (const auto& c : node.cells()) {
+      auto info = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(node.cells().size()), 0);
+      cell_w->write(info);
+    }
+    spdlog::info("{} cells on {} ({} at {:.3f} GHz, {} kHz SCS, {} PRBs{}), PRS epochs at {:.1f} Hz", cells.size(),
+                 nr5g::dds::topic::kCellInfo.name, radio.band, radio.numerology.carrier_hz * 1e-9,
+                 radio.numerology.scs_khz, radio.prs.n_prb,
+                 radio.nonstandard_scs ? ", NON-STANDARD PRS numerology (the paper's)" : "", radio.epoch_hz);
+    if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
+    status.set_state("running");
+
     auto gt_r = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
         nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo&) {
           if (g.robot_id() != scenario.robot_id) return;

@@ -2,6 +2,7 @@
 add_library(nr5g_gnb_emulator_core
   src/channel_config.cpp
   src/shadow_field.cpp
+  src/timing_errors.cpp
   src/gnb_emulator.cpp
   src/epoch_scheduler.cpp
   src/bound_writer.cpp

@@ -30,7 +30,12 @@ eval::PcrbModel pcrb_model(const RunConfig& run) {
   m.sim = run.sim;
   for (const auto& c : run.cells) m.gnb[c.gnb_id] = c.p_GinW;
   constexpr double kC = 299792458.0;
-  m.sync_static_sigma_m = kC * 1e-9 * run.channel.sync_static_sigma_ns;
+  // A gNB's static Tx TEG is one more constant offset of its ranges, as
+  // the static sync error: their variances add. The UE clock, the UE's Rx
+  // TEG and the survey error are not in the model: the bound stays a lower
+  // bound, looser where they are on (docs/evaluation.md).
+  m.sync_static_sigma_m = kC * 1e-9 *
+                          std::hypot(run.channel.sync_static_sigma_ns, run.channel.timing.gnb_tx_teg_sigma_ns);
   m.sync_drift_sigma_m = kC * 1e-9 * run.channel.sync_drift_sigma_ns;
   m.sync_drift_tau_s = run.channel.sync_drift_time_constant_s;
   m.p_AinB = run.scenario.p_AinB;

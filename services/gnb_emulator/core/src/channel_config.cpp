@@ -76,6 +76,7 @@ ChannelConfig parse_channel(const config::Node& root) {
     }
 
   out.rssi_noise_db = c.number("rssi_noise_db", 0.0, 30.0, "dB");
+  out.timing = parse_timing(c);
   c.check_unknown();
   return out;
 }

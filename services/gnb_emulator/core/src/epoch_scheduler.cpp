@@ -1,17 +1,61 @@
 #include "nr5g/gnb_emulator/epoch_scheduler.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "nr5g/radio/bounds.hpp"
 
 namespace nr5g::gnb_emulator {
 
-EpochScheduler::EpochScheduler(int64_t period_ns, const Eigen::Vector3d& p_AinB)
-    : period_ns_(period_ns), p_AinB_(p_AinB) {
+EpochScheduler::EpochScheduler(int64_t period_ns, const Eigen::Vector3d& p_AinB, std::vector<int64_t> slot_lags_ns)
+    : period_ns_(period_ns), p_AinB_(p_AinB), lags_ns_(std::move(slot_lags_ns)) {
   if (period_ns <= 0) throw std::invalid_argument("epoch period must be > 0");
+  for (int64_t l : lags_ns_) {
+    if (l < 0 || l >= period_ns) throw std::invalid_argument("slot lags must lie in [0, epoch period)");
+    max_lag_ns_ = std::max(max_lag_ns_, l);
+  }
+}
+
+namespace {
+
+/// The pose at `t` from the two samples around it (a.stamp ≤ t ≤ b.stamp).
+BasePose interpolate(const BasePose& a, const BasePose& b, int64_t t) {
+  if (b.stamp_ns == a.stamp_ns) return b;
+  const double u = static_cast<double>(t - a.stamp_ns) / static_cast<double>(b.stamp_ns - a.stamp_ns);
+  return {t, a.p_BinW + u * (b.p_BinW - a.p_BinW), a.q_BtoW.slerp(u, b.q_BtoW)};
+}
+
+}  // namespace
+
+std::vector<EpochPose> EpochScheduler::feed_with_lags(const BasePose& pose) {
+  std::vector<EpochPose> out;
+  if (!history_.empty() && pose.stamp_ns <= history_.back().stamp_ns) return out;
+  if (history_.empty()) next_index_ = (pose.stamp_ns + period_ns_ - 1) / period_ns_;
+  history_.push_back(pose);
+  // The pose at t from the history (t within it).
+  auto at = [&](int64_t t) -> BasePose {
+    for (std::size_t j = 1; j < history_.size(); ++j)
+      if (history_[j].stamp_ns >= t) return interpolate(history_[j - 1], history_[j], t);
+    return history_.back();
+  };
+  while (next_index_ * period_ns_ + max_lag_ns_ <= pose.stamp_ns) {
+    const int64_t t = next_index_ * period_ns_;
+    const BasePose b = at(t);
+    EpochPose e{next_index_, t, b.p_BinW + b.q_BtoW * p_AinB_, b.p_BinW, {}};
+    for (int64_t lag : lags_ns_) {
+      const BasePose s = at(t + lag);
+      e.p_AinW_slot.push_back(s.p_BinW + s.q_BtoW * p_AinB_);
+    }
+    out.push_back(std::move(e));
+    ++next_index_;
+  }
+  // Keep one sample at or before the next epoch's stamp.
+  while (history_.size() >= 2 && history_[1].stamp_ns <= next_index_ * period_ns_) history_.pop_front();
+  return out;
 }
 
 std::vector<EpochPose> EpochScheduler::feed(const BasePose& pose) {
+  if (!lags_ns_.empty()) return feed_with_lags(pose);
   std::vector<EpochPose> out;
   // Explicit return type: an Eigen expression returned by `auto` would dangle.
   auto antenna = [&](const Eigen::Vector3d& p, const Eigen::Quaterniond& q) -> Eigen::Vector3d {
@@ -21,7 +65,7 @@ std::vector<EpochPose> EpochScheduler::feed(const BasePose& pose) {
     // Start on the first grid point at or after the first sample.
     next_index_ = (pose.stamp_ns + period_ns_ - 1) / period_ns_;
     if (next_index_ * period_ns_ == pose.stamp_ns) {
-      out.push_back({next_index_, pose.stamp_ns, antenna(pose.p_BinW, pose.q_BtoW), pose.p_BinW});
+      out.push_back({next_index_, pose.stamp_ns, antenna(pose.p_BinW, pose.q_BtoW), pose.p_BinW, {}});
       ++next_index_;
     }
     last_ = pose;
@@ -34,7 +78,7 @@ std::vector<EpochPose> EpochScheduler::feed(const BasePose& pose) {
     const double u = static_cast<double>(t - a.stamp_ns) / static_cast<double>(pose.stamp_ns - a.stamp_ns);
     const Eigen::Vector3d p = a.p_BinW + u * (pose.p_BinW - a.p_BinW);
     const Eigen::Quaterniond q = a.q_BtoW.slerp(u, pose.q_BtoW);
-    out.push_back({next_index_, t, antenna(p, q), p});
+    out.push_back({next_index_, t, antenna(p, q), p, {}});
     ++next_index_;
   }
   last_ = pose;

@@ -29,7 +29,10 @@ bool applies(const std::vector<uint32_t>& ids, uint32_t id) {
 }  // namespace
 
 GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, ChannelConfig channel)
-    : radio_(std::move(radio)), cells_(std::move(cells)), channel_(std::move(channel)) {
+    : radio_(std::move(radio)),
+      cells_(std::move(cells)),
+      channel_(std::move(channel)),
+      ue_clock_(channel_.timing.ue_clock, splitmix64(channel_.seed ^ 0xc10cull)) {
   radio::validate(radio_.prs);
   beta_hz_ = radio::rms_bandwidth_hz(radio_.prs, radio_.numerology);
   std::mt19937_64 rng(splitmix64(channel_.seed));
@@ -47,6 +50,11 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
     sync_drift_s_.push_back(1e-9 * channel_.sync_drift_sigma_ns * n01(rng));
     sync_last_ns_.push_back(INT64_MIN);
   }
+  // TEGs from their own stream: the draws above stay what they were.
+  std::mt19937_64 teg_rng(splitmix64(channel_.seed ^ 0x7e6ull));
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    tx_teg_s_.push_back(1e-9 * channel_.timing.gnb_tx_teg_sigma_ns * n01(teg_rng));
+  rx_teg_s_ = 1e-9 * channel_.timing.ue_rx_teg_sigma_ns * n01(teg_rng);
 }
 
 int64_t GnbEmulator::epoch_period_ns() const { return static_cast<int64_t>(std::llround(1e9 / radio_.epoch_hz)); }
@@ -75,11 +83,16 @@ double GnbEmulator::advance_sync(std::size_t i, int64_t stamp_ns, uint64_t epoch
 }
 
 std::vector<radio::PrsObservation> GnbEmulator::epoch(int64_t epoch_index, int64_t epoch_stamp_ns,
-                                                      const Eigen::Vector3d& p_AinW) {
+                                                      const Eigen::Vector3d& p_AinW,
+                                                      const std::vector<Eigen::Vector3d>* p_AinW_slot) {
+  if (p_AinW_slot && p_AinW_slot->size() != cells_.size())
+    throw std::invalid_argument("GnbEmulator::epoch: one slot position per cell expected");
+  ue_clock_.advance(epoch_stamp_ns);
   std::vector<radio::PrsObservation> out;
   out.reserve(cells_.size());
   for (std::size_t i = 0; i < cells_.size(); ++i)
-    if (auto o = observe(i, epoch_index, epoch_stamp_ns, p_AinW)) out.push_back(std::move(*o));
+    if (auto o = observe(i, epoch_index, epoch_stamp_ns, p_AinW_slot ? (*p_AinW_slot)[i] : p_AinW))
+      out.push_back(std::move(*o));
   return out;
 }
 
@@ -116,7 +129,10 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
       extra_loss_db += z.extra_loss_db;
     }
   const double sync_s = advance_sync(i, obs.stamp_ns, seed);
-  const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s;
+  // TEGs and the UE clock (zero unless configured; timing_errors.hpp).
+  const double clock_s = channel_.timing.ue_clock.enabled() ? ue_clock_.offset_s(obs.stamp_ns) : 0.0;
+  const double teg_s = tx_teg_s_[i] + rx_teg_s_;
+  const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s + (teg_s + clock_s);
   const double pl_db =
       radio::path_loss_db(channel_.path_loss, d2d_m, cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
   const double sf_db = channel_.shadowing ? shadow_[i].at(p_AinW.x(), p_AinW.y()) : 0.0;
@@ -131,6 +147,8 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   obs.truth.range_m = range_m;
   obs.truth.toa_s = tau1_s;
   obs.truth.sync_error_s = sync_s;
+  obs.truth.ue_clock_s = clock_s;
+  obs.truth.teg_s = teg_s;
   obs.truth.path_loss_db = pl_db;
   obs.truth.shadow_db = sf_db;
   obs.truth.snr_re_db = link.snr_re_db;

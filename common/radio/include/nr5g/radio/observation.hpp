@@ -35,6 +35,8 @@ struct PrsObservation {
     double range_m = 0.0;  // geometric 3D distance antenna-antenna
     double toa_s = 0.0;    // first-path delay incl. sync error and NLoS excess
     double sync_error_s = 0.0;
+    double ue_clock_s = 0.0;  // the UE clock against network time at the slot
+    double teg_s = 0.0;       // the gNB's Tx TEG + the UE's Rx TEG
     double path_loss_db = 0.0;
     double shadow_db = 0.0;
     double snr_re_db = 0.0;

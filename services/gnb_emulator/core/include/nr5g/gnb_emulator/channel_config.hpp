@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nr5g/common/config.hpp"
+#include "nr5g/gnb_emulator/timing_errors.hpp"
 #include "nr5g/radio/path_loss.hpp"
 
 namespace nr5g::gnb_emulator {
@@ -55,6 +56,7 @@ struct ChannelConfig {
   std::vector<NlosZone> nlos_zones;
   std::vector<Outage> outages;
   double rssi_noise_db = 0.0;  // Gaussian RSSI measurement noise (stated per scenario)
+  TimingConfig timing;         // UE clock, TEGs, slot geometry, survey error
 };
 
 /// Reads `channel:` from the scenario root and calls check_unknown() on it.

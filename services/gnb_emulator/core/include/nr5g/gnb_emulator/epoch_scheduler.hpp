@@ -1,11 +1,14 @@
 // Turns the 200 Hz ground-truth stream into PRS epochs: every epoch stamp
 // k·period that the stream passes yields the UE antenna position at exactly
 // that stamp (linear interpolation between the two truth samples around it;
-// the robot moves < 5 mm in 5 ms) plus the base pose. Shared by the
-// gnb_emulator service and the batch runner.
+// the robot moves < 5 mm in 5 ms) plus the base pose. With slot lags (each
+// gNB's PRS slot after the epoch stamp, slot_geometry: slot) the epoch waits
+// until the truth has passed its last slot and carries the antenna position
+// at every slot too. Shared by the gnb_emulator service and the batch runner.
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -28,20 +31,29 @@ struct EpochPose {
   int64_t stamp_ns = 0;
   Eigen::Vector3d p_AinW = Eigen::Vector3d::Zero();  // UE antenna
   Eigen::Vector3d p_BinW = Eigen::Vector3d::Zero();
+  /// The antenna at each slot stamp stamp_ns + lag (one per lag; empty
+  /// without lags).
+  std::vector<Eigen::Vector3d> p_AinW_slot;
 };
 
 class EpochScheduler {
  public:
-  /// `p_AinB`: the UE antenna lever arm in the base frame.
-  EpochScheduler(int64_t period_ns, const Eigen::Vector3d& p_AinB);
+  /// `p_AinB`: the UE antenna lever arm in the base frame; `slot_lags_ns`:
+  /// per gNB, its PRS slot's offset after the epoch stamp (empty: none).
+  EpochScheduler(int64_t period_ns, const Eigen::Vector3d& p_AinB, std::vector<int64_t> slot_lags_ns = {});
   /// Epochs whose stamps lie in (previous sample, this sample]; the first
   /// sample yields the epoch at its own stamp when that is on the grid.
   /// Samples that do not move forward in time yield nothing.
   std::vector<EpochPose> feed(const BasePose& pose);
 
  private:
+  std::vector<EpochPose> feed_with_lags(const BasePose& pose);
+
   int64_t period_ns_;
   Eigen::Vector3d p_AinB_;
+  std::vector<int64_t> lags_ns_;
+  int64_t max_lag_ns_ = 0;
+  std::deque<BasePose> history_;  // with lags: the samples from the next epoch on
   std::optional<BasePose> last_;
   int64_t next_index_ = 0;
 };

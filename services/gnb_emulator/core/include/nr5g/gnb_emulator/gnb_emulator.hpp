@@ -4,7 +4,8 @@
 //
 //   Y_k = H(f_k)·r_k + n_k,   H(f) = Σ_p a_p·exp(−j2π f τ_p),   n_k ~ CN(0, 1)
 //
-// τ_1 = d/c + sync error (+ NLoS excess); |a_1|² = SNR per RE from the link
+// τ_1 = d/c + sync error (+ NLoS excess) + Tx/Rx TEGs + the UE clock
+// (timing_errors.hpp); |a_1|² = SNR per RE from the link
 // budget (path loss, shadowing, NLoS loss); taps p > 1 Rayleigh with the
 // configured relative power and excess delay. f_k = k·Δf, k the subcarrier
 // index in the PRS allocation (the carrier phase is absorbed in a_p).
@@ -31,12 +32,14 @@ class GnbEmulator {
 
   /// Observations of every gNB not in outage for the epoch starting at
   /// `epoch_stamp_ns`, with the UE antenna at p_AinW (the caller adds the
-  /// lever arm to the base pose). The UE moves < 2 mm across the 5 slots of
-  /// an epoch at field speeds, so one position serves all slots.
+  /// lever arm to the base pose). `p_AinW_slot`, when given, holds the
+  /// antenna position at each cell's own slot stamp (slot_geometry: slot,
+  /// in cells() order); without it one position serves all slots.
   /// Deterministic: the randomness of (epoch_index, gNB) depends on the seed
-  /// only, not on the call order (except the sync drift, a Markov process
-  /// advanced in time order).
-  std::vector<radio::PrsObservation> epoch(int64_t epoch_index, int64_t epoch_stamp_ns, const Eigen::Vector3d& p_AinW);
+  /// only, not on the call order (except the sync drift and the UE clock,
+  /// Markov processes advanced in time order).
+  std::vector<radio::PrsObservation> epoch(int64_t epoch_index, int64_t epoch_stamp_ns, const Eigen::Vector3d& p_AinW,
+                                           const std::vector<Eigen::Vector3d>* p_AinW_slot = nullptr);
   /// One gNB; empty during its outage.
   std::optional<radio::PrsObservation> observe(std::size_t cell_index, int64_t epoch_index, int64_t epoch_stamp_ns,
                                                const Eigen::Vector3d& p_AinW);
@@ -47,6 +50,10 @@ class GnbEmulator {
   const ChannelConfig& channel() const { return channel_; }
   /// Current synchronisation error of a cell (s), for tests and results.
   double sync_error_s(std::size_t cell_index) const;
+  /// The static Tx TEG of a cell and the UE's Rx TEG (s).
+  double tx_teg_s(std::size_t cell_index) const { return tx_teg_s_.at(cell_index); }
+  double rx_teg_s() const { return rx_teg_s_; }
+  const UeClock& ue_clock() const { return ue_clock_; }
 
  private:
   const std::vector<radio::PrsRe>& reference(std::size_t cell_index, uint32_t slot);
@@ -59,6 +66,9 @@ class GnbEmulator {
   std::vector<ShadowField> shadow_;
   std::vector<double> sync_static_s_, sync_drift_s_;
   std::vector<int64_t> sync_last_ns_;
+  std::vector<double> tx_teg_s_;
+  double rx_teg_s_ = 0.0;
+  UeClock ue_clock_;
   std::map<std::pair<std::size_t, uint32_t>, std::vector<radio::PrsRe>> refs_;
 };
 

@@ -29,15 +29,18 @@ class GnbNode {
   GnbNode(const radio::RadioConfig& radio, const std::vector<radio::CellConfig>& cells, const ChannelConfig& channel,
           const Eigen::Vector3d& p_AinB, Sink sink);
 
-  /// The cells the network announces (each with their number, cells().size()).
-  const std::vector<radio::CellConfig>& cells() const { return cells_; }
+  /// The cells the network announces (each with their number, cells().size()):
+  /// the surveyed positions (channel.survey_error), not the truth.
+  const std::vector<radio::CellConfig>& cells() const { return announced_; }
+  /// Where the gNBs truly are (the emulator's and the bound's).
+  const std::vector<radio::CellConfig>& true_cells() const { return cells_; }
   int64_t epoch_period_ns() const { return emulator_.epoch_period_ns(); }
   /// One ground-truth sample: every epoch up to its stamp is handed out.
   void ground_truth(const BasePose& pose);
   uint64_t epochs() const { return epochs_; }
 
  private:
-  std::vector<radio::CellConfig> cells_;
+  std::vector<radio::CellConfig> cells_, announced_;
   GnbEmulator emulator_;
   EpochScheduler scheduler_;
   Sink sink_;
