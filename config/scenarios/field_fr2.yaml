@@ -117,6 +117,11 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
   resolution_m: 5               # REM cell size
   tile_cells: 64                # tile edge (64 x 64 = 4096 = IDL MAX_TILE_CELLS)
   rssi_range_dbm: [-160, 0]     # outside: rejected (counted)
+  # The map's prior: the mapper's own model, never the emulator's channel:
+  # (here the same RMa LoS model and taps: field_* are still idealised there).
+  path_loss: {model: rma_los, building_height_m: 5, street_width_m: 20}
+  multipath_taps_db: [-10, -15, -22]  # diffuse power it expects after the first path
+  rssi_sigma_db: 2.0            # the RSSI noise it assumes
   # interpolator: kriging       # kriging | idw (the paper overlay below)
   idw: {power: 2, radius_m: 50, prior_distance_m: 25}
   kriging: {sigma_db: 0, correlation_m: 0, radius_m: 100, neighbours: 16}   # 0: TR 38.901 sigma_SF / decorrelation of the path-loss model

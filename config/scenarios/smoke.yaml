@@ -69,6 +69,9 @@ rem_mapper:                     # the BEB (docs/rem_mapper.md): REMs + RSSI posi
   resolution_m: 5               # REM cell size
   tile_cells: 64                # tile edge (64 x 64 = 4096 = IDL MAX_TILE_CELLS)
   rssi_range_dbm: [-160, 0]     # outside: rejected (counted)
+  # The map's prior: the mapper's own model, never the emulator's channel:.
+  path_loss: {model: eq13}
+  rssi_sigma_db: 2.0            # the RSSI noise it assumes
   # interpolator: kriging       # kriging | idw (the paper overlay below)
   idw: {power: 2, radius_m: 50, prior_distance_m: 25}
   kriging: {sigma_db: 1.0, correlation_m: 37, radius_m: 100, neighbours: 16}   # no shadowing here: 1 dB of model error assumed

@@ -38,7 +38,7 @@ TEST(RemConfig, ParsesEveryScenarioAndRejectsUnknownKeys) {
   }
   const config::Node field = load_scenario("field_fr1", "default").root;
   const RemConfig f = parse_rem_config(field);
-  EXPECT_EQ(f.path_loss, radio::PathLossModel::RmaLos);  // the scenario's channel.path_loss
+  EXPECT_EQ(f.path_loss, radio::PathLossModel::RmaLos);  // rem_mapper.path_loss: the prior it states
   EXPECT_NEAR(f.tap_power_linear, 1.0 + std::pow(10, -0.8) + std::pow(10, -1.2) + std::pow(10, -1.8), 1e-12);
   const config::Node bad = config::Node::from_string("rem_mapper: {resolutoin_m: 2}\n");
   EXPECT_THROW(parse_rem_config(bad), config::ConfigError);

@@ -68,19 +68,9 @@ RemConfig parse_rem_config(const Node& root) {
   RemConfig c;
   const YAML::Node& y = root.yaml();
 
-  // Defaults from the scenario's other sections (absent there: the members' initialisers).
-  std::string model = radio::to_string(c.path_loss);
-  foreign(at(y, {"channel", "path_loss", "model"}), &model);
-  double v = 0.0;
-  if (foreign(at(y, {"channel", "path_loss", "building_height_m"}), &v)) c.rma.building_height_m = v;
-  if (foreign(at(y, {"channel", "path_loss", "street_width_m"}), &v)) c.rma.street_width_m = v;
-  if (foreign(at(y, {"channel", "rssi_noise_db"}), &v)) c.rssi_sigma_db = std::max(0.5, v);
-  const YAML::Node taps = at(y, {"channel", "multipath", "taps"});
-  if (taps && taps.IsSequence())
-    for (const YAML::Node& t : taps) {
-      double p = 0.0;
-      if (t.IsMap() && foreign(t["power_db"], &p)) c.tap_power_linear += std::pow(10.0, p / 10.0);
-    }
+  // Defaults from the robot's own sections (the antenna height, the field).
+  // Never from the emulator's `channel:` or `cells:`: the map's prior model is
+  // this section's own statement (tests/pipeline/knowledge_boundary_test.cpp).
   std::vector<double> lever;
   if (foreign(at(y, {"ue", "lever_arm_m"}), &lever) && lever.size() == 3) c.ue_height_m = lever[2];
   std::vector<double> fx, fy;
@@ -110,12 +100,17 @@ RemConfig parse_rem_config(const Node& root) {
   c.tile_cells = static_cast<uint32_t>(n.integer("tile_cells", 1, 64, c.tile_cells));
 
   const Node pl = n.child_or_empty("path_loss");
-  model = pl.choice("model", {"eq13", "uma_los", "uma_nlos", "rma_los", "rma_nlos"}, model);
+  const std::string model =
+      pl.choice("model", {"eq13", "uma_los", "uma_nlos", "rma_los", "rma_nlos"}, radio::to_string(c.path_loss));
   c.path_loss = radio::path_loss_model_from_string(model);
   c.rma.building_height_m = pl.number("building_height_m", 5.0, 50.0, c.rma.building_height_m, "m");
   c.rma.street_width_m = pl.number("street_width_m", 5.0, 50.0, c.rma.street_width_m, "m");
   c.ue_height_m = n.number("ue_height_m", 0.0, 100.0, c.ue_height_m, "m");
-  c.tap_power_linear = n.number("tap_power_linear", 1.0, 100.0, c.tap_power_linear);
+  // The diffuse taps the prior assumes after the first path (dB re it):
+  // the mean RSSI sums all of them.
+  if (n.has("multipath_taps_db"))
+    for (double p : n.numbers("multipath_taps_db", 0, -60.0, 10.0, "dB"))
+      c.tap_power_linear += std::pow(10.0, p / 10.0);
 
   c.rssi_sigma_db = n.number("rssi_sigma_db", 0.1, 30.0, c.rssi_sigma_db, "dB");
   if (n.has("rssi_range_dbm")) {

@@ -30,12 +30,12 @@ struct RemConfig {
   double resolution_m = 5.0;
   uint32_t tile_cells = 64;  ///< tile edge in cells; tile_cells^2 <= 4096 (IDL MAX_TILE_CELLS)
   // Prior: the deterministic model of the RSSI the UE reports.
-  radio::PathLossModel path_loss = radio::PathLossModel::Eq13;  ///< default: channel.path_loss.model
+  radio::PathLossModel path_loss = radio::PathLossModel::Eq13;  ///< the prior's model (rem_mapper.path_loss)
   radio::RmaEnvironment rma;
   double ue_height_m = 1.0;       ///< antenna height above ground for the prior
-  double tap_power_linear = 1.0;  ///< 1 + sum of channel.multipath tap powers (RSSI sums all taps)
+  double tap_power_linear = 1.0;  ///< 1 + sum of rem_mapper.multipath_taps_db (RSSI sums all taps)
   // Measurements
-  double rssi_sigma_db = 2.0;  ///< default: channel.rssi_noise_db (floored at 0.5 dB)
+  double rssi_sigma_db = 2.0;  ///< the RSSI noise the prior assumes (rem_mapper.rssi_sigma_db)
   double rssi_min_dbm = -160.0, rssi_max_dbm = 0.0;
   // Residual interpolation (docs/rem_mapper.md)
   Interpolator interpolator = Interpolator::Kriging;  ///< the scenarios' paper overlay: Idw
@@ -67,10 +67,11 @@ struct RemConfig {
 };
 
 /// Reads `rem_mapper:` of the scenario root (every key optional,
-/// check_unknown on the section), plus channel.path_loss, channel.multipath,
-/// channel.rssi_noise_db, world.field_x_m/field_y_m and ue.lever_arm_m
-/// (defaults only; those sections are not checked here). Throws
-/// config::ConfigError naming the key.
+/// check_unknown on the section; its prior model is its own: path_loss,
+/// multipath_taps_db, rssi_sigma_db), plus world.field_x_m/field_y_m and
+/// ue.lever_arm_m (defaults only; those sections are not checked here).
+/// Never the emulator's channel: or cells:. Throws config::ConfigError
+/// naming the key.
 RemConfig parse_rem_config(const config::Node& scenario_root);
 
 }  // namespace nr5g::rem_mapper
