@@ -4,6 +4,7 @@ add_library(nr5g_radio
   src/numerology.cpp
   src/prs.cpp
   src/path_loss.cpp
+  src/large_scale.cpp
   src/link_budget.cpp
   src/bounds.cpp
   src/cells.cpp)

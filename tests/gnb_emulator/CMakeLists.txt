@@ -1,7 +1,9 @@
 # gnb_emulator's core (nr5g::gnb_emulator_core): slots, link budget, NLoS
-# zones, outages, shadowing, epoch scheduling and the per-epoch bound.
+# zones, outages, shadowing, epoch scheduling and the per-epoch bound; the
+# TR 38.901 world (LoS state, barn, NLoS, TDL, fast-faded RSSI).
 add_executable(gnb_emulator_tests
   gnb_emulator_test.cpp
+  channel_38901_test.cpp
   epoch_scheduler_test.cpp)
 target_link_libraries(gnb_emulator_tests PRIVATE
   nr5g::gnb_emulator_core nr5g::radio nr5g_test_support GTest::gtest_main nr5g_warnings)

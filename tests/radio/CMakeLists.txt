@@ -4,6 +4,7 @@
 add_executable(radio_tests
   prs_test.cpp
   path_loss_test.cpp
+  large_scale_test.cpp
   bounds_test.cpp
   config_test.cpp)
 target_link_libraries(radio_tests PRIVATE nr5g::radio nr5g_test_support GTest::gtest_main nr5g_warnings)

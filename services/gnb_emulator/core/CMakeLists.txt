@@ -2,6 +2,8 @@
 add_library(nr5g_gnb_emulator_core
   src/channel_config.cpp
   src/shadow_field.cpp
+  src/los_model.cpp
+  src/tdl.cpp
   src/gnb_emulator.cpp
   src/epoch_scheduler.cpp
   src/bound_writer.cpp
@@ -10,4 +12,6 @@ add_library(nr5g::gnb_emulator_core ALIAS nr5g_gnb_emulator_core)
 target_include_directories(nr5g_gnb_emulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Boost.Random (header-only): the ziggurat normal for the per-RE noise.
 find_package(Boost 1.70 REQUIRED)
-target_link_libraries(nr5g_gnb_emulator_core PUBLIC nr5g::radio nr5g::common PRIVATE Boost::headers nr5g_warnings)
+# robot_sim core (PRIVATE): the world's barn, read where robot_sim reads it.
+target_link_libraries(nr5g_gnb_emulator_core PUBLIC nr5g::radio nr5g::common
+  PRIVATE nr5g::robot_sim_core Boost::headers nr5g_warnings)

@@ -26,6 +26,26 @@ bool applies(const std::vector<uint32_t>& ids, uint32_t id) {
   return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+// Band average over the K subcarriers k = 0..K−1 of the carrier of
+// |H(k)|² = |Σ_p a_p e^{−j2πkΔf τ_p}|²: Σ_p |a_p|² + 2·Re Σ_{p<q} a_p a_q* D(τ_p − τ_q)
+// with D(Δ) = (1/K) Σ_k e^{−j2πkΔfΔ} = e^{−jπ(K−1)ΔfΔ}·sin(πKΔfΔ)/(K sin(πΔfΔ)).
+double band_power(const std::vector<ChannelTap>& taps, const radio::Numerology& num) {
+  const double k = static_cast<double>(num.n_subcarriers());
+  const double x = M_PI * num.scs_hz();
+  double p = 0.0;
+  for (std::size_t a = 0; a < taps.size(); ++a) {
+    p += std::norm(taps[a].a);
+    for (std::size_t b = a + 1; b < taps.size(); ++b) {
+      const double d = taps[a].tau_s - taps[b].tau_s;
+      const double s = std::sin(x * d);
+      const double mag = std::abs(s) < 1e-12 ? 1.0 : std::sin(k * x * d) / (k * s);
+      const std::complex<double> dk(mag * std::cos(x * (k - 1.0) * d), -mag * std::sin(x * (k - 1.0) * d));
+      p += 2.0 * std::real(taps[a].a * std::conj(taps[b].a) * dk);
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, ChannelConfig channel)
@@ -47,6 +67,58 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
     sync_drift_s_.push_back(1e-9 * channel_.sync_drift_sigma_ns * n01(rng));
     sync_last_ns_.push_back(INT64_MIN);
   }
+
+  // TR 38.901 world (docs/radio.md): its fields per cell, seeded apart from
+  // the draws above so that the world off leaves every stream as it was.
+  const LosStateConfig& ls = channel_.los_state;
+  const radio::Environment env = channel_.environment;
+  const double fc = radio_.numerology.carrier_hz;
+  excess_ = radio::delay_spread_stats(env, false, fc);
+  if (ls.excess_lg_mu < 0.0) excess_.mu_lg = ls.excess_lg_mu;
+  if (ls.excess_lg_sigma >= 0.0) excess_.sigma_lg = ls.excess_lg_sigma;
+  if (ls.excess_correlation_m > 0.0) excess_.correlation_m = ls.excess_correlation_m;
+  ds_los_ = radio::delay_spread_stats(env, true, fc);
+  ds_nlos_ = radio::delay_spread_stats(env, false, fc);
+  const bool tdl = channel_.multipath == MultipathModel::Tdl;
+  if (tdl) {
+    tdl_los_ = scaled_tdl(channel_.tdl.los_profile, 1.0, channel_.tdl.k_factor_db);
+    tdl_nlos_ = scaled_tdl(channel_.tdl.nlos_profile, 1.0);
+  }
+  for (const radio::CellConfig& cell : cells_) {
+    auto seed_of = [&](uint64_t tag) { return splitmix64(channel_.seed ^ (tag << 32) ^ cell.gnb_id); };
+    if (ls.enabled) {
+      const double d_co = ls.correlation_m > 0.0 ? ls.correlation_m : radio::los_state_correlation_m(env);
+      los_field_.emplace_back(env, d_co, ls.sinusoids, seed_of(0x1051));
+      excess_field_.emplace_back(1.0, excess_.correlation_m, ls.sinusoids, seed_of(0x1052));
+      if (channel_.shadowing) {
+        const radio::PathLossModel m = radio::nlos_path_loss_model(env);
+        shadow_nlos_.emplace_back(radio::shadow_sigma_db(m, 500.0, cell.p_GinW.z(), 1.0, fc),
+                                  radio::shadow_correlation_m(m), channel_.shadow_sinusoids, seed_of(0x1053));
+      }
+    }
+    if (tdl && channel_.tdl.delay_spread_ns <= 0.0) {
+      ds_los_field_.emplace_back(1.0, ds_los_.correlation_m, ls.sinusoids, seed_of(0x1054));
+      ds_nlos_field_.emplace_back(1.0, ds_nlos_.correlation_m, ls.sinusoids, seed_of(0x1055));
+    }
+  }
+}
+
+bool GnbEmulator::nlos_38901(std::size_t i, const Eigen::Vector3d& p_AinW, double d2d_m) const {
+  if (!channel_.los_state.enabled) return false;
+  for (const Blocker& b : channel_.los_state.blockers)
+    if (segment_hits_box(p_AinW, cells_[i].p_GinW, b)) return true;
+  return channel_.los_state.stochastic && !los_field_[i].los(p_AinW.x(), p_AinW.y(), d2d_m);
+}
+
+double GnbEmulator::excess_delay_s(std::size_t i, const Eigen::Vector3d& p_AinW) const {
+  return std::pow(10.0, excess_.mu_lg + excess_.sigma_lg * excess_field_[i].at(p_AinW.x(), p_AinW.y()));
+}
+
+double GnbEmulator::delay_spread_s(std::size_t i, const Eigen::Vector3d& p_AinW, bool nlos) const {
+  if (channel_.tdl.delay_spread_ns > 0.0) return 1e-9 * channel_.tdl.delay_spread_ns;
+  const radio::LogNormalStats& st = nlos ? ds_nlos_ : ds_los_;
+  const ShadowField& g = nlos ? ds_nlos_field_[i] : ds_los_field_[i];
+  return std::pow(10.0, st.mu_lg + st.sigma_lg * g.at(p_AinW.x(), p_AinW.y()));
 }
 
 int64_t GnbEmulator::epoch_period_ns() const { return static_cast<int64_t>(std::llround(1e9 / radio_.epoch_hz)); }
@@ -115,11 +187,19 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
       excess_s += 1e-9 * z.excess_delay_ns;
       extra_loss_db += z.extra_loss_db;
     }
+  // TR 38.901 world: a link blocked (the barn) or NLoS by its LoS-state field
+  // takes the environment's NLoS path loss and shadowing and a first-path
+  // excess delay (docs/radio.md, "A TR 38.901 world").
+  const bool nlos_w = nlos_38901(i, p_AinW, d2d_m);
+  if (nlos_w) {
+    nlos = true;
+    excess_s += excess_delay_s(i, p_AinW);
+  }
   const double sync_s = advance_sync(i, obs.stamp_ns, seed);
   const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s;
-  const double pl_db =
-      radio::path_loss_db(channel_.path_loss, d2d_m, cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
-  const double sf_db = channel_.shadowing ? shadow_[i].at(p_AinW.x(), p_AinW.y()) : 0.0;
+  const radio::PathLossModel pl_model = nlos_w ? radio::nlos_path_loss_model(channel_.environment) : channel_.path_loss;
+  const double pl_db = radio::path_loss_db(pl_model, d2d_m, cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
+  const double sf_db = channel_.shadowing ? (nlos_w ? shadow_nlos_[i] : shadow_[i]).at(p_AinW.x(), p_AinW.y()) : 0.0;
   radio::LinkBudget lb = radio_.link;
   lb.tx_power_dbm = cell.tx_power_dbm;
   lb.tx_antenna_gain_dbi = cell.antenna_gain_dbi;
@@ -139,24 +219,40 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   obs.truth.nlos = nlos;
 
   // Channel taps: the first path (LoS, or the first arrival in an NLoS zone)
-  // with a random carrier phase, then Rayleigh taps.
-  struct Tap {
-    std::complex<double> a;
-    double tau_s;
-  };
-  std::vector<Tap> taps;
-  taps.push_back({std::polar(std::sqrt(snr_re), uphase(rng)), tau1_s});
+  // with a random carrier phase, then Rayleigh taps; or (multipath.model:
+  // tdl) the TDL profile of the link's state, powers summing to the link
+  // budget's, delays τ_n·DS after the first path (TR 38.901 §7.7.2-3).
+  std::vector<ChannelTap>& taps = taps_;
+  taps.clear();
   double tap_power = 1.0;
-  for (const MultipathTap& t : channel_.taps) {
-    const double p = radio::db_to_linear(t.power_db);
-    tap_power += p;
-    const std::complex<double> g(n01(rng), n01(rng));
-    taps.push_back({std::sqrt(snr_re * p / 2.0) * g, tau1_s + 1e-9 * t.delay_ns});
+  if (channel_.multipath == MultipathModel::Tdl) {
+    const double ds_s = delay_spread_s(i, p_AinW, nlos);
+    for (const TdlTap& t : nlos ? tdl_nlos_ : tdl_los_) {
+      std::complex<double> a;
+      if (t.specular) {
+        a = std::polar(std::sqrt(snr_re * t.power), uphase(rng));
+      } else {
+        const double re = n01(rng);
+        const double im = n01(rng);
+        a = std::sqrt(snr_re * t.power / 2.0) * std::complex<double>(re, im);
+      }
+      taps.push_back({a, tau1_s + ds_s * t.delay_s});
+    }
+  } else {
+    taps.push_back({std::polar(std::sqrt(snr_re), uphase(rng)), tau1_s});
+    for (const MultipathTap& t : channel_.taps) {
+      const double p = radio::db_to_linear(t.power_db);
+      tap_power += p;
+      const std::complex<double> g(n01(rng), n01(rng));
+      taps.push_back({std::sqrt(snr_re * p / 2.0) * g, tau1_s + 1e-9 * t.delay_ns});
+    }
   }
 
-  // CSI-RS RSSI: signal (all taps) plus noise over the carrier, then the
-  // stated measurement noise.
-  const double rx_mw = radio::db_to_linear(link.rx_power_dbm) * tap_power + radio::db_to_linear(link.noise_power_dbm);
+  // CSI-RS RSSI: signal (all taps: their mean power, or with
+  // rssi_fast_fading this epoch's faded realisation averaged over the
+  // carrier) plus noise over the carrier, then the stated measurement noise.
+  const double signal = channel_.rssi_fast_fading ? band_power(taps, num) / snr_re : tap_power;
+  const double rx_mw = radio::db_to_linear(link.rx_power_dbm) * signal + radio::db_to_linear(link.noise_power_dbm);
   obs.rssi_dbm = radio::linear_to_db(rx_mw) + channel_.rssi_noise_db * n01(rng);
 
   if (channel_.mode == EmulationMode::Measurement) {
@@ -181,7 +277,7 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   }
   thread_local std::vector<std::complex<double>> h_k;  // index k - k_min
   h_k.assign(static_cast<std::size_t>(k_max - k_min) + 1, std::complex<double>(0.0, 0.0));
-  for (const Tap& t : taps) {
+  for (const ChannelTap& t : taps) {
     const std::complex<double> step = std::polar(1.0, dw * t.tau_s);
     std::complex<double> ph;
     for (int k = k_min; k <= k_max; ++k) {

@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "nr5g/common/config.hpp"
+#include "nr5g/gnb_emulator/los_model.hpp"
+#include "nr5g/gnb_emulator/tdl.hpp"
+#include "nr5g/radio/large_scale.hpp"
 #include "nr5g/radio/path_loss.hpp"
 
 namespace nr5g::gnb_emulator {
@@ -39,6 +42,36 @@ struct Outage {
   std::vector<uint32_t> gnb_ids;
 };
 
+/// The spatially consistent LoS / NLoS state per link of the TR 38.901 world
+/// (docs/radio.md, "A TR 38.901 world"). An NLoS link takes the environment's
+/// NLoS path loss and shadowing and a first-path excess delay.
+struct LosStateConfig {
+  bool enabled = false;
+  bool stochastic = true;         // Pr_LoS of Table 7.4.2-1; false: LoS unless a blocker cuts the ray
+  double correlation_m = 0.0;     // <= 0: Table 7.6.3.1-2 (RMa 60 m, UMa 50 m)
+  int sinusoids = 64;             // of every spatially consistent field below
+  double barn_height_m = 0.0;     // > 0: the world's barn (world.barn_x_m, barn_y_m) is a blocker
+  std::vector<Blocker> blockers;  // the barn (when on) and channel.los_state.blockers
+  // NLoS first-path excess delay: log10(Δτ/1 s) ~ N(mu, sigma), spatially
+  // correlated. Defaults (mu >= 0, sigma < 0, correlation <= 0): the NLoS lgDS
+  // of Table 7.5-6 and its DS correlation distance.
+  double excess_lg_mu = 0.0;
+  double excess_lg_sigma = -1.0;
+  double excess_correlation_m = 0.0;
+};
+
+enum class MultipathModel {
+  Taps,  // the hand-written multipath.taps list
+  Tdl,   // TR 38.901 §7.7.2 TDL profiles scaled to the delay spread
+};
+
+struct TdlConfig {
+  TdlProfile los_profile = TdlProfile::D;   // LoS links: TDL-D or TDL-E
+  TdlProfile nlos_profile = TdlProfile::A;  // NLoS links: TDL-A, B or C
+  double delay_spread_ns = 0.0;             // <= 0: drawn per link from lgDS (Table 7.5-6), spatially consistent
+  double k_factor_db = -100.0;              // <= -50: the profile's K1 (TDL-D 13.3 dB, TDL-E 22 dB)
+};
+
 struct ChannelConfig {
   EmulationMode mode = EmulationMode::Waveform;
   uint64_t seed = 1;
@@ -55,6 +88,12 @@ struct ChannelConfig {
   std::vector<NlosZone> nlos_zones;
   std::vector<Outage> outages;
   double rssi_noise_db = 0.0;  // Gaussian RSSI measurement noise (stated per scenario)
+  // TR 38.901 world (all off by default).
+  radio::Environment environment = radio::Environment::Rma;  // statistics of the tables
+  LosStateConfig los_state;
+  MultipathModel multipath = MultipathModel::Taps;
+  TdlConfig tdl;
+  bool rssi_fast_fading = false;  // RSSI from the epoch's faded taps, not their mean power
 };
 
 /// Reads `channel:` from the scenario root and calls check_unknown() on it.

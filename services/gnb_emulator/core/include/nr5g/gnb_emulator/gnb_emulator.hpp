@@ -8,8 +8,15 @@
 // budget (path loss, shadowing, NLoS loss); taps p > 1 Rayleigh with the
 // configured relative power and excess delay. f_k = k·Δf, k the subcarrier
 // index in the PRS allocation (the carrier phase is absorbed in a_p).
+//
+// The TR 38.901 world (channel.los_state, multipath.model: tdl,
+// rssi_fast_fading; docs/radio.md): a spatially consistent LoS / NLoS state
+// per link (Table 7.4.2-1, §7.6.3.3) and geometric blockers (the barn); NLoS
+// links take the NLoS path loss and shadowing and a first-path excess delay;
+// the taps a TDL profile (§7.7.2) scaled to the link's delay spread.
 #pragma once
 
+#include <complex>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -24,6 +31,13 @@
 #include "nr5g/radio/observation.hpp"
 
 namespace nr5g::gnb_emulator {
+
+/// One path of the channel of an observation: complex amplitude (√SNR per RE
+/// units) and absolute delay (s).
+struct ChannelTap {
+  std::complex<double> a;
+  double tau_s = 0.0;
+};
 
 class GnbEmulator {
  public:
@@ -47,10 +61,18 @@ class GnbEmulator {
   const ChannelConfig& channel() const { return channel_; }
   /// Current synchronisation error of a cell (s), for tests and results.
   double sync_error_s(std::size_t cell_index) const;
+  /// The taps drawn by the last observe() (tests: the realised profile).
+  const std::vector<ChannelTap>& last_taps() const { return taps_; }
 
  private:
   const std::vector<radio::PrsRe>& reference(std::size_t cell_index, uint32_t slot);
   double advance_sync(std::size_t cell_index, int64_t stamp_ns, uint64_t epoch_seed);
+  /// TR 38.901 world: NLoS by a blocker or by the link's LoS-state field.
+  bool nlos_38901(std::size_t cell_index, const Eigen::Vector3d& p_AinW, double d2d_m) const;
+  /// The NLoS first-path excess delay of the link at p (s), spatially consistent.
+  double excess_delay_s(std::size_t cell_index, const Eigen::Vector3d& p_AinW) const;
+  /// The TDL delay spread of the link at p (s): fixed or from its lgDS field.
+  double delay_spread_s(std::size_t cell_index, const Eigen::Vector3d& p_AinW, bool nlos) const;
 
   radio::RadioConfig radio_;
   std::vector<radio::CellConfig> cells_;
@@ -60,6 +82,12 @@ class GnbEmulator {
   std::vector<double> sync_static_s_, sync_drift_s_;
   std::vector<int64_t> sync_last_ns_;
   std::map<std::pair<std::size_t, uint32_t>, std::vector<radio::PrsRe>> refs_;
+  std::vector<ChannelTap> taps_;
+  // TR 38.901 world, per cell (empty when off).
+  std::vector<LosStateField> los_field_;
+  std::vector<ShadowField> shadow_nlos_, excess_field_, ds_los_field_, ds_nlos_field_;
+  radio::LogNormalStats excess_, ds_los_, ds_nlos_;
+  std::vector<TdlTap> tdl_los_, tdl_nlos_;  // scaled to DS = 1 s
 };
 
 }  // namespace nr5g::gnb_emulator
