@@ -7,5 +7,6 @@ add_executable(gnb_emulator_tests
   epoch_scheduler_test.cpp)
 target_link_libraries(gnb_emulator_tests PRIVATE
   nr5g::gnb_emulator_core nr5g::radio nr5g_test_support GTest::gtest_main nr5g_warnings)
-target_compile_definitions(gnb_emulator_tests PRIVATE NR5G_SCENARIO_DIR="${NR5G_SOURCE_DIR}/config/scenarios")
+target_compile_definitions(gnb_emulator_tests PRIVATE NR5G_SCENARIO_DIR="${NR5G_SOURCE_DIR}/config/scenarios"
+  NR5G_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(gnb_emulator_tests DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,7 @@
 #include <complex>
 #include <vector>
 
+#include "nr5g/common/scenario.hpp"
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/gnb_emulator/los_model.hpp"
 #include "nr5g/gnb_emulator/tdl.hpp"
@@ -328,4 +329,25 @@ TEST(Channel38901, ConfigErrorsNameTheKey) {
   EXPECT_NE(
       error_of("channel: {los_state: {excess_delay: {lg_sigma: 9}}}").find("channel.los_state.excess_delay.lg_sigma"),
       std::string::npos);
+}
+
+TEST(Channel38901, OverlayScenarioDrivesThroughTheBarn) {
+  // The test overlay (field_fr1 in the RMa world) in waveform mode along a
+  // line through the barn: inside it every link is NLoS; the REs are there.
+  const config::Node root = load_scenario(NR5G_TEST_DIR "/rma_38901_fr1.yaml", "default").root;
+  const radio::RadioConfig radio = radio::parse_radio(root);
+  GnbEmulator emu(radio, radio::parse_cells(root, radio), parse_channel(root));
+  int nlos = 0, total = 0;
+  for (int e = 0; e < 60; ++e) {
+    const Eigen::Vector3d p(-30.0 + e, 0.0, 1.0);
+    for (const auto& o : emu.epoch(e, e * emu.epoch_period_ns(), p)) {
+      EXPECT_EQ(o.res.size(), 1584u);
+      EXPECT_TRUE(std::isfinite(o.rssi_dbm));
+      if (std::abs(p.x()) <= 6.0) EXPECT_TRUE(o.truth.nlos) << "gNB " << o.gnb_id << " at x " << p.x();
+      nlos += o.truth.nlos ? 1 : 0;
+      ++total;
+    }
+  }
+  EXPECT_EQ(total, 300);
+  EXPECT_GT(nlos, 13 * 5);  // at least the 13 epochs inside the barn
 }
