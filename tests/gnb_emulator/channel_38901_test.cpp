@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <vector>
 
 #include "nr5g/common/scenario.hpp"
@@ -71,6 +72,8 @@ TEST(Channel38901, LosFractionFollowsTable7421) {
   for (std::size_t j = 0; j < d2d.size(); ++j) {
     const double p = radio::rma_los_probability(d2d[j]);
     const double band = 4.0 * std::sqrt(p * (1 - p) / n) + 0.01;
+    std::printf("  LoS fraction at d2D %6.0f m: %.4f (Pr_LoS %.4f, band ±%.4f)\n", d2d[j],
+                static_cast<double>(los[j]) / n, p, band);
     EXPECT_NEAR(static_cast<double>(los[j]) / n, p, band) << "d2D " << d2d[j];
   }
 }
@@ -101,6 +104,8 @@ TEST(Channel38901, LosStateCorrelationFollowsDistance) {
     const double ma = sa[j] / n, mb = sb[j] / n;
     const double corr = (sab[j] / n - ma * mb) / std::sqrt((saa[j] / n - ma * ma) * (sbb[j] / n - mb * mb));
     const double expected = 2.0 / M_PI * std::asin(std::exp(-sep[j] / 60.0));
+    std::printf("  LoS-state correlation at %5.1f m: %.3f (model %.3f, band ±%.3f)\n", sep[j], corr, expected,
+                4.0 / std::sqrt(n) + 0.02);
     EXPECT_NEAR(corr, expected, 4.0 / std::sqrt(n) + 0.02) << "separation " << sep[j];
   }
 }
@@ -156,6 +161,7 @@ TEST(Channel38901, NlosExcessDelayIsLogNormalWithTable756Stats) {
     s2 += lg * lg;
   }
   const double mean = s1 / n, sd = std::sqrt(s2 / n - mean * mean);
+  std::printf("  NLoS excess lg: mean %.4f (−7.43), σ %.4f (0.48)\n", mean, sd);
   EXPECT_NEAR(mean, -7.43, 4 * 0.48 / std::sqrt(n) + 0.01);
   EXPECT_NEAR(sd, 0.48, 4 * 0.48 / std::sqrt(2.0 * n) + 0.01);
 }
@@ -218,6 +224,8 @@ TEST(Channel38901, TdlRealisedDelaySpreadIsTheConfiguredOne) {
     for (double m : mean_power) total += m;
     // Rayleigh tap powers are exponential: the mean of n has relative σ 1/sqrt(n).
     EXPECT_NEAR(total / snr, 1.0, 4.0 / std::sqrt(n)) << profile;
+    std::printf("  %s: mean power %.4f of the link budget, rms DS of the mean profile %.2f ns (80)\n", profile,
+                total / snr, 1e9 * rms_delay_spread_s(delay, mean_power));
     EXPECT_NEAR(rms_delay_spread_s(delay, mean_power), 80e-9, 0.05 * 80e-9) << profile;
     EXPECT_EQ(mean_power.size(), nlos ? 23u : 14u);
   }
@@ -289,6 +297,8 @@ TEST(Channel38901, FastFadedRssiHasTheRayleighAndRiceanMoments) {
     const auto [m_model, v_model] = band_power_moments(scaled_tdl(nlos ? TdlProfile::A : TdlProfile::D, 30e-9),
                                                        w.radio.numerology.scs_hz(), w.radio.numerology.n_subcarriers());
     // Bands: the mean's σ is sqrt(var/n); the variance's ~ var·sqrt(2/n)·(kurtosis slack 2).
+    std::printf("  %s faded RSSI / mean: mean %.4f (model %.4f), variance %.4f (model %.4f)\n", profile, mean, m_model,
+                var, v_model);
     EXPECT_NEAR(mean, m_model, 4.0 * std::sqrt(v_model / n)) << profile;
     EXPECT_NEAR(var, v_model, 4.0 * 2.0 * v_model * std::sqrt(2.0 / n)) << profile;
     if (!nlos) {

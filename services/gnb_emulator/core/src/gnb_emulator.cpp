@@ -26,6 +26,38 @@ bool applies(const std::vector<uint32_t>& ids, uint32_t id) {
   return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+// H(k) += Σ_{j<M} a_j e^{jk·dw·τ_j} for k = k_min..k_max by a phasor recursion
+// per tap (re-anchored every 64 subcarriers, so the rounding stays ~1e-15),
+// the complex products in real arithmetic (the same operations as
+// std::complex's, without its NaN-recovery branch), M independent chains.
+template <int M>
+void accumulate_taps(const ChannelTap* taps, double dw, int k_min, int k_max, std::complex<double>* h) {
+  double sr[M], si[M], ar[M], ai[M], pr[M], pi[M];
+  for (int j = 0; j < M; ++j) {
+    sr[j] = std::cos(dw * taps[j].tau_s);
+    si[j] = std::sin(dw * taps[j].tau_s);
+    ar[j] = taps[j].a.real();
+    ai[j] = taps[j].a.imag();
+    pr[j] = pi[j] = 0.0;
+  }
+  for (int k = k_min; k <= k_max; ++k, ++h) {
+    if ((k - k_min) % 64 == 0)
+      for (int j = 0; j < M; ++j) {
+        pr[j] = std::cos(dw * k * taps[j].tau_s);
+        pi[j] = std::sin(dw * k * taps[j].tau_s);
+      }
+    double hr = h->real(), hi = h->imag();
+    for (int j = 0; j < M; ++j) {
+      hr += ar[j] * pr[j] - ai[j] * pi[j];
+      hi += ar[j] * pi[j] + ai[j] * pr[j];
+      const double nr = pr[j] * sr[j] - pi[j] * si[j];
+      pi[j] = pr[j] * si[j] + pi[j] * sr[j];
+      pr[j] = nr;
+    }
+    *h = std::complex<double>(hr, hi);
+  }
+}
+
 // Band average over the K subcarriers k = 0..K−1 of the carrier of
 // |H(k)|² = |Σ_p a_p e^{−j2πkΔf τ_p}|²: Σ_p |a_p|² + 2·Re Σ_{p<q} a_p a_q* D(τ_p − τ_q)
 // with D(Δ) = (1/K) Σ_k e^{−j2πkΔfΔ} = e^{−jπ(K−1)ΔfΔ}·sin(πKΔfΔ)/(K sin(πΔfΔ)).
@@ -277,14 +309,14 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   }
   thread_local std::vector<std::complex<double>> h_k;  // index k - k_min
   h_k.assign(static_cast<std::size_t>(k_max - k_min) + 1, std::complex<double>(0.0, 0.0));
-  for (const ChannelTap& t : taps) {
-    const std::complex<double> step = std::polar(1.0, dw * t.tau_s);
-    std::complex<double> ph;
-    for (int k = k_min; k <= k_max; ++k) {
-      if ((k - k_min) % 64 == 0) ph = std::polar(1.0, dw * k * t.tau_s);
-      h_k[static_cast<std::size_t>(k - k_min)] += t.a * ph;
-      ph *= step;
-    }
+  // M taps at a time (independent phasor chains; the per-tap recursion is
+  // latency-bound), each H(k) summed in tap order as before.
+  for (std::size_t t = 0; t < taps.size(); t += 4) {
+    const std::size_t m = std::min<std::size_t>(4, taps.size() - t);
+    if (m == 4) accumulate_taps<4>(&taps[t], dw, k_min, k_max, h_k.data());
+    if (m == 3) accumulate_taps<3>(&taps[t], dw, k_min, k_max, h_k.data());
+    if (m == 2) accumulate_taps<2>(&taps[t], dw, k_min, k_max, h_k.data());
+    if (m == 1) accumulate_taps<1>(&taps[t], dw, k_min, k_max, h_k.data());
   }
   // Unit-variance complex noise per RE; Boost's ziggurat normal is several
   // times faster than std::normal_distribution's polar method here, where
