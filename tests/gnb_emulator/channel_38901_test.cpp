@@ -353,7 +353,9 @@ TEST(Channel38901, OverlayScenarioDrivesThroughTheBarn) {
     for (const auto& o : emu.epoch(e, e * emu.epoch_period_ns(), p)) {
       EXPECT_EQ(o.res.size(), 1584u);
       EXPECT_TRUE(std::isfinite(o.rssi_dbm));
-      if (std::abs(p.x()) <= 6.0) EXPECT_TRUE(o.truth.nlos) << "gNB " << o.gnb_id << " at x " << p.x();
+      if (std::abs(p.x()) <= 6.0) {
+        EXPECT_TRUE(o.truth.nlos) << "gNB " << o.gnb_id << " at x " << p.x();
+      }
       nlos += o.truth.nlos ? 1 : 0;
       ++total;
     }
