@@ -229,8 +229,9 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   }
   const double sync_s = advance_sync(i, obs.stamp_ns, seed);
   const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s;
-  const radio::PathLossModel pl_model = nlos_w ? radio::nlos_path_loss_model(channel_.environment) : channel_.path_loss;
-  const double pl_db = radio::path_loss_db(pl_model, d2d_m, cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
+  const double pl_db =
+      radio::path_loss_db(nlos_w ? radio::nlos_path_loss_model(channel_.environment) : channel_.path_loss, d2d_m,
+                          cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
   const double sf_db = channel_.shadowing ? (nlos_w ? shadow_nlos_[i] : shadow_[i]).at(p_AinW.x(), p_AinW.y()) : 0.0;
   radio::LinkBudget lb = radio_.link;
   lb.tx_power_dbm = cell.tx_power_dbm;
