@@ -194,6 +194,48 @@ TEST(Tdl, ScaledProfilesHaveTheDelaySpreadAndK) {
               22.0, 1e-9);
 }
 
+TEST(Tdl, ChannelKFactorSetsTheSpecularShareAndKeepsTheDelaySpread) {
+  // The rms DS kept is the input profile's (TDL-D's table: 0.994·DS).
+  const auto in = scaled_tdl(TdlProfile::D, 50e-9);
+  std::vector<double> d0, w0;
+  for (const auto& t : in) {
+    d0.push_back(t.delay_s);
+    w0.push_back(t.power);
+  }
+  const auto taps = with_channel_k_factor(in, 7.0);
+  std::vector<double> d, w;
+  double rayleigh = 0;
+  for (const auto& t : taps) {
+    d.push_back(t.delay_s);
+    w.push_back(t.power);
+    if (!t.specular) rayleigh += t.power;
+  }
+  EXPECT_NEAR(10 * std::log10(taps[0].power / rayleigh), 7.0, 1e-9);
+  EXPECT_NEAR(taps[0].power + rayleigh, 1.0, 1e-12);
+  EXPECT_NEAR(rms_delay_spread_s(d, w), rms_delay_spread_s(d0, w0), 1e-15);
+}
+
+TEST(Channel38901, TableKFactorIsNormalWithTable756Stats) {
+  // The specular tap's power is deterministic (only its phase is random): per
+  // world, |a_0|²/SNR = K/(1 + K). Over worlds K_dB ~ N(7, 4²) (RMa LoS).
+  const World w = world("channel: {mode: measurement, multipath: {model: tdl, tdl: {k_factor_from_table: true}}}");
+  const int n = 2000;
+  double s1 = 0, s2 = 0;
+  for (int s = 0; s < n; ++s) {
+    GnbEmulator emu = w.make(900 + static_cast<uint64_t>(s));
+    const auto o = emu.observe(2, 0, 0, {20, 30, 1});
+    ASSERT_TRUE(o && !o->truth.nlos);
+    const double ps = std::norm(emu.last_taps().front().a) / radio::db_to_linear(o->truth.snr_re_db);
+    const double k_db = 10 * std::log10(ps / (1 - ps));
+    s1 += k_db;
+    s2 += k_db * k_db;
+  }
+  const double mean = s1 / n, sd = std::sqrt(s2 / n - mean * mean);
+  std::printf("  table K: mean %.3f dB (7), σ %.3f dB (4)\n", mean, sd);
+  EXPECT_NEAR(mean, 7.0, 4 * 4.0 / std::sqrt(n) + 0.1);
+  EXPECT_NEAR(sd, 4.0, 4 * 4.0 / std::sqrt(2.0 * n) + 0.1);
+}
+
 TEST(Channel38901, TdlRealisedDelaySpreadIsTheConfiguredOne) {
   // The emulator's drawn taps: the rms DS of their mean powers (over epochs)
   // is the configured DS; their mean total power the link budget's.

@@ -69,6 +69,7 @@ void parse_multipath(const config::Node& mp, ChannelConfig& out) {
              out.tdl.nlos_profile);
   out.tdl.delay_spread_ns = t.number("delay_spread_ns", 0.0, 5000.0, out.tdl.delay_spread_ns, "ns");
   out.tdl.k_factor_db = t.number("k_factor_db", -100.0, 40.0, out.tdl.k_factor_db, "dB");
+  out.tdl.k_factor_from_table = t.flag("k_factor_from_table", out.tdl.k_factor_from_table);
 }
 
 }  // namespace

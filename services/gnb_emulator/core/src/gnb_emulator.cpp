@@ -111,6 +111,7 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
   if (ls.excess_correlation_m > 0.0) excess_.correlation_m = ls.excess_correlation_m;
   ds_los_ = radio::delay_spread_stats(env, true, fc);
   ds_nlos_ = radio::delay_spread_stats(env, false, fc);
+  k_stats_ = radio::k_factor_stats(env);
   const bool tdl = channel_.multipath == MultipathModel::Tdl;
   if (tdl) {
     tdl_los_ = scaled_tdl(channel_.tdl.los_profile, 1.0, channel_.tdl.k_factor_db);
@@ -132,6 +133,8 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
       ds_los_field_.emplace_back(1.0, ds_los_.correlation_m, ls.sinusoids, seed_of(0x1054));
       ds_nlos_field_.emplace_back(1.0, ds_nlos_.correlation_m, ls.sinusoids, seed_of(0x1055));
     }
+    if (tdl && channel_.tdl.k_factor_from_table)
+      k_field_.emplace_back(k_stats_.sigma_db, k_stats_.correlation_m, ls.sinusoids, seed_of(0x1056));
   }
 }
 
@@ -260,7 +263,12 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   double tap_power = 1.0;
   if (channel_.multipath == MultipathModel::Tdl) {
     const double ds_s = delay_spread_s(i, p_AinW, nlos);
-    for (const TdlTap& t : nlos ? tdl_nlos_ : tdl_los_) {
+    const std::vector<TdlTap>* profile = nlos ? &tdl_nlos_ : &tdl_los_;
+    if (!nlos && channel_.tdl.k_factor_from_table) {
+      tdl_k_ = with_channel_k_factor(tdl_los_, k_stats_.mu_db + k_field_[i].at(p_AinW.x(), p_AinW.y()));
+      profile = &tdl_k_;
+    }
+    for (const TdlTap& t : *profile) {
       std::complex<double> a;
       if (t.specular) {
         a = std::polar(std::sqrt(snr_re * t.power), uphase(rng));

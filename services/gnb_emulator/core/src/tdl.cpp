@@ -111,6 +111,26 @@ double rms_delay_spread_s(const std::vector<double>& delays_s, const std::vector
   return std::sqrt(std::max(0.0, m2 / p - m1 * m1));
 }
 
+std::vector<TdlTap> with_channel_k_factor(const std::vector<TdlTap>& taps, double k_db) {
+  std::vector<double> d, w;
+  double rayleigh = 0.0;
+  for (const TdlTap& t : taps) {
+    d.push_back(t.delay_s);
+    w.push_back(t.power);
+    if (!t.specular) rayleigh += t.power;
+  }
+  const double ds = rms_delay_spread_s(d, w);
+  const double k = std::pow(10.0, k_db / 10.0);
+  std::vector<TdlTap> out = taps;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].power = out[i].specular ? k / (1.0 + k) : taps[i].power / rayleigh / (1.0 + k);
+    w[i] = out[i].power;
+  }
+  const double scale = ds / rms_delay_spread_s(d, w);
+  for (TdlTap& t : out) t.delay_s *= scale;
+  return out;
+}
+
 std::vector<TdlTap> scaled_tdl(TdlProfile p, double ds_s, double k_factor_db) {
   const std::vector<Row>& r = rows(p);
   std::vector<TdlTap> taps;

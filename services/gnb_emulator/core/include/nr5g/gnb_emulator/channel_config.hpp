@@ -70,6 +70,7 @@ struct TdlConfig {
   TdlProfile nlos_profile = TdlProfile::A;  // NLoS links: TDL-A, B or C
   double delay_spread_ns = 0.0;             // <= 0: drawn per link from lgDS (Table 7.5-6), spatially consistent
   double k_factor_db = -100.0;              // <= -50: the profile's K1 (TDL-D 13.3 dB, TDL-E 22 dB)
+  bool k_factor_from_table = false;         // the channel K per link from Table 7.5-6, spatially consistent
 };
 
 struct ChannelConfig {

@@ -85,9 +85,10 @@ class GnbEmulator {
   std::vector<ChannelTap> taps_;
   // TR 38.901 world, per cell (empty when off).
   std::vector<LosStateField> los_field_;
-  std::vector<ShadowField> shadow_nlos_, excess_field_, ds_los_field_, ds_nlos_field_;
+  std::vector<ShadowField> shadow_nlos_, excess_field_, ds_los_field_, ds_nlos_field_, k_field_;
   radio::LogNormalStats excess_, ds_los_, ds_nlos_;
-  std::vector<TdlTap> tdl_los_, tdl_nlos_;  // scaled to DS = 1 s
+  radio::KFactorStats k_stats_;
+  std::vector<TdlTap> tdl_los_, tdl_nlos_, tdl_k_;  // scaled to DS = 1 s; tdl_k_: the link's K
 };
 
 }  // namespace nr5g::gnb_emulator

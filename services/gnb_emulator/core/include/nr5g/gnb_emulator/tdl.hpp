@@ -32,6 +32,12 @@ struct TdlTap {
 /// spread is still ds_s (§7.7.6 keeps the DS when it scales K).
 std::vector<TdlTap> scaled_tdl(TdlProfile p, double ds_s, double k_factor_db = -100.0);
 
+/// A LoS profile (from scaled_tdl, any DS) with the Ricean K-factor of the
+/// whole channel set to k_db - the K of TR 38.901 Table 7.5-6: the specular
+/// tap carries K/(1 + K) of the power, the Rayleigh taps keep their relative
+/// powers in the rest - and the delays rescaled to keep the rms delay spread.
+std::vector<TdlTap> with_channel_k_factor(const std::vector<TdlTap>& taps, double k_db);
+
 /// Power-weighted rms delay spread of taps (delays s, powers any scale).
 double rms_delay_spread_s(const std::vector<double>& delays_s, const std::vector<double>& powers);
 
