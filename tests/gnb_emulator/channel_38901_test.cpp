@@ -405,3 +405,41 @@ TEST(Channel38901, OverlayScenarioDrivesThroughTheBarn) {
   EXPECT_EQ(total, 300);
   EXPECT_GT(nlos, 13 * 5);  // at least the 13 epochs inside the barn
 }
+
+TEST(Channel38901, BarnDiffractsWhenAsked) {
+  // ITU-R P.526-15 eq. 31: J(0) = 6.03 dB, J(1) = 13.93 dB, 0 below −0.78.
+  EXPECT_NEAR(knife_edge_loss_db(0.0), 6.9 + 20 * std::log10(std::sqrt(1.01) - 0.1), 1e-12);
+  EXPECT_NEAR(knife_edge_loss_db(1.0), 13.93, 0.01);
+  EXPECT_DOUBLE_EQ(knife_edge_loss_db(-1.0), 0.0);
+  // West of the barn towards gNB 3 (1000, 0, 25): the roof edge at x = −6,
+  // 14.0 m from the antenna, obstructs h = 6 − (1 + 24·14/1020) = 4.671 m; the
+  // sides (8 m off the ray) obstruct more, so the roof is the path.
+  const Eigen::Vector3d a(-20, 0, 1), b(1000, 0, 25);
+  const Blocker barn{-6, 6, -8, 8, -1e4, 6};
+  const double lambda = 299792458.0 / 3.5e9, t = 14.0 / 1020.0, l = (b - a).norm();
+  const double h = 6.0 - (1.0 + 24.0 * t), d1 = t * l, d2 = (1 - t) * l;
+  const double v = h * std::sqrt(2 * (d1 + d2) / (lambda * d1 * d2));
+  const Diffraction d = knife_edge(a, b, barn, lambda);
+  EXPECT_NEAR(d.loss_db, knife_edge_loss_db(v), 1e-9);
+  EXPECT_NEAR(d.excess_m, std::hypot(d1, h) + std::hypot(d2, h) - d1 - d2, 1e-9);
+  std::printf("  barn roof: v %.3f, loss %.2f dB, excess %.3f m\n", v, d.loss_db, d.excess_m);
+  // A corner clipped by the ray: the side is the better path.
+  const Eigen::Vector3d a2(-20, 7.5, 1), b2(1000, 7.5, 25);
+  const double side_v = 0.5 * std::sqrt(2 * (d1 + d2) / (lambda * d1 * d2));
+  EXPECT_NEAR(knife_edge(a2, b2, barn, lambda).loss_db, knife_edge_loss_db(side_v), 0.01);
+  // In the emulator: NLoS in the truth, the LoS path loss plus J, the excess
+  // path as delay; inside the barn the statistical NLoS as before.
+  const World w =
+      world("channel: {los_state: {enabled: true, stochastic: false, barn_height_m: 6, blockers_diffract: true}}");
+  GnbEmulator emu = w.make(1);
+  const auto o = emu.observe(2, 0, 0, a);
+  ASSERT_TRUE(o);
+  EXPECT_TRUE(o->truth.nlos);
+  EXPECT_NEAR(o->truth.path_loss_db, radio::uma_los_eq13_db(l, 3.5e9), 1e-9);  // paper_fr1's LoS model
+  EXPECT_NEAR(o->truth.toa_s - o->truth.sync_error_s - l / 299792458.0, d.excess_m / 299792458.0, 1e-15);
+  const double snr_los = emu.observe(2, 0, 0, {-20, 30, 1})->truth.snr_re_db;  // clear, nearly the same range
+  EXPECT_NEAR(snr_los - o->truth.snr_re_db, d.loss_db, 0.05);
+  const auto inside = emu.observe(2, 0, 0, {0, 0, 1});
+  EXPECT_TRUE(inside->truth.nlos);
+  EXPECT_GT(inside->truth.path_loss_db, radio::uma_los_eq13_db(inside->truth.range_m, 3.5e9) + 20.0);  // RMa NLoS
+}

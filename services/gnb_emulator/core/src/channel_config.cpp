@@ -53,6 +53,7 @@ void parse_los_state(const config::Node& root, const config::Node& c, ChannelCon
       l.blockers.push_back({x[0], x[1], y[0], y[1], -1e4, b.number("height_m", 0.1, 1000.0, "m")});
       b.check_unknown();
     }
+  l.blockers_diffract = n.flag("blockers_diffract", l.blockers_diffract);
   const config::Node e = n.child_or_empty("excess_delay");
   l.excess_lg_mu = e.number("lg_mu", -12.0, 0.0, l.excess_lg_mu, "log10(s)");
   l.excess_lg_sigma = e.number("lg_sigma", -1.0, 3.0, l.excess_lg_sigma, "log10(s)");

@@ -138,11 +138,28 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
   }
 }
 
-bool GnbEmulator::nlos_38901(std::size_t i, const Eigen::Vector3d& p_AinW, double d2d_m) const {
-  if (!channel_.los_state.enabled) return false;
-  for (const Blocker& b : channel_.los_state.blockers)
-    if (segment_hits_box(p_AinW, cells_[i].p_GinW, b)) return true;
-  return channel_.los_state.stochastic && !los_field_[i].los(p_AinW.x(), p_AinW.y(), d2d_m);
+GnbEmulator::LinkState GnbEmulator::state_38901(std::size_t i, const Eigen::Vector3d& p_AinW, double d2d_m) const {
+  LinkState st;
+  if (!channel_.los_state.enabled) return st;
+  if (channel_.los_state.stochastic && !los_field_[i].los(p_AinW.x(), p_AinW.y(), d2d_m)) {
+    st.nlos = true;
+    return st;
+  }
+  const double wavelength_m = radio::kSpeedOfLight_mps / radio_.numerology.carrier_hz;
+  for (const Blocker& b : channel_.los_state.blockers) {
+    if (!segment_hits_box(p_AinW, cells_[i].p_GinW, b)) continue;
+    const bool inside = segment_hits_box(p_AinW, p_AinW, b);
+    if (!channel_.los_state.blockers_diffract || inside) {
+      st = LinkState{};
+      st.nlos = true;
+      return st;
+    }
+    const Diffraction d = knife_edge(p_AinW, cells_[i].p_GinW, b, wavelength_m);
+    st.diffracted = true;
+    st.loss_db += d.loss_db;  // several blockers: losses and excesses add
+    st.excess_m += d.excess_m;
+  }
+  return st;
 }
 
 double GnbEmulator::excess_delay_s(std::size_t i, const Eigen::Vector3d& p_AinW) const {
@@ -225,11 +242,19 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   // TR 38.901 world: a link blocked (the barn) or NLoS by its LoS-state field
   // takes the environment's NLoS path loss and shadowing and a first-path
   // excess delay (docs/radio.md, "A TR 38.901 world").
-  const bool nlos_w = nlos_38901(i, p_AinW, d2d_m);
+  const bool zone_nlos = nlos;
+  const LinkState state = state_38901(i, p_AinW, d2d_m);
+  const bool nlos_w = state.nlos;
   if (nlos_w) {
     nlos = true;
     excess_s += excess_delay_s(i, p_AinW);
   }
+  if (state.diffracted) {  // the direct path is blocked: NLoS in the truth, LoS statistics
+    nlos = true;
+    excess_s += state.excess_m / radio::kSpeedOfLight_mps;
+    extra_loss_db += state.loss_db;
+  }
+  const bool nlos_taps = zone_nlos || nlos_w;  // the taps' profile: a diffracted link keeps LoS's
   const double sync_s = advance_sync(i, obs.stamp_ns, seed);
   const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s;
   const double pl_db =
@@ -262,9 +287,9 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   taps.clear();
   double tap_power = 1.0;
   if (channel_.multipath == MultipathModel::Tdl) {
-    const double ds_s = delay_spread_s(i, p_AinW, nlos);
-    const std::vector<TdlTap>* profile = nlos ? &tdl_nlos_ : &tdl_los_;
-    if (!nlos && channel_.tdl.k_factor_from_table) {
+    const double ds_s = delay_spread_s(i, p_AinW, nlos_taps);
+    const std::vector<TdlTap>* profile = nlos_taps ? &tdl_nlos_ : &tdl_los_;
+    if (!nlos_taps && channel_.tdl.k_factor_from_table) {
       tdl_k_ = with_channel_k_factor(tdl_los_, k_stats_.mu_db + k_field_[i].at(p_AinW.x(), p_AinW.y()));
       profile = &tdl_k_;
     }

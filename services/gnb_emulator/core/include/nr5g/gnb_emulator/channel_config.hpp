@@ -52,6 +52,10 @@ struct LosStateConfig {
   int sinusoids = 64;             // of every spatially consistent field below
   double barn_height_m = 0.0;     // > 0: the world's barn (world.barn_x_m, barn_y_m) is a blocker
   std::vector<Blocker> blockers;  // the barn (when on) and channel.los_state.blockers
+  // true: a blocked link with the antenna outside the blocker (and LoS by its
+  // field) keeps the LoS statistics and takes the knife-edge diffraction loss
+  // and excess path of the blocker's least-loss edge instead (ITU-R P.526).
+  bool blockers_diffract = false;
   // NLoS first-path excess delay: log10(Δτ/1 s) ~ N(mu, sigma), spatially
   // correlated. Defaults (mu >= 0, sigma < 0, correlation <= 0): the NLoS lgDS
   // of Table 7.5-6 and its DS correlation distance.

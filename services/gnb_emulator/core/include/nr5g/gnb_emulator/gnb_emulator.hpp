@@ -67,8 +67,15 @@ class GnbEmulator {
  private:
   const std::vector<radio::PrsRe>& reference(std::size_t cell_index, uint32_t slot);
   double advance_sync(std::size_t cell_index, int64_t stamp_ns, uint64_t epoch_seed);
-  /// TR 38.901 world: NLoS by a blocker or by the link's LoS-state field.
-  bool nlos_38901(std::size_t cell_index, const Eigen::Vector3d& p_AinW, double d2d_m) const;
+  /// TR 38.901 world: the link's state. nlos: NLoS with its statistics (by
+  /// the LoS-state field, or a blocker); diffracted: blocked, but the
+  /// blockers diffract (loss and excess path of the knife edges).
+  struct LinkState {
+    bool nlos = false;
+    bool diffracted = false;
+    double loss_db = 0.0, excess_m = 0.0;
+  };
+  LinkState state_38901(std::size_t cell_index, const Eigen::Vector3d& p_AinW, double d2d_m) const;
   /// The NLoS first-path excess delay of the link at p (s), spatially consistent.
   double excess_delay_s(std::size_t cell_index, const Eigen::Vector3d& p_AinW) const;
   /// The TDL delay spread of the link at p (s): fixed or from its lgDS field.

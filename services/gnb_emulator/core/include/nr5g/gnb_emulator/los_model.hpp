@@ -25,6 +25,22 @@ struct Blocker {
 /// inside it: an antenna inside the barn is NLoS to every gNB).
 bool segment_hits_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Blocker& box);
 
+/// ITU-R P.526-15 eq. 31, the single knife-edge loss J(v) in dB for the
+/// Fresnel-Kirchhoff parameter v (0 for v <= −0.78).
+double knife_edge_loss_db(double v);
+
+/// The least-loss path diffracted by one edge of a box the segment a→b
+/// crosses (a outside it): over the roof, or round either vertical side. The
+/// edge is taken where it obstructs most (the box face nearer the UE for the
+/// roof, the worst corner for a side); loss J(v) with
+/// v = h·sqrt(2(d1 + d2)/(λ d1 d2)) and excess path
+/// sqrt(d1² + h²) + sqrt(d2² + h²) − d1 − d2.
+struct Diffraction {
+  double loss_db = 0.0;
+  double excess_m = 0.0;
+};
+Diffraction knife_edge(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Blocker& box, double wavelength_m);
+
 /// The spatially consistent LoS state of one link (one gNB, the UE moving):
 /// u(x, y) = Φ(g(x, y)) with g a unit-variance Gaussian field with the
 /// exponential correlation exp(−d/d_co) (the sum of sinusoids of ShadowField),
