@@ -26,6 +26,58 @@ bool applies(const std::vector<uint32_t>& ids, uint32_t id) {
   return ids.empty() || std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
+// H(k) += Σ_{j<M} a_j e^{jk·dw·τ_j} for k = k_min..k_max by a phasor recursion
+// per tap (re-anchored every 64 subcarriers, so the rounding stays ~1e-15),
+// the complex products in real arithmetic (the same operations as
+// std::complex's, without its NaN-recovery branch), M independent chains.
+template <int M>
+void accumulate_taps(const ChannelTap* taps, double dw, int k_min, int k_max, std::complex<double>* h) {
+  double sr[M], si[M], ar[M], ai[M], pr[M], pi[M];
+  for (int j = 0; j < M; ++j) {
+    sr[j] = std::cos(dw * taps[j].tau_s);
+    si[j] = std::sin(dw * taps[j].tau_s);
+    ar[j] = taps[j].a.real();
+    ai[j] = taps[j].a.imag();
+    pr[j] = pi[j] = 0.0;
+  }
+  for (int k = k_min; k <= k_max; ++k, ++h) {
+    if ((k - k_min) % 64 == 0)
+      for (int j = 0; j < M; ++j) {
+        pr[j] = std::cos(dw * k * taps[j].tau_s);
+        pi[j] = std::sin(dw * k * taps[j].tau_s);
+      }
+    double hr = h->real(), hi = h->imag();
+    for (int j = 0; j < M; ++j) {
+      hr += ar[j] * pr[j] - ai[j] * pi[j];
+      hi += ar[j] * pi[j] + ai[j] * pr[j];
+      const double nr = pr[j] * sr[j] - pi[j] * si[j];
+      pi[j] = pr[j] * si[j] + pi[j] * sr[j];
+      pr[j] = nr;
+    }
+    *h = std::complex<double>(hr, hi);
+  }
+}
+
+// Band average over the K subcarriers k = 0..K−1 of the carrier of
+// |H(k)|² = |Σ_p a_p e^{−j2πkΔf τ_p}|²: Σ_p |a_p|² + 2·Re Σ_{p<q} a_p a_q* D(τ_p − τ_q)
+// with D(Δ) = (1/K) Σ_k e^{−j2πkΔfΔ} = e^{−jπ(K−1)ΔfΔ}·sin(πKΔfΔ)/(K sin(πΔfΔ)).
+double band_power(const std::vector<ChannelTap>& taps, const radio::Numerology& num) {
+  const double k = static_cast<double>(num.n_subcarriers());
+  const double x = M_PI * num.scs_hz();
+  double p = 0.0;
+  for (std::size_t a = 0; a < taps.size(); ++a) {
+    p += std::norm(taps[a].a);
+    for (std::size_t b = a + 1; b < taps.size(); ++b) {
+      const double d = taps[a].tau_s - taps[b].tau_s;
+      const double s = std::sin(x * d);
+      const double mag = std::abs(s) < 1e-12 ? 1.0 : std::sin(k * x * d) / (k * s);
+      const std::complex<double> dk(mag * std::cos(x * (k - 1.0) * d), -mag * std::sin(x * (k - 1.0) * d));
+      p += 2.0 * std::real(taps[a].a * std::conj(taps[b].a) * dk);
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig> cells, ChannelConfig channel)
@@ -55,6 +107,78 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
   for (std::size_t i = 0; i < cells_.size(); ++i)
     tx_teg_s_.push_back(1e-9 * channel_.timing.gnb_tx_teg_sigma_ns * n01(teg_rng));
   rx_teg_s_ = 1e-9 * channel_.timing.ue_rx_teg_sigma_ns * n01(teg_rng);
+
+  // TR 38.901 world (docs/radio.md): its fields per cell, seeded apart from
+  // the draws above so that the world off leaves every stream as it was.
+  const LosStateConfig& ls = channel_.los_state;
+  const radio::Environment env = channel_.environment;
+  const double fc = radio_.numerology.carrier_hz;
+  excess_ = radio::delay_spread_stats(env, false, fc);
+  if (ls.excess_lg_mu < 0.0) excess_.mu_lg = ls.excess_lg_mu;
+  if (ls.excess_lg_sigma >= 0.0) excess_.sigma_lg = ls.excess_lg_sigma;
+  if (ls.excess_correlation_m > 0.0) excess_.correlation_m = ls.excess_correlation_m;
+  ds_los_ = radio::delay_spread_stats(env, true, fc);
+  ds_nlos_ = radio::delay_spread_stats(env, false, fc);
+  k_stats_ = radio::k_factor_stats(env);
+  const bool tdl = channel_.multipath == MultipathModel::Tdl;
+  if (tdl) {
+    tdl_los_ = scaled_tdl(channel_.tdl.los_profile, 1.0, channel_.tdl.k_factor_db);
+    tdl_nlos_ = scaled_tdl(channel_.tdl.nlos_profile, 1.0);
+  }
+  for (const radio::CellConfig& cell : cells_) {
+    auto seed_of = [&](uint64_t tag) { return splitmix64(channel_.seed ^ (tag << 32) ^ cell.gnb_id); };
+    if (ls.enabled) {
+      const double d_co = ls.correlation_m > 0.0 ? ls.correlation_m : radio::los_state_correlation_m(env);
+      los_field_.emplace_back(env, d_co, ls.sinusoids, seed_of(0x1051));
+      excess_field_.emplace_back(1.0, excess_.correlation_m, ls.sinusoids, seed_of(0x1052));
+      if (channel_.shadowing) {
+        const radio::PathLossModel m = radio::nlos_path_loss_model(env);
+        shadow_nlos_.emplace_back(radio::shadow_sigma_db(m, 500.0, cell.p_GinW.z(), 1.0, fc),
+                                  radio::shadow_correlation_m(m), channel_.shadow_sinusoids, seed_of(0x1053));
+      }
+    }
+    if (tdl && channel_.tdl.delay_spread_ns <= 0.0) {
+      ds_los_field_.emplace_back(1.0, ds_los_.correlation_m, ls.sinusoids, seed_of(0x1054));
+      ds_nlos_field_.emplace_back(1.0, ds_nlos_.correlation_m, ls.sinusoids, seed_of(0x1055));
+    }
+    if (tdl && channel_.tdl.k_factor_from_table)
+      k_field_.emplace_back(k_stats_.sigma_db, k_stats_.correlation_m, ls.sinusoids, seed_of(0x1056));
+  }
+}
+
+GnbEmulator::LinkState GnbEmulator::state_38901(std::size_t i, const Eigen::Vector3d& p_AinW, double d2d_m) const {
+  LinkState st;
+  if (!channel_.los_state.enabled) return st;
+  if (channel_.los_state.stochastic && !los_field_[i].los(p_AinW.x(), p_AinW.y(), d2d_m)) {
+    st.nlos = true;
+    return st;
+  }
+  const double wavelength_m = radio::kSpeedOfLight_mps / radio_.numerology.carrier_hz;
+  for (const Blocker& b : channel_.los_state.blockers) {
+    if (!segment_hits_box(p_AinW, cells_[i].p_GinW, b)) continue;
+    const bool inside = segment_hits_box(p_AinW, p_AinW, b);
+    if (!channel_.los_state.blockers_diffract || inside) {
+      st = LinkState{};
+      st.nlos = true;
+      return st;
+    }
+    const Diffraction d = knife_edge(p_AinW, cells_[i].p_GinW, b, wavelength_m);
+    st.diffracted = true;
+    st.loss_db += d.loss_db;  // several blockers: losses and excesses add
+    st.excess_m += d.excess_m;
+  }
+  return st;
+}
+
+double GnbEmulator::excess_delay_s(std::size_t i, const Eigen::Vector3d& p_AinW) const {
+  return std::pow(10.0, excess_.mu_lg + excess_.sigma_lg * excess_field_[i].at(p_AinW.x(), p_AinW.y()));
+}
+
+double GnbEmulator::delay_spread_s(std::size_t i, const Eigen::Vector3d& p_AinW, bool nlos) const {
+  if (channel_.tdl.delay_spread_ns > 0.0) return 1e-9 * channel_.tdl.delay_spread_ns;
+  const radio::LogNormalStats& st = nlos ? ds_nlos_ : ds_los_;
+  const ShadowField& g = nlos ? ds_nlos_field_[i] : ds_los_field_[i];
+  return std::pow(10.0, st.mu_lg + st.sigma_lg * g.at(p_AinW.x(), p_AinW.y()));
 }
 
 int64_t GnbEmulator::epoch_period_ns() const { return static_cast<int64_t>(std::llround(1e9 / radio_.epoch_hz)); }
@@ -128,14 +252,31 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
       excess_s += 1e-9 * z.excess_delay_ns;
       extra_loss_db += z.extra_loss_db;
     }
+  // TR 38.901 world: a link blocked (the barn) or NLoS by its LoS-state field
+  // takes the environment's NLoS path loss and shadowing and a first-path
+  // excess delay (docs/radio.md, "A TR 38.901 world").
+  const bool zone_nlos = nlos;
+  const LinkState state = state_38901(i, p_AinW, d2d_m);
+  const bool nlos_w = state.nlos;
+  if (nlos_w) {
+    nlos = true;
+    excess_s += excess_delay_s(i, p_AinW);
+  }
+  if (state.diffracted) {  // the direct path is blocked: NLoS in the truth, LoS statistics
+    nlos = true;
+    excess_s += state.excess_m / radio::kSpeedOfLight_mps;
+    extra_loss_db += state.loss_db;
+  }
+  const bool nlos_taps = zone_nlos || nlos_w;  // the taps' profile: a diffracted link keeps LoS's
   const double sync_s = advance_sync(i, obs.stamp_ns, seed);
   // TEGs and the UE clock (zero unless configured; timing_errors.hpp).
   const double clock_s = channel_.timing.ue_clock.enabled() ? ue_clock_.offset_s(obs.stamp_ns) : 0.0;
   const double teg_s = tx_teg_s_[i] + rx_teg_s_;
   const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s + (teg_s + clock_s);
   const double pl_db =
-      radio::path_loss_db(channel_.path_loss, d2d_m, cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
-  const double sf_db = channel_.shadowing ? shadow_[i].at(p_AinW.x(), p_AinW.y()) : 0.0;
+      radio::path_loss_db(nlos_w ? radio::nlos_path_loss_model(channel_.environment) : channel_.path_loss, d2d_m,
+                          cell.p_GinW.z(), p_AinW.z(), num.carrier_hz, channel_.rma);
+  const double sf_db = channel_.shadowing ? (nlos_w ? shadow_nlos_[i] : shadow_[i]).at(p_AinW.x(), p_AinW.y()) : 0.0;
   radio::LinkBudget lb = radio_.link;
   lb.tx_power_dbm = cell.tx_power_dbm;
   lb.tx_antenna_gain_dbi = cell.antenna_gain_dbi;
@@ -157,24 +298,45 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   obs.truth.nlos = nlos;
 
   // Channel taps: the first path (LoS, or the first arrival in an NLoS zone)
-  // with a random carrier phase, then Rayleigh taps.
-  struct Tap {
-    std::complex<double> a;
-    double tau_s;
-  };
-  std::vector<Tap> taps;
-  taps.push_back({std::polar(std::sqrt(snr_re), uphase(rng)), tau1_s});
+  // with a random carrier phase, then Rayleigh taps; or (multipath.model:
+  // tdl) the TDL profile of the link's state, powers summing to the link
+  // budget's, delays τ_n·DS after the first path (TR 38.901 §7.7.2-3).
+  std::vector<ChannelTap>& taps = taps_;
+  taps.clear();
   double tap_power = 1.0;
-  for (const MultipathTap& t : channel_.taps) {
-    const double p = radio::db_to_linear(t.power_db);
-    tap_power += p;
-    const std::complex<double> g(n01(rng), n01(rng));
-    taps.push_back({std::sqrt(snr_re * p / 2.0) * g, tau1_s + 1e-9 * t.delay_ns});
+  if (channel_.multipath == MultipathModel::Tdl) {
+    const double ds_s = delay_spread_s(i, p_AinW, nlos_taps);
+    const std::vector<TdlTap>* profile = nlos_taps ? &tdl_nlos_ : &tdl_los_;
+    if (!nlos_taps && channel_.tdl.k_factor_from_table) {
+      tdl_k_ = with_channel_k_factor(tdl_los_, k_stats_.mu_db + k_field_[i].at(p_AinW.x(), p_AinW.y()));
+      profile = &tdl_k_;
+    }
+    for (const TdlTap& t : *profile) {
+      std::complex<double> a;
+      if (t.specular) {
+        a = std::polar(std::sqrt(snr_re * t.power), uphase(rng));
+      } else {
+        const double re = n01(rng);
+        const double im = n01(rng);
+        a = std::sqrt(snr_re * t.power / 2.0) * std::complex<double>(re, im);
+      }
+      taps.push_back({a, tau1_s + ds_s * t.delay_s});
+    }
+  } else {
+    taps.push_back({std::polar(std::sqrt(snr_re), uphase(rng)), tau1_s});
+    for (const MultipathTap& t : channel_.taps) {
+      const double p = radio::db_to_linear(t.power_db);
+      tap_power += p;
+      const std::complex<double> g(n01(rng), n01(rng));
+      taps.push_back({std::sqrt(snr_re * p / 2.0) * g, tau1_s + 1e-9 * t.delay_ns});
+    }
   }
 
-  // CSI-RS RSSI: signal (all taps) plus noise over the carrier, then the
-  // stated measurement noise.
-  const double rx_mw = radio::db_to_linear(link.rx_power_dbm) * tap_power + radio::db_to_linear(link.noise_power_dbm);
+  // CSI-RS RSSI: signal (all taps: their mean power, or with
+  // rssi_fast_fading this epoch's faded realisation averaged over the
+  // carrier) plus noise over the carrier, then the stated measurement noise.
+  const double signal = channel_.rssi_fast_fading ? band_power(taps, num) / snr_re : tap_power;
+  const double rx_mw = radio::db_to_linear(link.rx_power_dbm) * signal + radio::db_to_linear(link.noise_power_dbm);
   obs.rssi_dbm = radio::linear_to_db(rx_mw) + channel_.rssi_noise_db * n01(rng);
 
   if (channel_.mode == EmulationMode::Measurement) {
@@ -199,14 +361,14 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   }
   thread_local std::vector<std::complex<double>> h_k;  // index k - k_min
   h_k.assign(static_cast<std::size_t>(k_max - k_min) + 1, std::complex<double>(0.0, 0.0));
-  for (const Tap& t : taps) {
-    const std::complex<double> step = std::polar(1.0, dw * t.tau_s);
-    std::complex<double> ph;
-    for (int k = k_min; k <= k_max; ++k) {
-      if ((k - k_min) % 64 == 0) ph = std::polar(1.0, dw * k * t.tau_s);
-      h_k[static_cast<std::size_t>(k - k_min)] += t.a * ph;
-      ph *= step;
-    }
+  // M taps at a time (independent phasor chains; the per-tap recursion is
+  // latency-bound), each H(k) summed in tap order as before.
+  for (std::size_t t = 0; t < taps.size(); t += 4) {
+    const std::size_t m = std::min<std::size_t>(4, taps.size() - t);
+    if (m == 4) accumulate_taps<4>(&taps[t], dw, k_min, k_max, h_k.data());
+    if (m == 3) accumulate_taps<3>(&taps[t], dw, k_min, k_max, h_k.data());
+    if (m == 2) accumulate_taps<2>(&taps[t], dw, k_min, k_max, h_k.data());
+    if (m == 1) accumulate_taps<1>(&taps[t], dw, k_min, k_max, h_k.data());
   }
   // Unit-variance complex noise per RE; Boost's ziggurat normal is several
   // times faster than std::normal_distribution's polar method here, where
