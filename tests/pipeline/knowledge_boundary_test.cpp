@@ -23,7 +23,7 @@ using namespace nr5g;
 
 namespace {
 
-const char* kScenarios[] = {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2"};
+const char* kScenarios[] = {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2"};
 const char* kTruth[] = {"channel", "cells"};
 
 struct Consumer {

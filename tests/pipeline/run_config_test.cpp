@@ -25,7 +25,7 @@ std::string error_of(const std::string& path) {
 }  // namespace
 
 TEST(RunConfig, EveryShippedScenarioParsesInBothProfiles) {
-  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2"})
+  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2"})
     for (const char* profile : {"default", "paper"}) {
       const auto run = load_run_config(name, profile);
       EXPECT_EQ(run.scenario.name, name);

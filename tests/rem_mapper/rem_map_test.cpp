@@ -25,7 +25,7 @@ bool same_tile(const TileView& a, const TileView& b) {
 }  // namespace
 
 TEST(RemConfig, ParsesEveryScenarioAndRejectsUnknownKeys) {
-  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2"}) {
+  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2"}) {
     const config::Node root = load_scenario(name, "default").root;
     const RemConfig c = parse_rem_config(root);
     EXPECT_EQ(c.profile, Profile::Default) << name;
