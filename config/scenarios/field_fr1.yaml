@@ -4,6 +4,18 @@
 name: field_fr1
 description: "What a real farm adds at FR1: TR 38.901 multipath, shadow fading, 1-3 ns gNB sync error, NLoS near the barn, one 30 s outage of every gNB."
 seed: 201
+# Monte Carlo drops (./nr5g eval, docs/evaluation.md "Monte Carlo evaluation"):
+# a drop seeds every random stream from its drop seed; `seed` above and
+# channel.seed stay what a plain run uses. Settings may only be chosen on the
+# tuning seeds; the evaluation seeds only score. The two must be disjoint.
+seeds:
+  tuning: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+  evaluation: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010,
+               1011, 1012, 1013, 1014, 1015, 1016, 1017, 1018, 1019, 1020,
+               1021, 1022, 1023, 1024, 1025, 1026, 1027, 1028, 1029, 1030]
+# What this scenario idealises (one string an item), printed with every
+# Monte Carlo summary; to be stated per scenario.
+idealisations: []
 robot_id: 1
 duration_s: 0              # 0: the whole trajectory
 

@@ -5,6 +5,18 @@ base: base/paper.yaml
 name: paper_fr2
 description: "The paper's FR2 setup (sec. 4): n257 29.5 GHz, the paper's non-standard 240 kHz PRS numerology, LoS, synchronised gNBs, Eq. 13 path loss."
 seed: 102
+# Monte Carlo drops (./nr5g eval, docs/evaluation.md "Monte Carlo evaluation"):
+# a drop seeds every random stream from its drop seed; `seed` above and
+# channel.seed stay what a plain run uses. Settings may only be chosen on the
+# tuning seeds; the evaluation seeds only score. The two must be disjoint.
+seeds:
+  tuning: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+  evaluation: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010,
+               1011, 1012, 1013, 1014, 1015, 1016, 1017, 1018, 1019, 1020,
+               1021, 1022, 1023, 1024, 1025, 1026, 1027, 1028, 1029, 1030]
+# What this scenario idealises (one string an item), printed with every
+# Monte Carlo summary; to be stated per scenario.
+idealisations: []
 
 # Radio (gnb_emulator, ue_receiver) of paper_fr2 (paper sec. 4): n257 at 29.5 GHz with the
 # paper's SCS 240 kHz - NOT a legal PRS numerology (TS 38.211 7.4.1.7: 15-120 kHz),

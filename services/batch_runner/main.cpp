@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "nr5g/common/drop_seeds.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/evaluator/pcrb.hpp"
@@ -45,6 +46,40 @@ class CutSource : public nr5g::sim::SensorSource {
  private:
   std::unique_ptr<nr5g::sim::SensorSource> inner_;
   nr5g::time::Ns end_ns_;
+};
+
+/// NAME.cov.csv beside NAME.tum (--covariance): the horizontal position
+/// covariance of each sample, for the NEES (docs/evaluation.md, "Monte Carlo
+/// evaluation"). Opened on its first sample; a plain run writes none.
+struct LazyCov {
+  LazyCov(std::string p, bool on) : path(std::move(p)), enabled(on) {}
+  LazyCov(const LazyCov&) = delete;
+  LazyCov& operator=(const LazyCov&) = delete;
+  ~LazyCov() {
+    if (f) std::fclose(f);  // an aborted run leaves NAME.cov.csv.part, never a complete-looking file
+  }
+  std::string path;
+  bool enabled = false;
+  std::FILE* f = nullptr;
+  std::string tmp;
+  void write(nr5g::time::Ns t, const Eigen::Matrix2d& c) {
+    if (!enabled) return;
+    if (!f) {
+      std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+      tmp = path + ".part";
+      f = std::fopen(tmp.c_str(), "w");
+      if (!f) throw std::runtime_error("cannot write " + tmp);
+      std::fputs("stamp_ns,c_xx_m2,c_xy_m2,c_yy_m2\n", f);
+    }
+    std::fprintf(f, "%lld,%.9g,%.9g,%.9g\n", static_cast<long long>(t), c(0, 0), c(0, 1), c(1, 1));
+  }
+  void close() {
+    if (!f) return;
+    const bool ok = std::fclose(f) == 0;
+    f = nullptr;
+    if (!ok) throw std::runtime_error("cannot write " + tmp);
+    std::filesystem::rename(tmp, path);
+  }
 };
 
 struct Counts {
@@ -97,7 +132,7 @@ struct SolverComparison {
 };
 
 Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, double duration_s,
-               const std::string& export_csv, bool compare_rssi) {
+               const std::string& export_csv, bool compare_rssi, bool covariance) {
   namespace nav = nr5g::nav;
   const nr5g::Scenario& scenario = run.scenario;
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
@@ -112,6 +147,9 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   LazyTum pose_tum{layout.estimate_tum("ue_pose"), nullptr};
   LazyTum loc_tum{layout.estimate_tum("localization"), nullptr};
   LazyTum rssi_tum{layout.estimate_tum("rssi_pose"), nullptr};
+  auto cov_path = [&](const char* stem) { return layout.profile_dir() + "/" + stem + ".cov.csv"; };
+  LazyCov fix_cov{cov_path("ue_fix"), covariance}, pose_cov{cov_path("ue_pose"), covariance};
+  LazyCov loc_cov{cov_path("localization"), covariance}, rssi_cov{cov_path("rssi_pose"), covariance};
   Counts n;
   SolverComparison cmp;
 
@@ -159,6 +197,7 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   // nr5g/rssi_pose -> factor_graph.
   rem_sink.rssi_pose = [&](const nr5g::rem_mapper::RssiFix& rf) {
     rssi_tum.write(rf.stamp_ns, rf.p_BinW, Eigen::Quaterniond::Identity());
+    rssi_cov.write(rf.stamp_ns, rf.cov.topLeftCorner<2, 2>());
     ++n.rssi_poses;
     nav::PositionFix f;
     f.stamp_ns = rf.stamp_ns;
@@ -171,11 +210,13 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   fg_sink.localization = [&](const nav::PoseWithCov& l) {
     rem->localization(l.stamp_ns, l.p_BinW, l.q_BtoW);
     loc_tum.write(l.stamp_ns, l.p_BinW, l.q_BtoW);
+    loc_cov.write(l.stamp_ns, l.cov_p_theta.topLeftCorner<2, 2>());
     ++n.localizations;
   };
   // nr5g/ue_pose -> factor_graph (loose coupling).
   pf_sink.pose = [&](const nav::PoseWithCov& p) {
     pose_tum.write(p.stamp_ns, p.p_BinW, p.q_BtoW);
+    pose_cov.write(p.stamp_ns, p.cov_p_theta.topLeftCorner<2, 2>());
     ++n.poses;
     nav::PositionFix f;
     f.stamp_ns = p.stamp_ns;
@@ -191,6 +232,7 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
     rss_held.push_back({e.measurements, p_AinW_true});
     if (!e.has_fix()) return;
     fix_tum.write(e.stamp_ns, e.result.fix.p_UinW, Eigen::Quaterniond::Identity());
+    fix_cov.write(e.stamp_ns, e.result.fix.cov_p_m2.topLeftCorner<2, 2>());
     ++n.fixes;
     nav::PositionFix f;
     f.stamp_ns = e.stamp_ns;
@@ -255,6 +297,7 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   pose_tum.close();
   loc_tum.close();
   rssi_tum.close();
+  for (LazyCov* c : {&fix_cov, &pose_cov, &loc_cov, &rssi_cov}) c->close();
   std::filesystem::create_directories(layout.profile_dir());
   std::string rem_error;
   if (!nr5g::rem_mapper::write_rem_exports(rem->mapper().map(), layout.profile_dir() + "/rem", &rem_error))
@@ -281,6 +324,8 @@ int main(int argc, char** argv) {
   std::string export_csv;
   bool compare_rssi = false;
   double duration_s = 0.0;
+  std::optional<uint64_t> drop_seed;
+  bool covariance = false;
   app.add_option("--scenario,-s", scenarios, "scenario names or paths (several allowed)")->capture_default_str();
   app.add_option("--profile,-p", profiles, "profiles: default, paper (several allowed)")->capture_default_str();
   app.add_option("--out,-o", out, "run directory")->capture_default_str();
@@ -290,16 +335,30 @@ int main(int argc, char** argv) {
   app.add_option("--export-csv", export_csv, "also write the sensor streams as replayable CSV into DIR/<scenario>");
   app.add_option("--duration", duration_s, "stop after this much scenario time, s (default: the scenario's duration_s)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--drop-seed", drop_seed,
+                 "one Monte Carlo drop: seed every random stream from this drop seed (nr5g/common/drop_seeds.hpp; "
+                 "default: the scenario's own seeds, a plain run)");
+  app.add_flag("--covariance", covariance,
+               "also write each estimate's horizontal covariance as <profile>/NAME.cov.csv (for the NEES)");
   CLI11_PARSE(app, argc, argv);
   nr5g::log::init("batch_runner");
 
   try {
     for (const auto& scenario_name : scenarios) {
       for (const auto& profile : profiles) {
-        const nr5g::pipeline::RunConfig run = nr5g::pipeline::load_run_config(scenario_name, profile);
+        nr5g::pipeline::RunConfig run = nr5g::pipeline::load_run_config(scenario_name, profile);
+        if (drop_seed) {
+          const nr5g::DropSeeds d = nr5g::drop_seeds(*drop_seed);
+          run.sim.seed = d.robot_sim;
+          run.channel.seed = d.channel;
+          run.rx.seed = d.ue_receiver;
+          run.scenario.seed = d.rem_mapper;
+          spdlog::info("{} / {}: drop seed {}: robot_sim seed {}, channel.seed {}, ue_receiver.seed {}, rem_mapper {}",
+                       run.scenario.name, profile, *drop_seed, d.robot_sim, d.channel, d.ue_receiver, d.rem_mapper);
+        }
         const nr5g::Scenario& scenario = run.scenario;
         const auto t0 = nr5g::time::steady_now_ns();
-        const Counts n = run_one(run, out, duration_s, export_csv, compare_rssi);
+        const Counts n = run_one(run, out, duration_s, export_csv, compare_rssi, covariance);
         spdlog::info(
             "{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
             "{} localizations, {} RSSI poses in {:.1f} s -> {}",

@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(evaluator_core_tests tum_test.cpp metrics_test.cpp report_test.cpp stream_stats_test.cpp plots_test.cpp
-  pcrb_test.cpp health_test.cpp)
+  pcrb_test.cpp health_test.cpp monte_carlo_test.cpp)
 target_link_libraries(evaluator_core_tests PRIVATE nr5g::evaluator_core nr5g::robot_sim_core nlohmann_json::nlohmann_json GTest::gtest_main
   nr5g_warnings)
 # The command-line tests run the real nr5g_report and the plot script.

@@ -1,6 +1,9 @@
 #include "nr5g/common/scenario.hpp"
 
+#include "nr5g/common/drop_seeds.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace nr5g {
@@ -9,7 +12,7 @@ namespace {
 // Top-level sections and who owns them (docs/configuration.md).
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> s{"base", "name", "description", "seed", "robot_id", "duration_s", "profiles",
-                                          "ue",
+                                          "ue", "seeds", "idealisations",
                                           // robot_sim
                                           "world", "trajectory", "imu", "wheel_odom", "ground_truth", "replay",
                                           // gnb_emulator / ue_receiver (radio)
@@ -38,7 +41,55 @@ config::Node load_layered(const std::string& path, std::vector<std::string>& cha
   return file.layered_over(load_layered(base_path, chain));
 }
 
+/// One list of `seeds:`: whole numbers in [0, 2^52] (exact as YAML doubles),
+/// no repeats, non-empty.
+std::vector<uint64_t> seed_list(const config::Node& seeds, const std::string& key) {
+  const auto v = seeds.numbers(key, 0, 0.0, static_cast<double>(int64_t{1} << 52));
+  std::vector<uint64_t> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i] != std::floor(v[i]))
+      throw config::ConfigError(seeds.where(key) + "[" + std::to_string(i) + "] must be a whole number");
+    const auto s = static_cast<uint64_t>(v[i]);
+    if (std::find(out.begin(), out.end(), s) != out.end())
+      throw config::ConfigError(seeds.where(key) + ": seed " + std::to_string(s) + " is listed twice");
+    out.push_back(s);
+  }
+  return out;
+}
+
+uint64_t splitmix64(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 }  // namespace
+
+DropSeeds drop_seeds(uint64_t d) {
+  auto stream = [d](uint64_t k) { return splitmix64(d + 0x9E3779B97F4A7C15ull * k) & ((uint64_t{1} << 62) - 1); };
+  return {stream(1), stream(2), stream(3), stream(4)};
+}
+
+SeedDeclaration seed_declaration(const Scenario& scenario) {
+  SeedDeclaration d;
+  if (!scenario.root.has("seeds")) return d;
+  // Tuning and evaluation must not share a drop: settings chosen on a seed
+  // would be scored on it.
+  const config::Node seeds = scenario.root.child("seeds");
+  d.tuning = seed_list(seeds, "tuning");
+  d.evaluation = seed_list(seeds, "evaluation");
+  for (const uint64_t t : d.tuning)
+    if (std::find(d.evaluation.begin(), d.evaluation.end(), t) != d.evaluation.end())
+      throw config::ConfigError(seeds.where("evaluation") + ": seed " + std::to_string(t) +
+                                " is also in seeds.tuning (the tuning and evaluation seeds must be disjoint)");
+  seeds.check_unknown();
+  return d;
+}
+
+std::vector<std::string> idealisations(const Scenario& scenario) {
+  if (!scenario.root.has("idealisations")) return {};
+  return scenario.root.texts("idealisations");
+}
 
 std::string scenario_path(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos ||
@@ -81,6 +132,8 @@ Scenario load_scenario(const std::string& file, const std::string& profile) {
     s.p_AinB = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   ue.check_unknown();
+  seed_declaration(s);  // checks `seeds:` (drop_seeds.hpp)
+  idealisations(s);
   return s;
 }
 

@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(nr5g_evaluator_core src/tum.cpp src/metrics.cpp src/bound.cpp src/segments.cpp src/stream_stats.cpp
-  src/report.cpp src/pcrb.cpp src/health.cpp)
+  src/report.cpp src/pcrb.cpp src/health.cpp src/monte_carlo.cpp)
 add_library(nr5g::evaluator_core ALIAS nr5g_evaluator_core)
 target_include_directories(nr5g_evaluator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # robot_sim_core: the split of the prior/post segments is the trajectory's (segments.hpp).
