@@ -41,7 +41,7 @@ def main(argv):
         return 1
     fig, ax = plt.subplots(figsize=(8, 5.5))
     for name, (e, q) in curves.items():
-        ax.step([max(x, 1e-4) for x in e], q, where="post", color=COLOURS.get(name), label=name)
+        ax.step([max(x, 1e-6) for x in e], q, where="post", color=COLOURS.get(name), label=name)
     for x, label in ((1.0, "Rel-17 commercial, 1 m"), (0.2, "Rel-17 IIoT, 0.2 m")):
         ax.axvline(x, color="grey", ls="--", lw=0.8)
         ax.text(x, 0.02, " " + label, rotation=90, fontsize=7, color="grey", va="bottom")
