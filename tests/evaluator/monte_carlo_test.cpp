@@ -2,7 +2,10 @@
 // method, mean ± std, availability and NEES against hand-computed values, the
 // `seeds:` declaration's checks, the drop seed derivation, and the pooling of
 // tiny synthetic drops (synthetic_run.hpp) including a failed drop.
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -293,6 +296,71 @@ TEST(MonteCarloDrops, TuningSeedsAreLabelledSo) {
   EXPECT_NE(mc::mc_report_markdown(rep).find("TUNING SEEDS"), std::string::npos);
   EXPECT_NE(mc::mc_console(rep).find("TUNING SEEDS"), std::string::npos);
   EXPECT_TRUE(nlohmann::json::parse(mc::mc_summary_json(rep)).contains("warning"));
+}
+
+}  // namespace
+}  // namespace nr5g::eval
+
+// ---- nr5g_mc_report, the command ./nr5g eval runs after the drops -------------
+
+namespace nr5g::eval {
+namespace {
+
+int run_command(const std::string& cmd, std::string* out) {
+  std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out->append(buf, n);
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The first two evaluation seeds paper_fr1 declares (config/scenarios), as
+/// the driver leaves them: seed-<N>/ with its run, exit_code and wall_s.
+void make_drops(const fs::path& dir) {
+  for (const char* seed : {"1001", "1002"}) {
+    const fs::path run = dir / (std::string("seed-") + seed);
+    test::make_synthetic_run(run);
+    std::ofstream(run / "exit_code") << "0\n";
+    std::ofstream(run / "wall_s") << "1.5\n";
+  }
+}
+
+TEST(MonteCarloCommand, ListsTheDeclaredSeeds) {
+  std::string out;
+  EXPECT_EQ(run_command(std::string(NR5G_MC_REPORT_BIN) + " --scenario paper_fr1 --seeds 2 --list-seeds", &out), 0);
+  EXPECT_EQ(out, "1001\n1002\n");
+  out.clear();
+  EXPECT_EQ(
+      run_command(std::string(NR5G_MC_REPORT_BIN) + " --scenario paper_fr1 --set tuning --seeds 1 --list-seeds", &out),
+      0);
+  EXPECT_EQ(out, "1\n");
+  out.clear();
+  EXPECT_EQ(run_command(std::string(NR5G_MC_REPORT_BIN) + " --scenario paper_fr1 --seeds 1000 --list-seeds", &out), 2);
+}
+
+TEST(MonteCarloCommand, WritesTheSummaryAndExitsThreeOnAFailedDrop) {
+  test::TempDir tmp("mc_cmd");
+  make_drops(tmp.path);
+  const std::string cmd =
+      std::string(NR5G_MC_REPORT_BIN) + " --scenario paper_fr1 --seeds 2 --dir " + tmp.path.string();
+  std::string out;
+  ASSERT_EQ(run_command(cmd, &out), 0) << out;
+  EXPECT_NE(out.find("all 2 drops clean"), std::string::npos) << out;
+  for (const char* f : {"summary.json", "report.md", "cdf.csv", "seed-1001/summary.json", "seed-1002/report.md"})
+    EXPECT_TRUE(fs::exists(tmp.path / f)) << f;
+  const auto j = nlohmann::json::parse(std::ifstream(tmp.path / "summary.json"));
+  EXPECT_EQ(j["seeds"], nlohmann::json::array({1001, 1002}));
+  EXPECT_EQ(j["drops"][1]["wall_s"], 1.5);
+  // localization: (0.1, 0) prior, (0, 0.3) post in both drops.
+  EXPECT_NEAR(j["estimates"]["localization"]["cdf_m"]["p90"].get<double>(), 0.3, 1e-6);
+  // The second drop's batch_runner never finished: no clean table, exit 3.
+  fs::remove(tmp.path / "seed-1002" / "exit_code");
+  out.clear();
+  EXPECT_EQ(run_command(cmd, &out), 3) << out;
+  EXPECT_NE(out.find("FAILED seed 1002: batch_runner never finished"), std::string::npos) << out;
+  EXPECT_EQ(out.find("all 2 drops clean"), std::string::npos) << out;
 }
 
 }  // namespace
