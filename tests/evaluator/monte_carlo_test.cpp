@@ -265,7 +265,7 @@ TEST(MonteCarloDrops, AFailedOrMissingDropIsNeverAClean) {
   EXPECT_FALSE(rep.ok());
   ASSERT_FALSE(rep.problems.empty());
   EXPECT_NE(rep.problems.front().find("seed 3: batch_runner exited 1"), std::string::npos);
-  EXPECT_NE(mc::mc_console(rep).find("FAILED"), std::string::npos);
+  EXPECT_EQ(mc::mc_console(rep).rfind("FAILED", 0), 0u);  // the first word, before the table
   EXPECT_NE(mc::mc_report_markdown(rep).find("NOT a clean result"), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(mc::mc_summary_json(rep))["ok"], false);
 }

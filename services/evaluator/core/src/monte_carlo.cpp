@@ -485,6 +485,7 @@ std::string mc_cdf_csv(const McReport& r) {
 std::string mc_console(const McReport& r) {
   std::ostringstream os;
   const auto& c = r.config;
+  if (!r.ok()) os << "FAILED (not a clean result, causes below): ";
   os << c.scenario << " / " << c.profile << ": " << r.drops.size() << " drops, " << c.seed_set << " seeds";
   if (tuning(r)) os << " (TUNING SEEDS: not an evaluation)";
   os << "\n";
