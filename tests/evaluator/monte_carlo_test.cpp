@@ -248,6 +248,8 @@ TEST(MonteCarloDrops, PoolsTheErrorsAndSummarisesEachDrop) {
   EXPECT_EQ(j["estimates"]["localization"]["rel17_h90"]["iiot"], "misses (x3.0)");
   const std::string md = mc::mc_report_markdown(rep);
   EXPECT_NE(md.find("Rel-17"), std::string::npos);
+  EXPECT_NE(md.find("- synthetic\n"), std::string::npos);  // the idealisations, printed
+  EXPECT_NE(mc::mc_console(rep).find("  idealisation: synthetic\n"), std::string::npos);
   EXPECT_EQ(md.find("FAILED"), std::string::npos);
   EXPECT_EQ(md.find("TUNING"), std::string::npos);
   // cdf.csv: 1000 quantiles per estimate, the last is the maximum.

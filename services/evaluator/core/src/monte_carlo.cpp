@@ -489,6 +489,8 @@ std::string mc_console(const McReport& r) {
   os << c.scenario << " / " << c.profile << ": " << r.drops.size() << " drops, " << c.seed_set << " seeds";
   if (tuning(r)) os << " (TUNING SEEDS: not an evaluation)";
   os << "\n";
+  if (c.idealisations.empty()) os << "  idealisations: none stated (the scenario's `idealisations:` is empty)\n";
+  for (const auto& x : c.idealisations) os << "  idealisation: " << x << "\n";
   os << "  estimate                  p50 m   p90 m   p95 m   max m   RMSE m (mean ± std)  avail   ANEES\n";
   for (const auto& e : r.estimates) {
     char b[256];
