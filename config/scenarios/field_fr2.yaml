@@ -13,9 +13,15 @@ seeds:
   evaluation: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010,
                1011, 1012, 1013, 1014, 1015, 1016, 1017, 1018, 1019, 1020,
                1021, 1022, 1023, 1024, 1025, 1026, 1027, 1028, 1029, 1030]
-# What this scenario idealises (one string an item), printed with every
-# Monte Carlo summary; to be stated per scenario.
-idealisations: []
+# What this scenario idealises (one string an item): printed beside every
+# figure it produces (report.md, the Monte Carlo summary).
+idealisations:
+  - "UE locked to network time: no UE clock error, absolute ToA (toa mode)"
+  - "no Tx/Rx timing error groups (gNB sync error 2 ns static + 1 ns drift only)"
+  - "NLoS only in hand-placed zones at the barn; hand-written multipath taps; RSSI without fast fading"
+  - "every gNB's PRS emulated at the epoch's antenna position; gNB positions known exactly"
+  - "the map's prior is the emulator's own path-loss model and taps"
+  - "settings chosen on the scored seed (range sigma floor 0.3 m, robust_loss none)"
 robot_id: 1
 duration_s: 0              # 0: the whole trajectory
 

@@ -14,9 +14,14 @@ seeds:
   evaluation: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010,
                1011, 1012, 1013, 1014, 1015, 1016, 1017, 1018, 1019, 1020,
                1021, 1022, 1023, 1024, 1025, 1026, 1027, 1028, 1029, 1030]
-# What this scenario idealises (one string an item), printed with every
-# Monte Carlo summary; to be stated per scenario.
-idealisations: []
+# What this scenario idealises (one string an item): printed beside every
+# figure it produces (report.md, the Monte Carlo summary).
+idealisations:
+  - "UE locked to network time: no UE clock error, absolute ToA (toa mode)"
+  - "gNBs perfectly synchronised, no Tx/Rx timing error groups"
+  - "LoS only: no NLoS, no multipath, no shadowing; path loss exactly the paper's Eq. 13"
+  - "every gNB's PRS emulated at the epoch's antenna position (one position for all slots)"
+  - "gNB positions known exactly; the map's prior is the emulator's own path-loss model"
 
 # Radio (gnb_emulator, ue_receiver) of paper_fr2 (paper sec. 4): n257 at 29.5 GHz with the
 # paper's SCS 240 kHz - NOT a legal PRS numerology (TS 38.211 7.4.1.7: 15-120 kHz),

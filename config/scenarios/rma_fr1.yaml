@@ -11,6 +11,14 @@ name: rma_fr1
 description: "Realistic FR1: TR 38.901 RMa LoS/NLoS, TDL, faded RSSI, sync error, TEGs, UE clock (TDoA), surveyed gNBs."
 seed: 301
 
+# What this world still idealises (one string an item): printed beside every
+# figure it produces (report.md, the Monte Carlo summary).
+idealisations:
+  - "NLoS first-path excess delay from the NLoS delay-spread statistics (pessimistic; TR 38.901 7.6.9 not used)"
+  - "no cross-correlation of the large-scale parameters; small-scale fading independent per epoch"
+  - "one trajectory: a drop varies the noise and the world's draws, not the path"
+  - "the PCRB omits the UE clock, the UE Rx TEG and the survey error (a looser lower bound)"
+
 channel:
   seed: 31
   environment: rma

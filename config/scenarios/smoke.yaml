@@ -13,9 +13,11 @@ seeds:
   evaluation: [1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010,
                1011, 1012, 1013, 1014, 1015, 1016, 1017, 1018, 1019, 1020,
                1021, 1022, 1023, 1024, 1025, 1026, 1027, 1028, 1029, 1030]
-# What this scenario idealises (one string an item), printed with every
-# Monte Carlo summary; to be stated per scenario.
-idealisations: []
+# What this scenario idealises (one string an item): printed beside every
+# figure it produces (report.md, the Monte Carlo summary).
+idealisations:
+  - "a short test scenario: UE locked to network time, gNBs synchronised, LoS only, Eq. 13 path loss"
+  - "gNB positions known exactly; the map's prior is the emulator's own path-loss model"
 robot_id: 1
 duration_s: 60              # 0: the whole trajectory
 

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "nr5g/common/drop_seeds.hpp"
+#include "nr5g/common/scenario.hpp"
 #include "nr5g/evaluator/bound.hpp"
 #include "nr5g/evaluator/metrics.hpp"
 #include "nr5g/evaluator/report.hpp"
@@ -201,6 +203,27 @@ TEST(Report, MarkdownHasTheTableLayoutAndThePapersNumbers) {
   const std::string md2 = report_markdown(evaluate_run(tmp2.path.string()));
   EXPECT_NE(md2.find("Table 2 layout (FR2)"), std::string::npos);
   EXPECT_NE(md2.find("| NR5G-SAM (`localization`) | 0.23 ± 0.22 |"), std::string::npos);
+}
+
+TEST(Report, EveryTableStatesTheIdealisationsOfItsWorld) {
+  // paper_fr1's `idealisations:` beside its table and in summary.json; a
+  // scenario no file names says its idealisations are unknown.
+  test::TempDir tmp("ideal");
+  test::make_synthetic_run(tmp.path);
+  const auto rep = evaluate_run(tmp.path.string());
+  const std::string md = report_markdown(rep);
+  const std::vector<std::string> stated = nr5g::idealisations(nr5g::load_scenario("paper_fr1", "default"));
+  ASSERT_FALSE(stated.empty());
+  EXPECT_NE(md.find("World idealisations (the scenario's `idealisations:`):\n- " + stated.front() + "\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("UE locked to network time"), std::string::npos);
+  const auto j = nlohmann::json::parse(summary_json(rep));
+  EXPECT_EQ(j["scenarios"]["paper_fr1"]["idealisations"].size(), stated.size());
+  test::TempDir tmp2("ideal2");
+  test::make_synthetic_run(tmp2.path, "no_such_scenario");
+  const std::string md2 = report_markdown(evaluate_run(tmp2.path.string()));
+  EXPECT_NE(md2.find("World: the scenario file was not found; its idealisations are unknown."), std::string::npos);
 }
 
 TEST(Report, CommandWritesSummaryAndReportAndPrintsTables) {

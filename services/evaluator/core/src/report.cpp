@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nr5g/common/drop_seeds.hpp"
 #include "nr5g/evaluator/paper_reference.hpp"
 #include "write_file.hpp"
 
@@ -64,6 +65,18 @@ Segments find_segments(const fs::path& sdir) {
   }
 }
 
+/// The scenario's `idealisations:` (its config file as it is now; the run
+/// does not copy it). Empty and unknown when the file is not found.
+void find_idealisations(const fs::path& sdir, ScenarioResult& r) {
+  const std::string cfg = scenario_path(sdir.filename().string());
+  if (!fs::exists(cfg)) return;
+  try {
+    r.idealisations = idealisations(load_scenario(cfg, "default"));
+    r.idealisations_known = true;
+  } catch (const std::exception&) {
+  }
+}
+
 int rank_of(const std::string& stem) {
   const auto& k = estimate_kinds();
   for (std::size_t i = 0; i < k.size(); ++i)
@@ -83,6 +96,7 @@ ScenarioResult evaluate_scenario(const fs::path& sdir) {
   r.have_antenna = fs::exists(sdir / "ground_truth_antenna.tum");
   const auto gt_antenna = r.have_antenna ? read_tum((sdir / "ground_truth_antenna.tum").string()) : gt;
   r.segments = find_segments(sdir);
+  find_idealisations(sdir, r);
   const time::Ns split = r.segments.known ? r.segments.split_ns : kMaxNs;
   std::size_t prs_epochs = 0, observable_epochs = 0;  // for the health checks
   if (fs::exists(sdir / "bound.csv")) {
@@ -243,6 +257,16 @@ std::string paper_table(const RunReport& rep, const ScenarioResult& s) {
      << (t ? std::string(t->id) + " layout (" + std::string(t->setup) + ")" : "Table 1/2 layout")
      << ", 2D RMSE ± std of the 2D error, m\n\n";
   os << segment_span(s) << "; split from " << (s.segments.known ? s.segments.source : "-") << ".\n\n";
+  // Every figure beside the idealisations of the world that produced it.
+  if (!s.idealisations_known)
+    os << "World: the scenario file was not found; its idealisations are unknown.\n\n";
+  else if (s.idealisations.empty())
+    os << "World: the scenario states no idealisations.\n\n";
+  else {
+    os << "World idealisations (the scenario's `idealisations:`):\n";
+    for (const auto& x : s.idealisations) os << "- " << x << "\n";
+    os << "\n";
+  }
   // A failed run's column reads FAILED [k]; footnote k below names its causes.
   int footnotes = 0;
   const int kp = pp && !pp->health.ok() ? ++footnotes : 0;
@@ -515,6 +539,8 @@ std::string summary_json(const RunReport& rep) {
       seg["post"] = {{"from_s", time::to_sec(s.segments.split_ns)}, {"to_s", time::to_sec(s.gt_last_ns)}};
     }
     o["segments"] = seg;
+    // The world's idealisations (null: the scenario file was not found).
+    o["idealisations"] = s.idealisations_known ? nlohmann::ordered_json(s.idealisations) : nlohmann::ordered_json();
     // {whole, prior, post} of a per-segment statistic; null when absent.
     auto by_segment = [&](bool have, const auto& whole, const auto& prior, const auto& post, auto to_json) {
       if (!have) return nlohmann::ordered_json();

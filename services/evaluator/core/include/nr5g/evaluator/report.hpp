@@ -47,6 +47,10 @@ struct ScenarioResult {
   time::Ns gt_first_ns = 0, gt_last_ns = 0;
   bool have_antenna = false;  // ground_truth_antenna.tum present
   Segments segments;
+  /// What the scenario's world idealises (its `idealisations:`), printed
+  /// beside its figures; `idealisations_known`: the scenario file was found.
+  std::vector<std::string> idealisations;
+  bool idealisations_known = false;
   bool have_bound = false;
   BoundStats bound_whole, bound_prior, bound_post;
   bool have_pcrb = false;                       // pcrb.csv present (docs/evaluation.md, "PCRB")
