@@ -27,7 +27,9 @@ BasePose interpolate(const BasePose& a, const BasePose& b, int64_t t) {
 
 }  // namespace
 
-std::vector<EpochPose> EpochScheduler::feed_with_lags(const BasePose& pose) {
+std::vector<EpochPose> EpochScheduler::feed(const BasePose& pose) {
+  // One mechanism with or without slot lags (max_lag_ns_ = 0: an epoch is out
+  // as soon as the truth reaches its stamp).
   std::vector<EpochPose> out;
   if (!history_.empty() && pose.stamp_ns <= history_.back().stamp_ns) return out;
   if (history_.empty()) next_index_ = (pose.stamp_ns + period_ns_ - 1) / period_ns_;
@@ -51,37 +53,6 @@ std::vector<EpochPose> EpochScheduler::feed_with_lags(const BasePose& pose) {
   }
   // Keep one sample at or before the next epoch's stamp.
   while (history_.size() >= 2 && history_[1].stamp_ns <= next_index_ * period_ns_) history_.pop_front();
-  return out;
-}
-
-std::vector<EpochPose> EpochScheduler::feed(const BasePose& pose) {
-  if (!lags_ns_.empty()) return feed_with_lags(pose);
-  std::vector<EpochPose> out;
-  // Explicit return type: an Eigen expression returned by `auto` would dangle.
-  auto antenna = [&](const Eigen::Vector3d& p, const Eigen::Quaterniond& q) -> Eigen::Vector3d {
-    return p + q * p_AinB_;
-  };
-  if (!last_) {
-    // Start on the first grid point at or after the first sample.
-    next_index_ = (pose.stamp_ns + period_ns_ - 1) / period_ns_;
-    if (next_index_ * period_ns_ == pose.stamp_ns) {
-      out.push_back({next_index_, pose.stamp_ns, antenna(pose.p_BinW, pose.q_BtoW), pose.p_BinW, {}});
-      ++next_index_;
-    }
-    last_ = pose;
-    return out;
-  }
-  if (pose.stamp_ns <= last_->stamp_ns) return out;
-  const BasePose a = *last_;
-  while (next_index_ * period_ns_ <= pose.stamp_ns) {
-    const int64_t t = next_index_ * period_ns_;
-    const double u = static_cast<double>(t - a.stamp_ns) / static_cast<double>(pose.stamp_ns - a.stamp_ns);
-    const Eigen::Vector3d p = a.p_BinW + u * (pose.p_BinW - a.p_BinW);
-    const Eigen::Quaterniond q = a.q_BtoW.slerp(u, pose.q_BtoW);
-    out.push_back({next_index_, t, antenna(p, q), p, {}});
-    ++next_index_;
-  }
-  last_ = pose;
   return out;
 }
 

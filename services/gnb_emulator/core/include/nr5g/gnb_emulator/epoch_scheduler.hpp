@@ -9,7 +9,6 @@
 
 #include <cstdint>
 #include <deque>
-#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,14 +46,11 @@ class EpochScheduler {
   std::vector<EpochPose> feed(const BasePose& pose);
 
  private:
-  std::vector<EpochPose> feed_with_lags(const BasePose& pose);
-
   int64_t period_ns_;
   Eigen::Vector3d p_AinB_;
   std::vector<int64_t> lags_ns_;
   int64_t max_lag_ns_ = 0;
-  std::deque<BasePose> history_;  // with lags: the samples from the next epoch on
-  std::optional<BasePose> last_;
+  std::deque<BasePose> history_;  // the samples from the one at or before the next epoch on
   int64_t next_index_ = 0;
 };
 
