@@ -17,7 +17,7 @@ idealisations:
   - "NLoS first-path excess delay from the NLoS delay-spread statistics (pessimistic; TR 38.901 7.6.9 not used)"
   - "no cross-correlation of the large-scale parameters; small-scale fading independent per epoch"
   - "one trajectory: a drop varies the noise and the world's draws, not the path"
-  - "the PCRB omits the UE clock, the UE Rx TEG and the survey error (a looser lower bound)"
+  - "the PCRB is genie-aided on LoS/NLoS and uses the Gaussian of the log-normal excess's Fisher information"
   - "38.901 gives no RMa delay-spread statistics at FR2: a fixed 32 ns delay spread"
 
 channel:

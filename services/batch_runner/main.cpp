@@ -132,7 +132,7 @@ struct SolverComparison {
 };
 
 Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, double duration_s,
-               const std::string& export_csv, bool compare_rssi, bool covariance, bool bound_and_rems) {
+               const std::string& export_csv, bool compare_rssi, bool covariance, bool pcrb, bool rem_export) {
   namespace nav = nr5g::nav;
   const nr5g::Scenario& scenario = run.scenario;
   const nr5g::eval::ResultsLayout layout{out, scenario.name, scenario.profile};
@@ -289,8 +289,8 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   gt.close();
   gt_antenna.close();
   bound.close();
-  if (!bound_and_rems) {
-    spdlog::info("pcrb.csv skipped (--skip-pcrb-and-rem-export)");
+  if (!pcrb) {
+    spdlog::info("pcrb.csv skipped (--skip-pcrb)");
   } else {
     try {  // the radio-inertial bound of this trajectory (docs/evaluation.md, "PCRB")
       const std::size_t k = nr5g::eval::write_pcrb(out, scenario.name, nr5g::pipeline::pcrb_model(run));
@@ -306,8 +306,8 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   for (LazyCov* c : {&fix_cov, &pose_cov, &loc_cov, &rssi_cov}) c->close();
   std::filesystem::create_directories(layout.profile_dir());
   std::string rem_error;
-  if (!bound_and_rems)
-    spdlog::info("REM export skipped (--skip-pcrb-and-rem-export)");
+  if (!rem_export)
+    spdlog::info("REM export skipped (--skip-rem-export)");
   else if (!nr5g::rem_mapper::write_rem_exports(rem->mapper().map(), layout.profile_dir() + "/rem", &rem_error))
     spdlog::error("cannot export the REMs: {}", rem_error);
   spdlog::info("rem_mapper: {} measured cells; {}", rem->mapper().map().measured_cells(),
@@ -334,7 +334,7 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   std::optional<uint64_t> drop_seed;
   bool covariance = false;
-  bool skip_extras = false;
+  bool skip_pcrb = false, skip_rem_export = false;
   app.add_option("--scenario,-s", scenarios, "scenario names or paths (several allowed)")->capture_default_str();
   app.add_option("--profile,-p", profiles, "profiles: default, paper (several allowed)")->capture_default_str();
   app.add_option("--out,-o", out, "run directory")->capture_default_str();
@@ -349,9 +349,9 @@ int main(int argc, char** argv) {
                  "default: the scenario's own seeds, a plain run)");
   app.add_flag("--covariance", covariance,
                "also write each estimate's horizontal covariance as <profile>/NAME.cov.csv (for the NEES)");
-  app.add_flag("--skip-pcrb-and-rem-export", skip_extras,
-               "write neither pcrb.csv (the same for every drop: it has no randomness) nor the REM exports; "
-               "./nr5g eval's drops score neither");
+  app.add_flag("--skip-pcrb", skip_pcrb, "do not write pcrb.csv (the radio-inertial bound; a few s per run)");
+  app.add_flag("--skip-rem-export", skip_rem_export,
+               "do not write the REM exports (./nr5g eval's drops do not score the maps)");
   CLI11_PARSE(app, argc, argv);
   nr5g::log::init("batch_runner");
 
@@ -370,7 +370,8 @@ int main(int argc, char** argv) {
         }
         const nr5g::Scenario& scenario = run.scenario;
         const auto t0 = nr5g::time::steady_now_ns();
-        const Counts n = run_one(run, out, duration_s, export_csv, compare_rssi, covariance, !skip_extras);
+        const Counts n =
+            run_one(run, out, duration_s, export_csv, compare_rssi, covariance, !skip_pcrb, !skip_rem_export);
         spdlog::info(
             "{} / {}: {} truth, {} IMU, {} odometry samples, {} PRS epochs, {} fixes, {} EKF poses, "
             "{} localizations, {} RSSI poses in {:.1f} s -> {}",

@@ -152,6 +152,25 @@ TEST(Health, LocalizationThatStopsEarlyFails) {
             "of 2001 ground-truth samples)");
 }
 
+// The paper profile of the synthetic run has no streams.json: a batch run,
+// where nothing can fall behind, so a thin output is its estimator's doing.
+TEST(Health, AThinOutputOfABatchRunIsAnEstimateProblemNotAnOverload) {
+  test::TempDir tmp("health_thin_batch");
+  test::make_synthetic_run(tmp.path);
+  test::write_track(
+      tmp.path / "paper_fr1" / "paper" / "localization.tum", 5'000'000, [](Ns) { return Eigen::Vector3d(0.1, 0, 0); },
+      [](Ns t) { return t < 4'000'000'000; });
+  const auto rep = evaluate_run(tmp.path.string());
+  const auto& h = profile(rep, "paper").health;
+  ASSERT_EQ(h.causes.size(), 1u) << ::testing::PrintToString(cause_texts(h));
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Estimate);
+  EXPECT_EQ(h.causes[0].check, "output_rate");
+  EXPECT_EQ(h.causes[0].text,
+            "factor_graph withheld its output (a batch run: nothing falls behind): localization covers 40 % of the "
+            "run after its first sample (800 of 2001 ground-truth samples)");
+  EXPECT_TRUE(profile(rep, "default").health.ok());  // the DDS profile is untouched
+}
+
 TEST(Health, ALateStartIsAllowedUpToAQuarterOfTheRunOrAMinute) {
   // In the 10 s synthetic run the allowance is 60 s: a start 4 s in is fine ...
   test::TempDir tmp("health_late");
@@ -171,6 +190,7 @@ TEST(Health, ALateStartIsAllowedUpToAQuarterOfTheRunOrAMinute) {
   f.ground_truth_samples = test::kGtSamples;
   f.ground_truth_first_ns = 0;
   f.ground_truth_last_ns = test::kEndNs;
+  f.streams_json = test::clean_streams_json().dump();  // a DDS run: late may mean behind
   for (const char* stem : {"ue_fix", "ue_pose"}) {
     EstimateFacts e;
     e.stem = stem;
@@ -190,6 +210,15 @@ TEST(Health, ALateStartIsAllowedUpToAQuarterOfTheRunOrAMinute) {
       h.causes[0].text,
       "factor_graph initialised late: the first localization sample at t = 4.0 s, 40 % into the run; allowed 2 s");
   EXPECT_EQ(h.causes[0].check, "output_late");
+  EXPECT_EQ(h.causes[0].kind, HealthCause::Kind::Overload);
+  // The same in a batch run (no streams.json): the smoother held it back.
+  f.streams_json.clear();
+  const auto hb = assess_run(f, t);
+  ASSERT_EQ(hb.causes.size(), 1u) << ::testing::PrintToString(cause_texts(hb));
+  EXPECT_EQ(hb.causes[0].kind, HealthCause::Kind::Estimate);
+  EXPECT_EQ(hb.causes[0].text,
+            "factor_graph initialised late (a batch run: held back): the first localization sample at t = 4.0 s, 40 % "
+            "into the run; allowed 2 s");
 }
 
 TEST(Health, EkfDriftingToKilometresIsDiverged) {

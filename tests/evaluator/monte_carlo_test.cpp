@@ -13,6 +13,7 @@
 
 #include "nr5g/common/drop_seeds.hpp"
 #include "nr5g/evaluator/monte_carlo.hpp"
+#include "nr5g/evaluator/pcrb.hpp"
 #include "synthetic_run.hpp"
 
 namespace nr5g::eval {
@@ -255,6 +256,40 @@ TEST(MonteCarloDrops, PoolsTheErrorsAndSummarisesEachDrop) {
   // cdf.csv: 1000 quantiles per estimate, the last is the maximum.
   const std::string csv = mc::mc_cdf_csv(rep);
   EXPECT_NE(csv.find("localization,1.000,0.6\n"), std::string::npos);
+}
+
+// Each drop's own pcrb.csv (its world's bound): RMSE / PCRB per drop, then
+// mean ± std across drops; without one in every drop, no figure.
+TEST(MonteCarloDrops, ScoresEachDropAgainstItsOwnPcrb) {
+  test::TempDir tmp("mc_pcrb");
+  auto drops = two_drops(tmp);
+  {
+    const auto rep = mc::evaluate_drops(config(), drops);
+    for (const auto& e : rep.estimates) EXPECT_FALSE(e.have_pcrb) << e.name;
+    EXPECT_EQ(mc::mc_report_markdown(rep).find("Against the radio-inertial PCRB"), std::string::npos);
+  }
+  // Drop 1: a bound of 0.1 m, drop 2: 0.3 m, over the whole run.
+  for (std::size_t i = 0; i < drops.size(); ++i) {
+    std::vector<PcrbSample> s;
+    for (time::Ns t = 0; t <= test::kEndNs; t += 5'000'000) s.push_back({t, i == 0 ? 0.1 : 0.3, 0.1, 1e-3, 1e-3});
+    write_pcrb_csv(drops[i].run_dir + "/paper_fr1/pcrb.csv", s);
+  }
+  const auto rep = mc::evaluate_drops(config(), drops);
+  ASSERT_TRUE(rep.ok());
+  const mc::EstimateMc* loc = nullptr;
+  for (const auto& e : rep.estimates)
+    if (e.name == "localization") loc = &e;
+  ASSERT_NE(loc, nullptr);
+  ASSERT_TRUE(loc->have_pcrb);
+  const double rmse1 = std::sqrt((1000 * 0.01 + 1001 * 0.09) / 2001.0);
+  const double r1 = rmse1 / 0.1, r2 = 0.6 / 0.3;
+  EXPECT_NEAR(loc->pcrb_rms.mean, 0.2, 1e-3);
+  EXPECT_NEAR(loc->rmse_over_pcrb.mean, (r1 + r2) / 2, 1e-2);
+  EXPECT_NEAR(loc->rmse_over_pcrb.std, std::fabs(r1 - r2) / std::sqrt(2.0), 1e-2);
+  const auto j = nlohmann::json::parse(mc::mc_summary_json(rep));
+  EXPECT_NEAR(j["estimates"]["localization"]["pcrb"]["rmse_over_pcrb"]["mean"].get<double>(), (r1 + r2) / 2, 1e-2);
+  EXPECT_TRUE(j["estimates"]["ue_fix"]["pcrb"].is_null());  // antenna fixes: scored against the HEB
+  EXPECT_NE(mc::mc_report_markdown(rep).find("Against the radio-inertial PCRB"), std::string::npos);
 }
 
 TEST(MonteCarloDrops, AFailedOrMissingDropIsNeverAClean) {

@@ -160,3 +160,107 @@ TEST(Pcrb, ReportScoresEachEstimateAgainstTheBoundOverItsOwnSpan) {
   const std::string table = console_tables(rep);
   EXPECT_NE(table.find("PCRB radio-inertial, base"), std::string::npos) << table;
 }
+
+TEST(Pcrb, ReadsTheNlosLabelsOfBoundCsvAndTakesAFileWithoutThemAsLos) {
+  test::TempDir tmp("pcrb_nlos");
+  const auto f = tmp.path / "bound.csv";
+  std::ofstream(f) << "stamp_s,crlb_m_gnb1,crlb_m_gnb2,nlos_gnb1,nlos_gnb2\n"
+                   << "0.1,0.01,0.02,0,1\n"
+                   << "0.2,0.01,nan,1,nan\n";
+  const auto e = read_range_bounds(f.string());
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].nlos_ids, std::vector<uint32_t>{2});
+  EXPECT_EQ(e[1].nlos_ids, std::vector<uint32_t>{1});
+  const auto old = tmp.path / "old.csv";
+  std::ofstream(old) << "stamp_s,crlb_m_gnb1\n0.1,0.01\n";
+  EXPECT_TRUE(read_range_bounds(old.string())[0].nlos_ids.empty());
+}
+
+// The closed form of the log-normal's location Fisher information against
+// a numeric one: ∫ p (∂x log p)² dx with the score by central differences
+// of log p itself, on a log-spaced grid.
+TEST(Pcrb, NlosShiftSigmaIsTheLogNormalsLocationFisherInformation) {
+  for (const auto& [mu_lg, sigma_lg] : {std::pair{-7.43, 0.48}, {-7.0, 0.2}, {-8.0, 1.0}}) {
+    const double mu = mu_lg * std::log(10.0), sg = sigma_lg * std::log(10.0);
+    auto log_p = [&](double x) {
+      const double z = (std::log(x) - mu) / sg;
+      return -std::log(x * sg * std::sqrt(2 * M_PI)) - 0.5 * z * z;
+    };
+    double j = 0.0;
+    const int n = 40000;
+    const double lo = mu - 9 * sg, hi = mu + 9 * sg;
+    for (int k = 0; k < n; ++k) {
+      const double lx = lo + (hi - lo) * (k + 0.5) / n, x = std::exp(lx), dx = x * (hi - lo) / n;
+      const double h = 1e-5 * x;
+      const double score = (log_p(x + h) - log_p(x - h)) / (2 * h);
+      j += std::exp(log_p(x)) * score * score * dx;
+    }
+    EXPECT_NEAR(nlos_shift_sigma(mu_lg, sigma_lg), 1.0 / std::sqrt(j), 1e-4 / std::sqrt(j)) << mu_lg << " " << sigma_lg;
+    // Below the log-normal's own σ (the Gaussian of the same variance knows less).
+    const double sd = std::exp(mu + 0.5 * sg * sg) * std::sqrt(std::expm1(sg * sg));
+    EXPECT_LT(nlos_shift_sigma(mu_lg, sigma_lg), sd);
+  }
+  EXPECT_EQ(nlos_shift_sigma(-7.0, 0.0), 0.0);  // a known excess
+}
+
+// Each nuisance block of the realistic world costs information, and each is
+// wired as the model says: limits where two blocks are the same model agree.
+TEST(Pcrb, TheWorldsErrorStatesEachWidenTheBoundAsTheirModelSays) {
+  const double T = 30.0;
+  const PcrbModel m = paper_like_model(T);
+  const auto epochs = epochs_every(0.1, T, 0.05);
+  auto ant = [&](const PcrbModel& model, const std::vector<RangeBoundEpoch>& e) {
+    return at(radio_inertial_pcrb(model, e), 25.0, &PcrbSample::antenna_xy_m);
+  };
+  const double base = ant(m, epochs);
+
+  // A UE clock offset common to every range: TDoA information remains.
+  PcrbModel common = m;
+  common.common_static_sigma_m = 30.0;
+  const double with_common = ant(common, epochs);
+  EXPECT_GT(with_common, 1.05 * base);
+  EXPECT_LT(with_common, 1.0);
+  // The clock's two states with no frequency error and no decay are that constant.
+  PcrbModel clock = m;
+  clock.clock_p0 << 900.0, 0.0, 0.0, 0.0;
+  EXPECT_NEAR(ant(clock, epochs), with_common, 1e-6 * with_common);
+  // A frequency error on top (20 ppb, tracked over 1 s / 10 s): more unknown.
+  PcrbModel wander = clock;
+  {
+    const double a = 1.0, c = 0.1, sf = 0.02e-6 * 299792458.0;  // c·σ_f in m/s
+    wander.clock_p0(0, 0) += sf * sf / (a * (a + c));
+    wander.clock_p0(0, 1) = wander.clock_p0(1, 0) = sf * sf / (a + c);
+    wander.clock_p0(1, 1) = sf * sf;
+    const double dt = 0.005;
+    wander.clock_phi << std::exp(-a * dt), dt, 0.0, std::exp(-c * dt);
+    wander.clock_q << 0.0, 0.0, 0.0, sf * sf * (1 - std::exp(-2 * c * dt));
+  }
+  EXPECT_GT(ant(wander, epochs), with_common);
+
+  // Survey error of the announced positions.
+  PcrbModel survey = m;
+  survey.survey_horizontal_sigma_m = survey.survey_vertical_sigma_m = 0.5;
+  EXPECT_GT(ant(survey, epochs), 1.05 * base);
+  survey.survey_horizontal_sigma_m = survey.survey_vertical_sigma_m = 1e-9;
+  EXPECT_NEAR(ant(survey, epochs), base, 1e-6 * base);
+
+  // NLoS excess: no NLoS epoch, the same bound; every link NLoS with a
+  // correlation far beyond the run is a static offset per gNB, the sync model.
+  PcrbModel nlos = m;
+  nlos.nlos_excess_sigma_m = 2.4;
+  nlos.nlos_excess_correlation_m = 1e12;
+  EXPECT_NEAR(ant(nlos, epochs), base, 1e-9 * base);
+  auto all_nlos = epochs;
+  for (auto& e : all_nlos)
+    for (const auto& [id, s] : e.sigma_m) e.nlos_ids.push_back(id);
+  PcrbModel sync = m;
+  sync.sync_static_sigma_m = 2.4;
+  const double as_sync = ant(sync, epochs);
+  EXPECT_NEAR(ant(nlos, all_nlos), as_sync, 1e-4 * as_sync);
+  // Correlated over 36 m only: the excess decorrelates as the robot drives,
+  // and the bound sits between the static offset and the LoS world.
+  nlos.nlos_excess_correlation_m = 36.0;
+  const double decorrelating = ant(nlos, all_nlos);
+  EXPECT_GT(decorrelating, base);
+  EXPECT_NE(decorrelating, as_sync);
+}

@@ -30,14 +30,28 @@ eval::PcrbModel pcrb_model(const RunConfig& run) {
   m.sim = run.sim;
   for (const auto& c : run.cells) m.gnb[c.gnb_id] = c.p_GinW;
   constexpr double kC = 299792458.0;
+  const gnb_emulator::ChannelConfig& ch = run.channel;
+  const gnb_emulator::TimingConfig& tm = ch.timing;
   // A gNB's static Tx TEG is one more constant offset of its ranges, as
-  // the static sync error: their variances add. The UE clock, the UE's Rx
-  // TEG and the survey error are not in the model: the bound stays a lower
-  // bound, looser where they are on (docs/evaluation.md).
-  m.sync_static_sigma_m = kC * 1e-9 *
-                          std::hypot(run.channel.sync_static_sigma_ns, run.channel.timing.gnb_tx_teg_sigma_ns);
-  m.sync_drift_sigma_m = kC * 1e-9 * run.channel.sync_drift_sigma_ns;
-  m.sync_drift_tau_s = run.channel.sync_drift_time_constant_s;
+  // the static sync error: their variances add. So do the UE clock's static
+  // part and the UE's Rx TEG, constants common to every range.
+  m.sync_static_sigma_m = kC * 1e-9 * std::hypot(ch.sync_static_sigma_ns, tm.gnb_tx_teg_sigma_ns);
+  m.sync_drift_sigma_m = kC * 1e-9 * ch.sync_drift_sigma_ns;
+  m.sync_drift_tau_s = ch.sync_drift_time_constant_s;
+  if (tm.ue_clock.frequency_sigma_ppb > 0.0) {
+    const auto t = gnb_emulator::UeClock::transition(tm.ue_clock, time::to_sec(run.sim.imu.period_ns()));
+    m.clock_phi = t.phi;
+    m.clock_q = kC * kC * t.q;
+    m.clock_p0 = kC * kC * gnb_emulator::UeClock::stationary_covariance(tm.ue_clock);
+  }
+  m.common_static_sigma_m = kC * 1e-9 * std::hypot(tm.ue_clock.offset_sigma_ns, tm.ue_rx_teg_sigma_ns);
+  m.survey_horizontal_sigma_m = tm.survey_horizontal_sigma_m;
+  m.survey_vertical_sigma_m = tm.survey_vertical_sigma_m;
+  if (ch.los_state.enabled) {
+    const radio::LogNormalStats x = gnb_emulator::nlos_excess_stats(ch, run.radio.numerology.carrier_hz);
+    m.nlos_excess_sigma_m = kC * eval::nlos_shift_sigma(x.mu_lg, x.sigma_lg);
+    m.nlos_excess_correlation_m = x.correlation_m;
+  }
   m.p_AinB = run.scenario.p_AinB;
   if (run.scenario.duration_s > 0) m.end_ns = time::from_sec(run.scenario.duration_s);
   return m;

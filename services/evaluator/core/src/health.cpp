@@ -216,6 +216,17 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
                 "): the stack started before every reader was connected");
   }
 
+  // A run without streams.json ran in one process (batch_runner: every input
+  // in stamp order, nothing can fall behind), so an output that is thin or
+  // late there was held back by its estimator: an estimate problem, not an
+  // overload. Over DDS it may be either.
+  const bool in_process = run.streams_json.empty();
+  const K thin_kind = in_process ? K::Estimate : K::Overload;
+  auto fell_behind = [&](const char* producer, const char* what) {
+    return std::string(producer) + (in_process ? " withheld its output (a batch run: nothing falls behind): "
+                                               : std::string(" fell behind") + what + ": ");
+  };
+
   // The outage fraction: PRS epochs without a HEB (no gNB transmitted).
   const double outage_fraction =
       run.have_bound && run.prs_epochs > 0
@@ -249,8 +260,8 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
       const double frac = expected ? static_cast<double>(miss) / static_cast<double>(expected) : 0.0;
       const std::string counts = std::to_string(miss) + " of " + std::to_string(expected) + " PRS epochs";
       if (expected > 0 && frac > t.max_missing_fix_fraction)
-        cause(K::Overload, "output_rate", out.stem,
-              std::string(out.producer) + " fell behind: " + pct(frac) + " of fixes missing (" + counts + ")");
+        cause(thin_kind, "output_rate", out.stem,
+              fell_behind(out.producer, "") + pct(frac) + " of fixes missing (" + counts + ")");
       else if (miss > 0)
         h.notes.push_back(std::string(out.stem) + ": " + pct(frac) + " of fixes missing (" + counts + "), under the " +
                           pct(t.max_missing_fix_fraction) + " threshold");
@@ -267,16 +278,17 @@ RunHealth assess_run(const RunFacts& run, const HealthThresholds& t) {
       std::snprintf(when, sizeof when, "t = %.1f s, %s into the run; allowed %.0f s", start_s,
                     pct(run_s > 0 ? start_s / run_s : 0.0).c_str(), allowed_s);
       if (start_s > allowed_s)
-        cause(K::Overload, "output_late", out.stem,
-              std::string(out.producer) + " initialised late: the first " + out.stem + " sample at " + when);
+        cause(thin_kind, "output_late", out.stem,
+              std::string(out.producer) + " initialised late" + (in_process ? " (a batch run: held back)" : "") +
+                  ": the first " + out.stem + " sample at " + when);
       // ... and kept up from then on.
       const std::size_t expected = e->reference_since_first;
       const std::size_t have = std::min(e->scored, expected);
       const double cov = expected ? static_cast<double>(have) / static_cast<double>(expected) : 1.0;
       const std::string counts = std::to_string(have) + " of " + std::to_string(expected);
       if (cov < t.min_pose_coverage)
-        cause(K::Overload, "output_rate", out.stem,
-              std::string(out.producer) + " fell behind or stopped: " + out.stem + " covers " + pct(cov) +
+        cause(thin_kind, "output_rate", out.stem,
+              fell_behind(out.producer, " or stopped") + out.stem + " covers " + pct(cov) +
                   " of the run after its first sample (" + counts + " ground-truth samples)");
     }
   }

@@ -151,7 +151,8 @@ int rank_of(const std::string& stem) {
 struct Pool {
   std::string reference;
   std::size_t drops = 0, drops_with_cov = 0;
-  std::vector<double> errors, rmse, avail, anees;
+  std::vector<double> errors, rmse, avail, anees, pcrb, ratio;
+  std::size_t drops_with_pcrb = 0;
   Availability a;
   NeesSum nees;
 };
@@ -217,6 +218,14 @@ McReport evaluate_drops(const McConfig& cfg, const std::vector<DropInput>& input
         pool.avail.push_back(de.avail.fraction());
         pool.a.grid += de.avail.grid;
         pool.a.available += de.avail.available;
+        if (e.have_pcrb && std::isfinite(e.pcrb_whole.base_rms_m) && e.pcrb_whole.base_rms_m > 0.0 && de.scored) {
+          de.have_pcrb = true;
+          de.pcrb_rms_m = e.pcrb_whole.base_rms_m;
+          de.rmse_over_pcrb = de.rmse_m / de.pcrb_rms_m;
+          ++pool.drops_with_pcrb;
+          pool.pcrb.push_back(de.pcrb_rms_m);
+          pool.ratio.push_back(de.rmse_over_pcrb);
+        }
         const fs::path cov = pdir / (e.name + ".cov.csv");
         if (fs::exists(cov)) {
           de.have_cov = true;
@@ -270,6 +279,9 @@ McReport evaluate_drops(const McConfig& cfg, const std::vector<DropInput>& input
     e.nees = pool.nees;
     e.anees = pool.nees.count ? pool.nees.sum / static_cast<double>(pool.nees.count) / 2.0 : kNaN;
     e.anees_per_drop = mean_std(pool.anees);
+    e.have_pcrb = pool.drops_with_pcrb > 0 && pool.drops_with_pcrb == pool.drops;
+    e.pcrb_rms = mean_std(pool.pcrb);
+    e.rmse_over_pcrb = mean_std(pool.ratio);
     if (!pool.anees.empty()) {
       const auto band = nav::anees_band_95(2.0 * static_cast<double>(pool.anees.size()));
       e.anees_lo = band.lo;
@@ -341,6 +353,9 @@ std::string mc_summary_json(const McReport& r) {
       {"anees_band_95",
        "chi^2 band of the mean of per-drop ANEES if each were chi^2(2)/2: indicative only (the samples of a drop "
        "are correlated in time)"},
+      {"pcrb",
+       "per drop the radio-inertial PCRB (pcrb.csv, the drop's own world: its NLoS labels and SNRs) RMS over the "
+       "estimate's scored stamps, and RMSE / PCRB; mean and sample std across drops; base-point estimates only"},
       {"rel17_targets_h90_m", {{"commercial", kRel17CommercialH90_m}, {"iiot", kRel17IiotH90_m}}}};
   auto& ests = j["estimates"];
   ests = nlohmann::ordered_json::object();
@@ -368,6 +383,12 @@ std::string mc_summary_json(const McReport& r) {
                    {"band_95", {num(e.anees_lo), num(e.anees_hi)}}};
     else
       o["nees"] = nullptr;
+    if (e.have_pcrb)
+      o["pcrb"] = {{"base_rms_m", {{"mean", num(e.pcrb_rms.mean)}, {"std", num(e.pcrb_rms.std)}}},
+                   {"rmse_over_pcrb", {{"mean", num(e.rmse_over_pcrb.mean)}, {"std", num(e.rmse_over_pcrb.std)}}},
+                   {"drops", e.pcrb_rms.n}};
+    else
+      o["pcrb"] = nullptr;
     o["rel17_h90"] = {{"commercial", verdict(e.cdf.p90, kRel17CommercialH90_m)},
                       {"iiot", verdict(e.cdf.p90, kRel17IiotH90_m)}};
     ests[e.name] = std::move(o);
@@ -386,6 +407,7 @@ std::string mc_summary_json(const McReport& r) {
     de = nlohmann::ordered_json::object();
     for (const auto& e : d.estimates)
       de[e.name] = {{"samples", e.scored},
+                    {"rmse_over_pcrb", e.have_pcrb ? num(e.rmse_over_pcrb) : nlohmann::ordered_json()},
                     {"rmse_m", e.scored ? num(e.rmse_m) : nlohmann::ordered_json()},
                     {"availability", num(e.avail.fraction())},
                     {"anees", e.have_cov && e.nees.count ? num(e.nees.sum / static_cast<double>(e.nees.count) / 2.0)
@@ -435,6 +457,19 @@ std::string mc_report_markdown(const McReport& r) {
        << (e.have_nees ? fmt(2, e.anees) + " (" + fmt(2, e.anees_lo) + " – " + fmt(2, e.anees_hi) + ")"
                        : std::string("- (no covariance)"))
        << " |\n";
+  }
+  const bool any_pcrb =
+      std::any_of(r.estimates.begin(), r.estimates.end(), [](const EstimateMc& e) { return e.have_pcrb; });
+  if (any_pcrb) {
+    os << "\n## Against the radio-inertial PCRB\n\n"
+       << "Each drop's PCRB (`pcrb.csv`: the bound of its own world, docs/evaluation.md \"PCRB\") RMS over the "
+          "estimate's scored stamps, and the drop's RMSE over it (1.0: at the bound); mean ± std across drops.\n\n"
+       << "| estimate | PCRB RMS m | RMSE / PCRB |\n|---|---:|---:|\n";
+    for (const auto& e : r.estimates)
+      if (e.have_pcrb)
+        os << "| " << label_of(e.name) << " (`" << e.name << "`) | " << fmt(3, e.pcrb_rms.mean) << " ± "
+           << fmt(3, e.pcrb_rms.std) << " | " << fmt(2, e.rmse_over_pcrb.mean) << " ± " << fmt(2, e.rmse_over_pcrb.std)
+           << " |\n";
   }
   os << "\n## 90th percentile beside the 3GPP Rel-17 targets\n\n"
      << "3GPP Rel-17 positioning study (TR 38.857) targets, horizontal error at the 90th percentile: about "

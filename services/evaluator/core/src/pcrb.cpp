@@ -34,6 +34,11 @@ std::vector<RangeBoundEpoch> read_range_bounds(const std::string& bound_csv) {
     cols.emplace_back(static_cast<int>(c), static_cast<uint32_t>(id));
   }
   if (cols.empty()) throw std::runtime_error(bound_csv + ": header has no crlb_m_gnb<ID> column");
+  std::vector<std::pair<int, uint32_t>> nlos_cols;
+  for (const auto& [c, id] : cols) {
+    const int k = csv.column("nlos_gnb" + std::to_string(id));
+    if (k >= 0) nlos_cols.emplace_back(k, id);
+  }
   std::vector<RangeBoundEpoch> out;
   out.reserve(csv.rows.size());
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
@@ -44,9 +49,17 @@ std::vector<RangeBoundEpoch> read_range_bounds(const std::string& bound_csv) {
     e.stamp_ns = time::from_sec(row[col_t]);
     for (const auto& [c, id] : cols)
       if (std::isfinite(row[c]) && row[c] > 0.0) e.sigma_m.emplace_back(id, row[c]);
+    for (const auto& [c, id] : nlos_cols)
+      if (row[c] == 1.0) e.nlos_ids.push_back(id);
     out.push_back(std::move(e));
   }
   return out;
+}
+
+double nlos_shift_sigma(double mu_lg, double sigma_lg) {
+  const double sg = sigma_lg * std::log(10.0), mu = mu_lg * std::log(10.0);
+  if (sg <= 0.0) return 0.0;  // a known excess: no information lost
+  return std::exp(mu - sg * sg) / std::sqrt(1.0 + 1.0 / (sg * sg));
 }
 
 std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::vector<RangeBoundEpoch>& epochs) {
@@ -61,20 +74,46 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
   noise.gyroscope_random_walk = model.sim.imu.gyroscope_random_walk;
   const Eigen::Matrix<double, 15, 15> Q = pf::process_noise(dt, noise);
 
-  // gNB index of each id; two sync states per gNB when the channel has sync error.
+  // The nuisance states after the 15 navigation ones, each block only when
+  // the scenario has that error: per gNB [static, drift] (sync, Tx TEG);
+  // the UE clock [x, f] and the common constant; per gNB 3 survey axes;
+  // per gNB the NLoS excess.
   std::map<uint32_t, int> index;
   for (const auto& [id, p] : model.gnb) index.emplace(id, static_cast<int>(index.size()));
-  const bool sync = model.sync_static_sigma_m > 0.0 || model.sync_drift_sigma_m > 0.0;
   const int ng = static_cast<int>(index.size());
-  const int n = 15 + (sync ? 2 * ng : 0);
-  auto s_static = [&](int g) { return 15 + 2 * g; };
-  auto s_drift = [&](int g) { return 16 + 2 * g; };
+  const bool sync = model.sync_static_sigma_m > 0.0 || model.sync_drift_sigma_m > 0.0;
+  const bool clock = model.clock_p0.trace() > 0.0;
+  const bool common = model.common_static_sigma_m > 0.0;
+  const bool survey = model.survey_horizontal_sigma_m > 0.0 || model.survey_vertical_sigma_m > 0.0;
+  const bool nlos = model.nlos_excess_sigma_m > 0.0;
+  int n = 15;
+  auto take = [&n](bool on, int k) {
+    const int at = n;
+    if (on) n += k;
+    return at;
+  };
+  const int i_sync = take(sync, 2 * ng), i_clock = take(clock, 2), i_common = take(common, 1),
+            i_survey = take(survey, 3 * ng), i_nlos = take(nlos, ng);
+  const int m = n - 15;
+  auto s_static = [&](int g) { return i_sync + 2 * g; };
+  auto s_drift = [&](int g) { return i_sync + 2 * g + 1; };
   const double phi = sync ? std::exp(-dt / model.sync_drift_tau_s) : 1.0;
   const double q_drift = model.sync_drift_sigma_m * model.sync_drift_sigma_m * (1.0 - phi * phi);
-  // Per-step transition of the sync states: offsets constant, drifts decay by phi.
-  Eigen::VectorXd d = Eigen::VectorXd::Ones(n - 15);
+  const double s_nlos2 = model.nlos_excess_sigma_m * model.nlos_excess_sigma_m;
+  // Per-step transition of the nuisance states, A = diag(d) except the
+  // clock's 2x2 block: offsets and survey constant, drifts decay by phi, the
+  // NLoS excess by its correlation over the step's path length.
+  Eigen::VectorXd d = Eigen::VectorXd::Ones(m);
   if (sync)
     for (int g = 0; g < ng; ++g) d(s_drift(g) - 15) = phi;
+  auto A_left = [&](auto&& M) {  // M <- A M (M has m rows)
+    M = d.asDiagonal() * M;
+    if (clock) M.middleRows(i_clock - 15, 2) = (model.clock_phi * M.middleRows(i_clock - 15, 2)).eval();
+  };
+  auto A_right = [&](auto&& M) {  // M <- M A^T (M has m columns)
+    M = M * d.asDiagonal();
+    if (clock) M.middleCols(i_clock - 15, 2) = (M.middleCols(i_clock - 15, 2) * model.clock_phi.transpose()).eval();
+  };
 
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
   P.block<3, 3>(pf::kTh, pf::kTh)
@@ -85,12 +124,26 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
   const double sbg = model.sim.imu.gyroscope_bias_sigma0, sba = model.sim.imu.accelerometer_bias_sigma0;
   P.block<3, 3>(pf::kBg, pf::kBg).diagonal().setConstant(sbg * sbg);
   P.block<3, 3>(pf::kBa, pf::kBa).diagonal().setConstant(sba * sba);
+  // A zero σ stays a tiny one: the state then carries no information and no error.
+  auto var = [](double sigma) { return std::max(sigma * sigma, 1e-18); };
   if (sync)
     for (int g = 0; g < ng; ++g) {
-      // A zero σ stays a tiny one: the state then carries no information and no error.
-      P(s_static(g), s_static(g)) = std::max(model.sync_static_sigma_m * model.sync_static_sigma_m, 1e-18);
-      P(s_drift(g), s_drift(g)) = std::max(model.sync_drift_sigma_m * model.sync_drift_sigma_m, 1e-18);
+      P(s_static(g), s_static(g)) = var(model.sync_static_sigma_m);
+      P(s_drift(g), s_drift(g)) = var(model.sync_drift_sigma_m);
     }
+  if (clock) {
+    P.block<2, 2>(i_clock, i_clock) = model.clock_p0;
+    P(i_clock + 1, i_clock + 1) = std::max(P(i_clock + 1, i_clock + 1), 1e-18);
+  }
+  if (common) P(i_common, i_common) = var(model.common_static_sigma_m);
+  if (survey)
+    for (int g = 0; g < ng; ++g) {
+      P(i_survey + 3 * g, i_survey + 3 * g) = var(model.survey_horizontal_sigma_m);
+      P(i_survey + 3 * g + 1, i_survey + 3 * g + 1) = var(model.survey_horizontal_sigma_m);
+      P(i_survey + 3 * g + 2, i_survey + 3 * g + 2) = var(model.survey_vertical_sigma_m);
+    }
+  if (nlos)
+    for (int g = 0; g < ng; ++g) P(i_nlos + g, i_nlos + g) = s_nlos2;
 
   auto specific_force = [](const sim::TruthSample& t) -> Eigen::Vector3d {
     return t.q_BtoW.conjugate() * (t.a_BinW - pf::gravity_W());
@@ -137,13 +190,28 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
       const Eigen::Vector3d acc = 0.5 * (specific_force(t0) + specific_force(t1));
       const Eigen::Matrix3d Rm = t0.q_BtoW.toRotationMatrix() * pf::so3::exp_R(0.5 * w * dt);
       const Eigen::Matrix<double, 15, 15> F = pf::error_transition(Rm, acc, w, dt);
-      // [F 0; 0 D] P [F 0; 0 D]^T + blkdiag(Q, q) with D = diag(1, phi, ...).
+      // [F 0; 0 A] P [F 0; 0 A]^T + blkdiag(Q, q).
       P.topLeftCorner<15, 15>() = F * P.topLeftCorner<15, 15>() * F.transpose() + Q;
-      if (sync) {
-        P.topRightCorner(15, n - 15) = F * P.topRightCorner(15, n - 15) * d.asDiagonal();
-        P.bottomLeftCorner(n - 15, 15) = P.topRightCorner(15, n - 15).transpose();
-        P.bottomRightCorner(n - 15, n - 15) = d.asDiagonal() * P.bottomRightCorner(n - 15, n - 15) * d.asDiagonal();
-        for (int g = 0; g < ng; ++g) P(s_drift(g), s_drift(g)) += q_drift;
+      if (m > 0) {
+        double phi_nlos = 1.0;
+        if (nlos) {
+          const Eigen::Vector3d a0 = t0.p_BinW + t0.q_BtoW * model.p_AinB, a1 = t1.p_BinW + t1.q_BtoW * model.p_AinB;
+          phi_nlos = std::exp(-(a1 - a0).head<2>().norm() / model.nlos_excess_correlation_m);
+          d.tail(ng).setConstant(phi_nlos);
+        }
+        Eigen::MatrixXd Pnx = F * P.topRightCorner(15, m);
+        A_right(Pnx);
+        P.topRightCorner(15, m) = Pnx;
+        P.bottomLeftCorner(m, 15) = Pnx.transpose();
+        Eigen::MatrixXd Pxx = P.bottomRightCorner(m, m);
+        A_left(Pxx);
+        A_right(Pxx);
+        P.bottomRightCorner(m, m) = Pxx;
+        if (sync)
+          for (int g = 0; g < ng; ++g) P(s_drift(g), s_drift(g)) += q_drift;
+        if (clock) P.block<2, 2>(i_clock, i_clock) += model.clock_q;
+        if (nlos)
+          for (int g = 0; g < ng; ++g) P(i_nlos + g, i_nlos + g) += s_nlos2 * (1.0 - phi_nlos * phi_nlos);
       }
     }
     const Eigen::Matrix3d R = t1.q_BtoW.toRotationMatrix();
@@ -164,18 +232,24 @@ std::vector<PcrbSample> radio_inertial_pcrb(const PcrbModel& model, const std::v
     }
     // Epochs up to this stamp: one scalar update per gNB range.
     while (next_epoch < epochs.size() && epochs[next_epoch].stamp_ns <= stamp) {
+      const RangeBoundEpoch& e = epochs[next_epoch];
       const Eigen::Vector3d pA = t1.p_BinW + R * model.p_AinB;
-      for (const auto& [id, sigma] : epochs[next_epoch].sigma_m) {
+      for (const auto& [id, sigma] : e.sigma_m) {
         const auto it = index.find(id);
         if (it == index.end()) continue;  // a column without a cell: not ours to bound
+        const int g = it->second;
         const Eigen::Vector3d u = (pA - model.gnb.at(id)).normalized();
         Eigen::RowVectorXd H = Eigen::RowVectorXd::Zero(n);
         H.segment<3>(pf::kTh) = -u.transpose() * R * pf::so3::skew(model.p_AinB);
         H.segment<3>(pf::kP) = u.transpose();
         if (sync) {
-          H(s_static(it->second)) = 1.0;
-          H(s_drift(it->second)) = 1.0;
+          H(s_static(g)) = 1.0;
+          H(s_drift(g)) = 1.0;
         }
+        if (clock) H(i_clock) = 1.0;
+        if (common) H(i_common) = 1.0;
+        if (survey) H.segment<3>(i_survey + 3 * g) = -u.transpose();
+        if (nlos && std::find(e.nlos_ids.begin(), e.nlos_ids.end(), id) != e.nlos_ids.end()) H(i_nlos + g) = 1.0;
         scalar_update(H, sigma);
       }
       ++next_epoch;

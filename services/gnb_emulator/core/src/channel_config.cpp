@@ -145,4 +145,13 @@ ChannelConfig parse_channel(const config::Node& root) {
   return out;
 }
 
+radio::LogNormalStats nlos_excess_stats(const ChannelConfig& channel, double carrier_hz) {
+  const LosStateConfig& ls = channel.los_state;
+  radio::LogNormalStats st = radio::delay_spread_stats(channel.environment, false, carrier_hz);
+  if (ls.excess_lg_mu < 0.0) st.mu_lg = ls.excess_lg_mu;
+  if (ls.excess_lg_sigma >= 0.0) st.sigma_lg = ls.excess_lg_sigma;
+  if (ls.excess_correlation_m > 0.0) st.correlation_m = ls.excess_correlation_m;
+  return st;
+}
+
 }  // namespace nr5g::gnb_emulator

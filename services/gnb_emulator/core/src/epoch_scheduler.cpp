@@ -69,6 +69,7 @@ EpochBound epoch_bound(const EpochPose& epoch, const std::vector<radio::PrsObser
         b.gnb_ids.push_back(obs.gnb_id);
         b.range_crlb_m.push_back(obs.truth.range_crlb_m);
         b.snr_out_db.push_back(obs.truth.snr_out_db);
+        b.nlos_random.push_back(obs.truth.nlos_excess_s > 0.0);
       }
   }
   if (p_GinW.size() >= 3) {

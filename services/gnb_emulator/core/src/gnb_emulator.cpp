@@ -113,10 +113,7 @@ GnbEmulator::GnbEmulator(radio::RadioConfig radio, std::vector<radio::CellConfig
   const LosStateConfig& ls = channel_.los_state;
   const radio::Environment env = channel_.environment;
   const double fc = radio_.numerology.carrier_hz;
-  excess_ = radio::delay_spread_stats(env, false, fc);
-  if (ls.excess_lg_mu < 0.0) excess_.mu_lg = ls.excess_lg_mu;
-  if (ls.excess_lg_sigma >= 0.0) excess_.sigma_lg = ls.excess_lg_sigma;
-  if (ls.excess_correlation_m > 0.0) excess_.correlation_m = ls.excess_correlation_m;
+  excess_ = nlos_excess_stats(channel_, fc);
   ds_los_ = radio::delay_spread_stats(env, true, fc);
   ds_nlos_ = radio::delay_spread_stats(env, false, fc);
   k_stats_ = radio::k_factor_stats(env);
@@ -258,9 +255,11 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   const bool zone_nlos = nlos;
   const LinkState state = state_38901(i, p_AinW, d2d_m);
   const bool nlos_w = state.nlos;
+  double random_excess_s = 0.0;
   if (nlos_w) {
     nlos = true;
-    excess_s += excess_delay_s(i, p_AinW);
+    random_excess_s = excess_delay_s(i, p_AinW);
+    excess_s += random_excess_s;
   }
   if (state.diffracted) {  // the direct path is blocked: NLoS in the truth, LoS statistics
     nlos = true;
@@ -296,6 +295,7 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
   obs.truth.snr_out_db = link.snr_out_db;
   obs.truth.range_crlb_m = radio::range_crlb_m(beta_hz_, radio::db_to_linear(link.snr_out_db));
   obs.truth.nlos = nlos;
+  obs.truth.nlos_excess_s = random_excess_s;
 
   // Channel taps: the first path (LoS, or the first arrival in an NLoS zone)
   // with a random carrier phase, then Rayleigh taps; or (multipath.model:

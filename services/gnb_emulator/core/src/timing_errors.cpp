@@ -42,11 +42,34 @@ UeClock::UeClock(const UeClockConfig& cfg, uint64_t seed) : cfg_(cfg), rng_(seed
   std::normal_distribution<double> n01(0.0, 1.0);
   b0_s_ = 1e-9 * cfg_.offset_sigma_ns * n01(rng_);
   // Start in the stationary distribution of (x, f).
-  const double sf = 1e-9 * cfg_.frequency_sigma_ppb;
-  const double a = 1.0 / cfg_.tracking_time_constant_s, c = 1.0 / cfg_.frequency_time_constant_s;
+  if (cfg_.frequency_sigma_ppb > 0.0)
+    x_ = Eigen::LLT<Eigen::Matrix2d>(stationary_covariance(cfg_)).matrixL() * Eigen::Vector2d(n01(rng_), n01(rng_));
+}
+
+Eigen::Matrix2d UeClock::stationary_covariance(const UeClockConfig& cfg) {
+  const double sf = 1e-9 * cfg.frequency_sigma_ppb;
+  const double a = 1.0 / cfg.tracking_time_constant_s, c = 1.0 / cfg.frequency_time_constant_s;
   Eigen::Matrix2d p;
   p << sf * sf / (a * (a + c)), sf * sf / (a + c), sf * sf / (a + c), sf * sf;
-  if (sf > 0.0) x_ = Eigen::LLT<Eigen::Matrix2d>(p).matrixL() * Eigen::Vector2d(n01(rng_), n01(rng_));
+  return p;
+}
+
+UeClock::Transition UeClock::transition(const UeClockConfig& cfg, double dt) {
+  const double sf = 1e-9 * cfg.frequency_sigma_ppb;
+  double a = 1.0 / cfg.tracking_time_constant_s, c = 1.0 / cfg.frequency_time_constant_s;
+  if (std::abs(a - c) < 1e-9 * a) c *= 1.0 + 1e-6;  // the closed forms below divide by a − c
+  // Φ(dt) = [[e^{-a dt}, g], [0, e^{-c dt}]],  g = (e^{-c dt} − e^{-a dt})/(a − c);
+  // Q = q∫Φ(s)[0 1]ᵀ[0 1]Φ(s)ᵀ ds with q = 2σ_f²c.
+  const double ea = std::exp(-a * dt), ec = std::exp(-c * dt);
+  const double g = (ec - ea) / (a - c);
+  Transition t;
+  t.phi << ea, g, 0.0, ec;
+  const double q = 2.0 * sf * sf * c;
+  const double i2c = integral_exp(2.0 * c, dt), iac = integral_exp(a + c, dt), i2a = integral_exp(2.0 * a, dt);
+  t.q(0, 0) = q / ((a - c) * (a - c)) * (i2c - 2.0 * iac + i2a);
+  t.q(0, 1) = t.q(1, 0) = q / (a - c) * (i2c - iac);
+  t.q(1, 1) = q * i2c;
+  return t;
 }
 
 double UeClock::stationary_sigma_s(const UeClockConfig& cfg) {
@@ -62,22 +85,10 @@ void UeClock::advance(int64_t stamp_ns) {
   }
   const double dt = 1e-9 * static_cast<double>(stamp_ns - last_ns_);
   last_ns_ = stamp_ns;
-  const double sf = 1e-9 * cfg_.frequency_sigma_ppb;
-  if (sf <= 0.0) return;
-  double a = 1.0 / cfg_.tracking_time_constant_s, c = 1.0 / cfg_.frequency_time_constant_s;
-  if (std::abs(a - c) < 1e-9 * a) c *= 1.0 + 1e-6;  // the closed forms below divide by a − c
-  // Φ(dt) = [[e^{-a dt}, g], [0, e^{-c dt}]],  g = (e^{-c dt} − e^{-a dt})/(a − c);
-  // Q = q∫Φ(s)[0 1]ᵀ[0 1]Φ(s)ᵀ ds with q = 2σ_f²c.
-  const double ea = std::exp(-a * dt), ec = std::exp(-c * dt);
-  const double g = (ec - ea) / (a - c);
-  Eigen::Matrix2d phi;
-  phi << ea, g, 0.0, ec;
-  const double q = 2.0 * sf * sf * c;
-  const double i2c = integral_exp(2.0 * c, dt), iac = integral_exp(a + c, dt), i2a = integral_exp(2.0 * a, dt);
-  Eigen::Matrix2d qd;
-  qd(0, 0) = q / ((a - c) * (a - c)) * (i2c - 2.0 * iac + i2a);
-  qd(0, 1) = qd(1, 0) = q / (a - c) * (i2c - iac);
-  qd(1, 1) = q * i2c;
+  if (cfg_.frequency_sigma_ppb <= 0.0) return;
+  const Transition t = transition(cfg_, dt);
+  const Eigen::Matrix2d& phi = t.phi;
+  const Eigen::Matrix2d& qd = t.q;
   std::normal_distribution<double> n01(0.0, 1.0);
   const Eigen::LLT<Eigen::Matrix2d> llt(qd);
   const Eigen::Vector2d w = llt.info() == Eigen::Success

@@ -43,6 +43,7 @@ struct PrsObservation {
     double snr_out_db = 0.0;    // after combining all PRS REs
     double range_crlb_m = 0.0;  // single-path bound at snr_out
     bool nlos = false;
+    double nlos_excess_s = 0.0;  // the drawn (log-normal) first-path excess of a stochastic NLoS link, else 0
   } truth;
 };
 

@@ -114,6 +114,11 @@ struct DropEstimate {
   Availability avail;
   bool have_cov = false;
   NeesSum nees;
+  /// The drop's radio-inertial PCRB over the estimate's scored stamps (its
+  /// pcrb.csv; base-point estimates only), and RMSE / that bound.
+  bool have_pcrb = false;
+  double pcrb_rms_m = 0.0;
+  double rmse_over_pcrb = 0.0;
 };
 
 struct DropResult {
@@ -139,6 +144,9 @@ struct EstimateMc {
   MeanStd anees_per_drop;
   double anees_lo = 0.0, anees_hi = 0.0;  // 95 % band if each drop's ANEES were chi^2(2)/2 (indicative)
   std::vector<double> sorted_errors;      // pooled, ascending (for the CDF plot)
+  bool have_pcrb = false;                 // every drop that had the estimate left its pcrb.csv
+  MeanStd pcrb_rms;                       // per drop PCRB RMS over the estimate's stamps, across drops
+  MeanStd rmse_over_pcrb;                 // per drop RMSE / PCRB, across drops
 };
 
 struct McReport {

@@ -6,21 +6,29 @@
 //
 // Model (the simulator's truth model, not an estimator's configuration):
 // - state: the 15-dof error state of pose_fusion (attitude, position,
-//   velocity, gyro and accelerometer biases), plus per gNB a static range
-//   offset and a Gauss–Markov drift when the scenario has gNB sync error;
+//   velocity, gyro and accelerometer biases), plus the nuisance states of
+//   the world's timing and channel errors where the scenario has them:
+//   per gNB a static range offset and a Gauss–Markov drift (sync error and
+//   Tx TEG); the UE clock's two states (offset, frequency) and one constant
+//   common offset (its static part and the UE's Rx TEG); per gNB the 3D
+//   survey error of its announced position; per gNB the NLoS first-path
+//   excess, a bias correlated over distance that enters the ranges of the
+//   epochs bound.csv marks NLoS;
 // - propagation: the IMU at its rate with robot_sim's white-noise and
 //   bias random-walk densities, linearised at the true attitude, specific
 //   force and rate (nav::error_transition / process_noise);
 // - measurements: at each bound.csv epoch, per gNB with a finite CRLB, the
 //   range to the UE antenna (lever arm p_AinB) with σ = that CRLB; and the
 //   wheel odometry's body velocity (PcrbModel::use_odometry).
-// - prior: biases at robot_sim's turn-on σ, sync offsets at the channel's σ,
-//   position, velocity and attitude effectively unknown.
+// - prior: biases at robot_sim's turn-on σ, nuisance states at their
+//   model's σ, position, velocity and attitude effectively unknown.
 // The recursion is the Kalman covariance recursion with the Jacobians taken at
 // the truth: for additive Gaussian noise this is the PCRB of Tichavský et al.
-// (1998) for this trajectory. Not modelled: the wheel rates (our estimators
-// do not use them), NLoS excess delay and multipath (the ToA CRLB ignores
-// them too).
+// (1998) for this trajectory. The log-normal NLoS excess enters as the
+// Gaussian of the same Fisher information (nlos_shift_sigma), and which link
+// is NLoS is known to the bound (genie-aided). Not modelled: the wheel rates
+// (our estimators do not use them) and multipath (the ToA CRLB is
+// single-path).
 #pragma once
 
 #include <cstdint>
@@ -41,9 +49,11 @@ namespace nr5g::eval {
 struct RangeBoundEpoch {
   time::Ns stamp_ns = 0;
   std::vector<std::pair<uint32_t, double>> sigma_m;  ///< (gNB id, range σ)
+  std::vector<uint32_t> nlos_ids;                    ///< gNBs whose link is stochastic NLoS (nlos_gnb<ID> = 1)
 };
 
-/// Reads stamp_s and every crlb_m_gnb<ID> column of bound.csv. Throws
+/// Reads stamp_s, every crlb_m_gnb<ID> column and the nlos_gnb<ID> columns
+/// (optional: a file without them is all LoS) of bound.csv. Throws
 /// std::runtime_error naming the file when stamp_s or all CRLB columns are
 /// missing, or a stamp is not finite.
 std::vector<RangeBoundEpoch> read_range_bounds(const std::string& bound_csv);
@@ -55,6 +65,20 @@ struct PcrbModel {
   double sync_static_sigma_m = 0.0;  ///< per-gNB constant range offset σ
   double sync_drift_sigma_m = 0.0;   ///< stationary σ of its Gauss–Markov drift
   double sync_drift_tau_s = 60.0;
+  /// The UE clock (common to every range) in metres: c·(x, f) of
+  /// gnb_emulator::UeClock, its transition over one IMU period and its
+  /// stationary covariance. Off when clock_p0 is zero.
+  Eigen::Matrix2d clock_phi = Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d clock_q = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d clock_p0 = Eigen::Matrix2d::Zero();
+  double common_static_sigma_m = 0.0;      ///< constant offset of every range (UE clock's b0 and Rx TEG)
+  double survey_horizontal_sigma_m = 0.0;  ///< announced gNB position error, per axis
+  double survey_vertical_sigma_m = 0.0;
+  /// NLoS first-path excess of the epochs bound.csv marks NLoS: a bias per
+  /// gNB, stationary σ (nlos_shift_sigma · c), correlation exp(−Δs/d) over
+  /// the antenna's horizontal path length Δs. Off when the σ is zero.
+  double nlos_excess_sigma_m = 0.0;
+  double nlos_excess_correlation_m = 50.0;
   time::Ns end_ns = 0;  ///< last stamp (0: the trajectory's duration)
   /// Wheel-odometry body velocity at its rate: y, z with robot_sim's white
   /// noise (the truth has no lateral or vertical body velocity, so this is
@@ -70,6 +94,13 @@ struct PcrbModel {
 
 // The model of a scenario (robot_sim, cells, channel sync error, lever arm,
 // duration) is built from its parsed configuration: pipeline::pcrb_model().
+
+/// The σ of the Gaussian with the Fisher information of a log-normal
+/// location: for X = 10^(mu_lg + sigma_lg z), with σ = sigma_lg·ln 10,
+/// J = e^{2σ² − 2μ}(1 + 1/σ²) (μ = mu_lg·ln 10), returned as 1/√J in X's
+/// unit. It is the least variance a Gaussian prior with the same
+/// information has: a bias with this prior bounds one drawn from X.
+double nlos_shift_sigma(double mu_lg, double sigma_lg);
 
 /// The bound at one IMU stamp (after that stamp's epoch, if any).
 struct PcrbSample {

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "nr5g/common/config.hpp"
-#include "nr5g/gnb_emulator/timing_errors.hpp"
 #include "nr5g/gnb_emulator/los_model.hpp"
 #include "nr5g/gnb_emulator/tdl.hpp"
+#include "nr5g/gnb_emulator/timing_errors.hpp"
 #include "nr5g/radio/large_scale.hpp"
 #include "nr5g/radio/path_loss.hpp"
 
@@ -105,5 +105,11 @@ struct ChannelConfig {
 
 /// Reads `channel:` from the scenario root and calls check_unknown() on it.
 ChannelConfig parse_channel(const config::Node& root);
+
+/// The statistics of the first-path excess delay of a stochastic NLoS link
+/// (the environment's NLoS lgDS, overridden by `los_state.excess_delay`):
+/// excess = 10^(mu_lg + sigma_lg z), z a unit field correlated over
+/// correlation_m. The emulator draws from it; the PCRB bounds with it.
+radio::LogNormalStats nlos_excess_stats(const ChannelConfig& channel, double carrier_hz);
 
 }  // namespace nr5g::gnb_emulator

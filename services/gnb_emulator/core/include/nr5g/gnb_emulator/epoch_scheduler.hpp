@@ -4,7 +4,9 @@
 // the robot moves < 5 mm in 5 ms) plus the base pose. With slot lags (each
 // gNB's PRS slot after the epoch stamp, slot_geometry: slot) the epoch waits
 // until the truth has passed its last slot and carries the antenna position
-// at every slot too. Shared by the gnb_emulator service and the batch runner.
+// at every slot too, so an epoch whose last slot lies after the truth's last
+// sample (at most the final epoch of a run) is not emitted. Shared by the
+// gnb_emulator service and the batch runner.
 #pragma once
 
 #include <cstdint>
@@ -63,8 +65,9 @@ struct EpochBound {
   std::vector<uint32_t> gnb_ids;
   std::vector<double> range_crlb_m;  // per gNB, single-path CRLB at the true output SNR
   std::vector<double> snr_out_db;
-  double peb_m = 0.0;  // sqrt(tr J^-1), ToA, z free
-  double heb_m = 0.0;  // horizontal part
+  std::vector<bool> nlos_random;  // per gNB: a stochastic NLoS link (drawn log-normal first-path excess)
+  double peb_m = 0.0;             // sqrt(tr J^-1), ToA, z free
+  double heb_m = 0.0;             // horizontal part
   bool observable = false;
 };
 

@@ -63,6 +63,14 @@ class UeClock {
   double static_offset_s() const { return b0_s_; }
   /// Stationary σ of x = b − b0 (s), from the model's constants.
   static double stationary_sigma_s(const UeClockConfig& cfg);
+  /// Stationary covariance of (x (s), f (1)).
+  static Eigen::Matrix2d stationary_covariance(const UeClockConfig& cfg);
+  /// The exact discretisation over dt (s): (x, f)' = Φ (x, f) + w, w ~ N(0, Q).
+  struct Transition {
+    Eigen::Matrix2d phi = Eigen::Matrix2d::Identity();
+    Eigen::Matrix2d q = Eigen::Matrix2d::Zero();
+  };
+  static Transition transition(const UeClockConfig& cfg, double dt);
 
  private:
   UeClockConfig cfg_;
