@@ -4,7 +4,11 @@
 // scenario (both profiles) with the key recorder on: no key it reads may lie
 // in those sections. And with those sections deleted outright, each parser
 // still succeeds and the map's prior (its fingerprint) is unchanged, which
-// also covers a read that bypasses the recorder.
+// also covers a read that bypasses the recorder. At run time: the receiver's
+// measurements (ranges, NLoS evidence and score) are the same whatever the
+// observations' truth says.
+#include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <string>
@@ -15,8 +19,11 @@
 #include "nr5g/common/config.hpp"
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/factor_graph/smoother_config.hpp"
+#include "nr5g/gnb_emulator/gnb_node.hpp"
 #include "nr5g/nav/ekf_config.hpp"
+#include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/rem_mapper/rem_config.hpp"
+#include "nr5g/ue_receiver/receiver_node.hpp"
 #include "nr5g/ue_receiver/ue_receiver_config.hpp"
 
 using namespace nr5g;
@@ -76,4 +83,73 @@ TEST(KnowledgeBoundary, ConsumersParseTheSameWithoutTheTruthSections) {
       EXPECT_EQ(rem_mapper::parse_rem_config(blind).fingerprint(), rem_mapper::parse_rem_config(root).fingerprint())
           << name << "/" << profile;
     }
+}
+
+namespace {
+
+/// Bitwise equality (NaN equals NaN): the same computation, not a close one.
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// ue_receiver's measurements over 2 s of rma_fr1 (a straight line across
+/// the field), with each observation's truth passed through `edit` first.
+std::vector<radio::MeasurementEpoch> measure(const std::function<void(radio::PrsObservation&)>& edit) {
+  const pipeline::RunConfig run =
+      pipeline::load_run_config(std::string(NR5G_SCENARIO_DIR) + "/rma_fr1.yaml", "default");
+  std::vector<radio::MeasurementEpoch> out;
+  ue_receiver::ReceiverNode::Sink rx_sink;
+  rx_sink.epoch = [&](const ue_receiver::ReceiverEpoch& e) { out.push_back(e.measurements); };
+  ue_receiver::ReceiverNode rx(run.radio, run.rx, run.epoch_ns(), run.tdoa(), rx_sink);
+  gnb_emulator::GnbNode::Sink gnb_sink;
+  gnb_sink.epoch = [&](const gnb_emulator::NetworkEpoch& e) {
+    for (radio::PrsObservation o : e.observations) {
+      edit(o);
+      rx.prs(o);
+    }
+    rx.close_through(e.pose.epoch_index);
+  };
+  gnb_emulator::GnbNode gnb(run.radio, run.cells, run.channel, run.scenario.p_AinB, gnb_sink);
+  for (const auto& c : gnb.cells()) rx.cell(c, static_cast<uint32_t>(gnb.cells().size()));
+  for (int64_t k = 0; k <= 200; ++k)  // 100 Hz truth, 0.5 m/s along x
+    gnb.ground_truth({k * 10'000'000, Eigen::Vector3d(-30.0 + 0.005 * static_cast<double>(k), 20.0, 0.0),
+                      Eigen::Quaterniond::Identity()});
+  rx.flush();
+  return out;
+}
+
+}  // namespace
+
+TEST(KnowledgeBoundary, ReceiverMeasurementsDoNotDependOnTheTruth) {
+  const auto plain = measure([](radio::PrsObservation&) {});
+  const auto lied = measure([](radio::PrsObservation& o) {
+    o.truth.nlos = !o.truth.nlos;
+    o.truth.nlos_excess_s = o.truth.nlos_excess_s > 0.0 ? 0.0 : 1e-7;
+    o.truth.toa_s += 1e-6;
+    o.truth.range_m += 100.0;
+    o.truth.snr_out_db -= 20.0;
+    o.truth.snr_re_db -= 20.0;
+    o.truth.range_crlb_m *= 10.0;
+  });
+  ASSERT_EQ(plain.size(), lied.size());
+  ASSERT_GE(plain.size(), 40u);
+  std::size_t scored = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    ASSERT_EQ(plain[i].gnbs.size(), lied[i].gnbs.size()) << i;
+    for (std::size_t j = 0; j < plain[i].gnbs.size(); ++j) {
+      const radio::GnbMeasurement &a = plain[i].gnbs[j], &b = lied[i].gnbs[j];
+      EXPECT_EQ(a.gnb_id, b.gnb_id);
+      EXPECT_EQ(a.flags, b.flags);
+      EXPECT_EQ(a.reject_reason, b.reject_reason);
+      for (const auto& [x, y] : {std::pair{a.range_m, b.range_m},
+                                 {a.range_sigma_m, b.range_sigma_m},
+                                 {a.snr_db, b.snr_db},
+                                 {a.first_path_rel_db, b.first_path_rel_db},
+                                 {a.strongest_delay_s, b.strongest_delay_s},
+                                 {a.rms_delay_spread_s, b.rms_delay_spread_s},
+                                 {a.cir_kurtosis, b.cir_kurtosis},
+                                 {a.nlos_score, b.nlos_score}})
+        EXPECT_TRUE(same(x, y)) << "epoch " << i << " gNB " << a.gnb_id << ": " << x << " vs " << y;
+      scored += std::isfinite(a.nlos_score);
+    }
+  }
+  EXPECT_GT(scored, plain.size() * 3);  // most ranges carry a score: the comparison is not of NaNs
 }

@@ -75,4 +75,25 @@ inline std::vector<std::complex<float>> single_path(const std::vector<PrsRe>& re
   return y;
 }
 
+/// One path of multipath(): delay and complex amplitude per RE (|a|² = its SNR per RE).
+struct TestPath {
+  double tau_s = 0.0;
+  std::complex<double> a;
+};
+
+/// Y_k = Σ_p a_p·exp(−j2π k Δf τ_p)·r_k + CN(0,1): several paths, one noise.
+inline std::vector<std::complex<float>> multipath(const std::vector<PrsRe>& ref, double scs_hz,
+                                                  const std::vector<TestPath>& paths, std::mt19937_64& rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<std::complex<float>> y(ref.size());
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    std::complex<double> h{};
+    for (const TestPath& p : paths) h += p.a * std::polar(1.0, -2.0 * M_PI * ref[i].k * scs_hz * p.tau_s);
+    const std::complex<double> r(ref[i].r.real(), ref[i].r.imag());
+    const std::complex<double> v = h * r + std::complex<double>(n01(rng), n01(rng)) / std::sqrt(2.0);
+    y[i] = {static_cast<float>(v.real()), static_cast<float>(v.imag())};
+  }
+  return y;
+}
+
 }  // namespace nr5g::radio::test

@@ -1,9 +1,11 @@
 # ue_receiver's core (nr5g::ue_receiver_core): ToA estimation, least-squares
 # and GA multilateration (pinned on the generic GA), input gating, epoch
-# assembly, its scenario section.
-# gnb_emulator_core only as the signal source (ue_receiver_test.cpp).
+# assembly, the NLoS evidence and detector, its scenario section.
+# gnb_emulator_core only as the signal source (ue_receiver_test.cpp) and for
+# its TDL tables (nlos_evidence_test.cpp).
 add_executable(ue_receiver_tests
   toa_estimator_test.cpp
+  nlos_evidence_test.cpp
   multilateration_test.cpp
   ue_receiver_test.cpp
   epoch_assembler_test.cpp

@@ -39,3 +39,35 @@ TEST(RadioConfig, PaperOverlaySelectsWholeSampleAndGenetic) {
                 .find("ue_receiver.profile"),
             std::string::npos);
 }
+
+TEST(RadioConfig, NlosKeysReachTheEstimatorAndTheDetector) {
+  const auto c = ue_receiver::parse_ue_receiver(radio::test::scenario_with(
+      "rma_fr1.yaml",
+      "ue_receiver: {nlos: {window_ns: 200, dynamic_range_db: 25, detector: false, flag_threshold: 0.7, "
+      "logistic: {intercept: 1.5, first_path_rel_db: -0.1, strongest_delay_ns: 0.2, rms_delay_spread_ns: 0.3, "
+      "log10_kurtosis: -2, snr_out_db: -0.4}}}"));
+  EXPECT_EQ(c.toa.evidence_window_ns, 200.0);
+  EXPECT_EQ(c.toa.evidence_dynamic_range_db, 25.0);
+  EXPECT_FALSE(c.nlos.enabled);
+  EXPECT_EQ(c.nlos.flag_threshold, 0.7);
+  EXPECT_EQ(c.nlos.intercept, 1.5);
+  const double w[] = {-0.1, 0.2, 0.3, -2.0, -0.4};
+  for (int i = 0; i < ue_receiver::NlosDetectorConfig::kFeatures; ++i) EXPECT_EQ(c.nlos.weights[i], w[i]) << i;
+  // Absent: the shipped (fitted) settings.
+  const auto d = ue_receiver::parse_ue_receiver(radio::test::scenario("rma_fr1.yaml"));
+  const ue_receiver::NlosDetectorConfig shipped;
+  EXPECT_TRUE(d.nlos.enabled);
+  EXPECT_EQ(d.nlos.intercept, shipped.intercept);
+  for (int i = 0; i < ue_receiver::NlosDetectorConfig::kFeatures; ++i)
+    EXPECT_EQ(d.nlos.weights[i], shipped.weights[i]) << i;
+  // Errors name the key.
+  EXPECT_NE(error_of(radio::test::scenario_with("rma_fr1.yaml", "ue_receiver: {nlos: {flag_threshold: 1.5}}"))
+                .find("ue_receiver.nlos.flag_threshold"),
+            std::string::npos);
+  EXPECT_NE(error_of(radio::test::scenario_with("rma_fr1.yaml", "ue_receiver: {nlos: {dynamic_range_db: 1}}"))
+                .find("ue_receiver.nlos.dynamic_range_db"),
+            std::string::npos);
+  EXPECT_NE(error_of(radio::test::scenario_with("rma_fr1.yaml", "ue_receiver: {nlos: {logistic: {snr_db: 1}}}"))
+                .find("ue_receiver.nlos.logistic.snr_db"),
+            std::string::npos);
+}

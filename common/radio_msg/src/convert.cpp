@@ -85,7 +85,8 @@ radio::PrsObservation from_msg(const msg::PrsObservation& m) {
 }
 
 static_assert(radio::kMeasValid == msg::MEAS_VALID && radio::kMeasRangeValid == msg::MEAS_RANGE_VALID &&
-                  radio::kMeasRssiValid == msg::MEAS_RSSI_VALID && radio::kMeasLowSnr == msg::MEAS_LOW_SNR,
+                  radio::kMeasRssiValid == msg::MEAS_RSSI_VALID && radio::kMeasLowSnr == msg::MEAS_LOW_SNR &&
+                  radio::kMeasNlos == msg::MEAS_NLOS,
               "radio::MeasurementFlag must match the IDL's MEAS_* bits");
 
 void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurements& out) {
@@ -104,6 +105,11 @@ void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurem
     m.range_crlb_m(g.range_crlb_m);
     m.flags(g.flags);
     m.reject_reason(g.reject_reason);
+    m.first_path_rel_db(g.first_path_rel_db);
+    m.strongest_delay_s(g.strongest_delay_s);
+    m.rms_delay_spread_s(g.rms_delay_spread_s);
+    m.cir_kurtosis(g.cir_kurtosis);
+    m.nlos_score(g.nlos_score);
     out.gnbs().push_back(m);
   }
 }
@@ -115,7 +121,8 @@ radio::MeasurementEpoch from_msg(const msg::UeMeasurements& m) {
   e.gnbs.reserve(m.gnbs().size());
   for (const auto& g : m.gnbs())
     e.gnbs.push_back({g.gnb_id(), g.range_m(), g.range_sigma_m(), g.rssi_dbm(), g.snr_db(), g.range_crlb_m(),
-                      static_cast<uint32_t>(g.flags()), g.reject_reason()});
+                      static_cast<uint32_t>(g.flags()), g.reject_reason(), g.first_path_rel_db(), g.strongest_delay_s(),
+                      g.rms_delay_spread_s(), g.cir_kurtosis(), g.nlos_score()});
   return e;
 }
 

@@ -1,5 +1,5 @@
 // ue_receiver_bench: timing and accuracy figures for docs/radio.md (not a test).
-//   ToaFixEpoch/<scenario>      ToA for the 5 gNBs + the LS fix, per epoch (default profile)
+//   ToaFixEpoch/<scenario>      ToA (with the NLoS evidence and score) for the 5 gNBs + the fix, per epoch
 //   Multilateration/<solver>    LS vs GA on Gaussian ranges (σ 0.5 m) at the paper geometry
 //   StraightLine/<scenario>/<profile>  2D fix RMSE over a 60 s straight line through
 //                               the origin (and the barn), beside the mean HEB (the bound)
@@ -104,7 +104,7 @@ void straight_line(benchmark::State& state, const std::string& name, bool paper)
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const char* sc : {"paper_fr1", "paper_fr2", "field_fr1", "field_fr2"}) {
+  for (const char* sc : {"paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2"}) {
     benchmark::RegisterBenchmark((std::string("ToaFixEpoch/") + sc + "/default").c_str(), [sc](benchmark::State& st) {
       toa_fix_epoch(st, sc, false);
     })->Unit(benchmark::kMicrosecond);

@@ -2,6 +2,7 @@
 # (the paper's UEB, §3.2; design in docs/radio.md).
 add_library(nr5g_ue_receiver_core
   src/toa_estimator.cpp
+  src/nlos_detector.cpp
   src/genetic_fix.cpp
   src/ue_receiver_config.cpp
   src/ue_receiver.cpp

@@ -72,6 +72,14 @@ void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
     if (std::isfinite(r.rssi_dbm)) g.flags |= radio::kMeasRssiValid;
     if (r.reason == RejectReason::LowSnr) g.flags |= radio::kMeasLowSnr;
     g.reject_reason = static_cast<uint8_t>(r.reason);
+    if (r.reason == RejectReason::None) {  // the evidence of a usable range only
+      g.first_path_rel_db = r.evidence.first_path_rel_db;
+      g.strongest_delay_s = r.evidence.strongest_delay_s;
+      g.rms_delay_spread_s = r.evidence.rms_delay_spread_s;
+      g.cir_kurtosis = r.evidence.kurtosis;
+      g.nlos_score = r.nlos_score;
+      if (r.nlos_flag) g.flags |= radio::kMeasNlos;
+    }
     out.measurements.gnbs.push_back(g);
   }
   if (out.has_fix()) {

@@ -98,6 +98,9 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
     // 3. Strongest path: refine, then cancel it from the channel estimate.
     std::complex<double> g;
     tau_s = refine(h_, p_, n_max, peak, g);
+    const Path strongest_path{tau_s, g};
+    Path first_path = strongest_path;
+    bool two_paths = false;
     const double c = 0.5 * static_cast<double>(n_sc_ - 1);
     const std::complex<double> a = g / static_cast<double>(n_sc_);
     h_res_.resize(h_.size());
@@ -146,6 +149,8 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
         std::complex<double> g_first;
         tau_s = refine(h_res_, scratch_, i, peak_first, g_first);
         peak = peak_first;
+        first_path = {tau_s, g_first};
+        two_paths = true;
         // The first path leaves the residual too (for the noise below).
         const std::complex<double> a1 = g_first / static_cast<double>(n_sc_);
         const std::complex<double> w1 = std::polar(1.0, -2.0 * M_PI * scs * tau_s);
@@ -169,6 +174,7 @@ ToaEstimate ToaEstimator::estimate(const std::vector<std::complex<float>>& res,
     for (std::size_t k = 0; k < h_res_.size(); ++k)
       if (count_[k] > 0) resid += std::norm(h_res_[k]);
     if (resid > 0.0) noise_snr = resid;
+    out.evidence = evidence(strongest_path, first_path, two_paths, noise_mean);
   }
 
   tau_s = std::fmod(tau_s, t_u);
@@ -194,6 +200,101 @@ void ToaEstimator::delay_profile(const std::vector<std::complex<double>>& h, std
   std::copy(h.begin(), h.end(), x_.begin());
   fft_engine().inv(tmp_.data(), x_.data(), static_cast<Eigen::Index>(x_.size()));
   for (std::size_t i = 0; i < x_.size(); ++i) p[i] = std::norm(tmp_[i]);
+}
+
+NlosEvidence ToaEstimator::evidence(const Path& strongest, const Path& first, bool two_paths,
+                                    double noise_floor) const {
+  // The delay profile once the fitted path(s) are taken out, in closed form
+  // as in step 4: r[b] = x[b] - Σ_p a_p e^{j2π c Δf τ_p} S(θ_p(b)), θ_p(b) =
+  // (b - τ_p/bin)/N, S(θ) = e^{jπ(K-1)θ} sin(πKθ)/sin(πθ). S comes from two
+  // phasors per path, u = e^{jπθ} and v = e^{jπKθ} (S = v u* Im v / Im u),
+  // stepped bin by bin and re-anchored every 32 bins: no trigonometry in
+  // the loop. The paths go into the power-delay profile as impulses of
+  // energy |g|^2 N/K (Parseval: a path's bins sum to its peak times the
+  // bins per resolution cell); the residual's bins count where they are
+  // above both thresholds.
+  NlosEvidence ev;
+  const std::size_t n = x_.size();
+  const double nd = static_cast<double>(n);
+  const double k_sc = static_cast<double>(n_sc_);
+  const double scs = num_.scs_hz();
+  const double bin_s = 1.0 / (nd * scs);
+  const double c = 0.5 * (k_sc - 1.0);
+  const double p_s = std::norm(strongest.g), p_f = std::norm(first.g);
+  if (!(p_s > 0.0)) return ev;
+  ev.first_path_rel_db = two_paths ? std::min(0.0, 10.0 * std::log10(std::max(p_f / p_s, 1e-30))) : 0.0;
+  ev.strongest_delay_s = two_paths ? std::max(0.0, strongest.tau_s - first.tau_s) : 0.0;
+
+  struct Cancel {
+    double bin = 0.0;           // τ_p in bins
+    std::complex<double> a;     // a_p e^{j2π c Δf τ_p}
+    std::complex<double> u, v;  // e^{jπθ}, e^{jπKθ} at the current bin
+  };
+  Cancel paths[2];
+  const int n_paths = two_paths ? 2 : 1;
+  const Path* fitted[2] = {&strongest, &first};
+  for (int q = 0; q < n_paths; ++q) {
+    paths[q].bin = fitted[q]->tau_s / bin_s;
+    paths[q].a = fitted[q]->g / k_sc * std::polar(1.0, 2.0 * M_PI * c * scs * fitted[q]->tau_s);
+  }
+  const std::complex<double> du = std::polar(1.0, M_PI / nd), dv = std::polar(1.0, M_PI * k_sc / nd);
+  const double thr = std::max(noise_floor * std::pow(10.0, 0.1 * cfg_.first_path_snr_db),
+                              p_s * std::pow(10.0, -0.1 * cfg_.evidence_dynamic_range_db));
+  const double sb = strongest.tau_s / bin_s;
+  const auto b_lo = static_cast<int64_t>(std::floor(sb - std::min(0.5 * nd, cfg_.search_back_ns * 1e-9 / bin_s)));
+  const auto b_hi = static_cast<int64_t>(std::ceil(sb + std::min(0.5 * nd, cfg_.evidence_window_ns * 1e-9 / bin_s)));
+  const auto ni = static_cast<int64_t>(n);
+  // Delays relative to the strongest path (small numbers in the sums).
+  const double cells = nd / k_sc;
+  double w = p_s * cells, wt = 0.0, wt2 = 0.0;
+  if (two_paths) {
+    const double d = first.tau_s - strongest.tau_s;
+    w += p_f * cells;
+    wt += p_f * cells * d;
+    wt2 += p_f * cells * d * d;
+  }
+  double m1 = 0.0, m2 = 0.0, m3 = 0.0, m4 = 0.0;
+  for (int64_t b = b_lo; b <= b_hi; ++b) {
+    const auto i = static_cast<std::size_t>(((b % ni) + ni) % ni);
+    std::complex<double> r = tmp_[i];
+    for (int q = 0; q < n_paths; ++q) {
+      Cancel& p = paths[q];
+      const double theta = (static_cast<double>(b) - p.bin) / nd;
+      if ((b - b_lo) % 32 == 0) {
+        p.u = std::polar(1.0, M_PI * theta);
+        p.v = std::polar(1.0, M_PI * k_sc * theta);
+      } else {
+        p.u *= du;
+        p.v *= dv;
+      }
+      const double su = p.u.imag();
+      const std::complex<double> s = std::abs(su) < 1e-7 ? k_sc * std::polar(1.0, M_PI * (k_sc - 1.0) * theta)
+                                                         : p.v * std::conj(p.u) * (p.v.imag() / su);
+      r -= p.a * s;
+    }
+    const double m = std::abs(tmp_[i]);
+    const double m_sq = m * m;
+    m1 += m;
+    m2 += m_sq;
+    m3 += m_sq * m;
+    m4 += m_sq * m_sq;
+    const double pr = std::norm(r);
+    if (pr >= thr) {
+      const double d = (static_cast<double>(b) - sb) * bin_s;
+      w += pr;
+      wt += pr * d;
+      wt2 += pr * d * d;
+    }
+  }
+  const double mean_d = wt / w;
+  ev.rms_delay_spread_s = std::sqrt(std::max(0.0, wt2 / w - mean_d * mean_d));
+  // Kurtosis of the magnitude, E[(m - μ)^4] / E[(m - μ)^2]^2, from raw moments.
+  const double cnt = static_cast<double>(b_hi - b_lo + 1);
+  const double mu = m1 / cnt, e2 = m2 / cnt, e3 = m3 / cnt, e4 = m4 / cnt;
+  const double var = e2 - mu * mu;
+  const double c4 = e4 - 4.0 * mu * e3 + 6.0 * mu * mu * e2 - 3.0 * mu * mu * mu * mu;
+  ev.kurtosis = var > 0.0 ? c4 / (var * var) : 0.0;
+  return ev;
 }
 
 double ToaEstimator::refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p, std::size_t bin,

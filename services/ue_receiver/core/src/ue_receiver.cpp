@@ -113,6 +113,9 @@ RangeResult UeReceiver::measure(const radio::PrsObservation& obs, int64_t now_ns
   r.toa_s = e.toa_s;
   r.range_m = c * e.toa_s;
   r.sigma_m = e.range_sigma_m;
+  r.evidence = e.evidence;
+  r.nlos_score = nlos_score(e.evidence, e.snr_out_db, cfg_.nlos);
+  r.nlos_flag = std::isfinite(r.nlos_score) && r.nlos_score >= cfg_.nlos.flag_threshold;
   return r;
 }
 

@@ -37,6 +37,18 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   c.toa.min_snr_db = t.number("min_snr_db", -20.0, 60.0, c.toa.min_snr_db, "dB");
   c.toa.range_sigma_floor_m = t.number("range_sigma_floor_m", 1e-4, 100.0, c.toa.range_sigma_floor_m, "m");
 
+  // NLoS evidence and its detector (docs/radio.md, "NLoS evidence").
+  const config::Node nl = u.child_or_empty("nlos");
+  c.toa.evidence_window_ns = nl.number("window_ns", 10.0, 5000.0, c.toa.evidence_window_ns, "ns");
+  c.toa.evidence_dynamic_range_db = nl.number("dynamic_range_db", 3.0, 60.0, c.toa.evidence_dynamic_range_db, "dB");
+  c.nlos.enabled = nl.flag("detector", c.nlos.enabled);
+  const config::Node lg = nl.child_or_empty("logistic");
+  c.nlos.intercept = lg.number("intercept", -1e3, 1e3, c.nlos.intercept);
+  const char* units[NlosDetectorConfig::kFeatures] = {"1/dB", "1/ns", "1/ns", "1/decade", "1/dB"};
+  for (int i = 0; i < NlosDetectorConfig::kFeatures; ++i)
+    c.nlos.weights[i] = lg.number(kNlosFeatureNames[i], -1e3, 1e3, c.nlos.weights[i], units[i]);
+  c.nlos.flag_threshold = nl.number("flag_threshold", 0.0, 1.0, c.nlos.flag_threshold);
+
   const config::Node m = u.child_or_empty("multilateration");
   c.solver = m.pick("solver", {{"least_squares", Solver::LeastSquares}, {"genetic", Solver::Genetic}}, c.solver);
   c.ls.model = m.pick("mode", {{"toa", RangeModel::Toa}, {"tdoa", RangeModel::Tdoa}}, c.ls.model);

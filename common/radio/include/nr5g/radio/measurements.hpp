@@ -15,6 +15,7 @@ enum MeasurementFlag : uint32_t {
   kMeasRangeValid = 2,  ///< range_m / range_sigma_m are usable
   kMeasRssiValid = 4,   ///< rssi_dbm is usable
   kMeasLowSnr = 8,      ///< rejected for a low SNR
+  kMeasNlos = 16,       ///< the receiver's NLoS detector flags the range (nlos_score >= its threshold)
 };
 
 struct GnbMeasurement {
@@ -26,6 +27,14 @@ struct GnbMeasurement {
   double range_crlb_m = std::numeric_limits<double>::quiet_NaN();  ///< ranging bound at that SNR
   uint32_t flags = 0;
   uint8_t reject_reason = 0;  ///< 0: usable; else ue_receiver's RejectReason
+  // NLoS evidence from the delay profile (docs/radio.md, "NLoS evidence"):
+  // NaN when the receiver has none (rejected range, whole-sample ToA,
+  // measurement-level emulation).
+  double first_path_rel_db = std::numeric_limits<double>::quiet_NaN();   ///< first over strongest path, dB <= 0
+  double strongest_delay_s = std::numeric_limits<double>::quiet_NaN();   ///< strongest after first path, s >= 0
+  double rms_delay_spread_s = std::numeric_limits<double>::quiet_NaN();  ///< of the power-delay profile, s
+  double cir_kurtosis = std::numeric_limits<double>::quiet_NaN();        ///< of the CIR magnitude
+  double nlos_score = std::numeric_limits<double>::quiet_NaN();          ///< the detector's, [0, 1]
 };
 
 struct MeasurementEpoch {

@@ -11,6 +11,7 @@
 //     sample grid, no interpolation (error ≈ uniform over one sample).
 #pragma once
 
+#include <cmath>
 #include <complex>
 #include <limits>
 #include <vector>
@@ -32,6 +33,24 @@ struct ToaEstimatorConfig {
   int refine_iterations = 4;        // Newton steps on the matched-filter output
   double min_snr_db = 10.0;         // below: no ToA (the bound no longer holds)
   double range_sigma_floor_m = 0.01;
+  // NLoS evidence (first_path only; docs/radio.md, "NLoS evidence"): the
+  // delay profile from search_back_ns before the strongest path to this far
+  // after it, bins within evidence_dynamic_range_db of the strongest path
+  // and first_path_snr_db above the noise floor.
+  double evidence_window_ns = 600.0;
+  double evidence_dynamic_range_db = 20.0;
+};
+
+/// What the channel impulse response says about the link (docs/radio.md,
+/// "NLoS evidence"), from the delay profile the estimator forms anyway.
+/// NaN where not computed (whole-sample method, no detection).
+struct NlosEvidence {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double first_path_rel_db = kNaN;   // first path's power over the strongest's (dB, <= 0; 0: they are one)
+  double strongest_delay_s = kNaN;   // strongest path's delay after the first (s, >= 0)
+  double rms_delay_spread_s = kNaN;  // of the power-delay profile: fitted paths + residual bins above threshold
+  double kurtosis = kNaN;            // of |g(tau)| over the evidence window (a single spike: large)
+  bool valid() const { return std::isfinite(first_path_rel_db); }
 };
 
 struct ToaEstimate {
@@ -40,6 +59,7 @@ struct ToaEstimate {
   double snr_out_db = 0.0;                                  // estimated, after combining all REs
   double range_crlb_m = 0.0;                                // the bound at the estimated SNR
   double range_sigma_m = 0.0;  // reported σ: max(floor, bound) (+ Δ/√12 for whole-sample)
+  NlosEvidence evidence;       // first_path only
 };
 
 class ToaEstimator {
@@ -68,6 +88,13 @@ class ToaEstimator {
   std::vector<double> p_, scratch_;
   std::vector<std::complex<double>> h_res_;
 
+  struct Path {
+    double tau_s = 0.0;
+    std::complex<double> g;  // matched-filter output at tau_s (|g|^2: its peak in the delay profile)
+  };
+  /// The evidence from the first delay profile (tmp_) and the fitted paths
+  /// (`first` equal to `strongest` when no earlier path was found).
+  NlosEvidence evidence(const Path& strongest, const Path& first, bool two_paths, double noise_floor) const;
   double refine(const std::vector<std::complex<double>>& h, const std::vector<double>& p, std::size_t bin, double& peak,
                 std::complex<double>& g) const;
   void delay_profile(const std::vector<std::complex<double>>& h, std::vector<double>& p);

@@ -51,6 +51,9 @@ struct RangeResult {
   double range_crlb_m = std::numeric_limits<double>::quiet_NaN();
   double snr_out_db = std::numeric_limits<double>::quiet_NaN();
   double rssi_dbm = std::numeric_limits<double>::quiet_NaN();  // passed on
+  NlosEvidence evidence;  // from the delay profile (first_path method, usable ranges)
+  double nlos_score = std::numeric_limits<double>::quiet_NaN();  // the detector's, [0, 1]; NaN: none
+  bool nlos_flag = false;                                        // nlos_score >= nlos.flag_threshold
 };
 
 struct FixResult {

@@ -9,6 +9,7 @@
 
 #include "nr5g/common/config.hpp"
 #include "nr5g/ue_receiver/genetic_fix.hpp"
+#include "nr5g/ue_receiver/nlos_detector.hpp"
 #include "nr5g/ue_receiver/position_fix.hpp"
 #include "nr5g/ue_receiver/toa_estimator.hpp"
 
@@ -20,6 +21,7 @@ enum class ZPriorMode { Fixed, LastFix };
 struct UeReceiverConfig {
   Solver solver = Solver::LeastSquares;
   ToaEstimatorConfig toa;
+  NlosDetectorConfig nlos;
   LeastSquaresConfig ls;
   GeneticConfig ga;
   ZPriorMode z_prior_mode = ZPriorMode::Fixed;
