@@ -42,6 +42,9 @@ channel:
 
 ue_receiver:
   multilateration: {mode: tdoa} # the UE clock is unknown: ranges carry a common bias
+  nlos:                         # FR2's own NLoS score: `nlos_evidence -s rma_fr2 --set tuning --fit`
+    logistic: {intercept: 5.4468, first_path_rel_db: -0.15215, strongest_delay_ns: -0.024793,
+               rms_delay_spread_ns: 0.047759, log10_kurtosis: 3.1679, snr_out_db: -0.38993}
 
 factor_graph:
   robust_loss: huber            # the default; field_* chose `none` on a scored seed
