@@ -1,4 +1,6 @@
 // Every factor's Jacobian against central differences on the manifold.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -105,6 +107,60 @@ TEST(RangeFactor, JacobianMatchesNumericToaAndTdoa) {
   double c[1] = {3.0};
   const factor_graph::RangeFactor tdoa(m, Eigen::Vector3d(0.1, -0.2, 1.0), true);
   EXPECT_LT(test::jacobian_error(tdoa, {s.q, s.p, c}, {kR, kE, kE}), 1e-5);
+}
+
+TEST(NlosMixtureRangeFactor, TakesTheLikelierComponentWithItsJacobianAndCost) {
+  State s(3);
+  const Eigen::Vector3d lever(0.1, -0.2, 1.0), g(800, -800, 25);
+  double r0 = 0.0;  // the geometric range at the state (σ 1 m: r = e)
+  {
+    const factor_graph::RangeFactor f({2, g, 0.0, 1.0}, lever, false);
+    const double* par[] = {s.q, s.p};
+    f.Evaluate(par, &r0, nullptr);
+  }
+  const double sigma = 0.3, mean = 15.0, sigma_n = 20.0;
+  const double* par[] = {s.q, s.p};
+  for (const double score : {0.05, 0.5, 0.95})
+    for (const double late_m : {0.0, 0.5, 3.0, 15.0, 40.0}) {  // how much longer the range is than the geometry
+      const nav::RangeMeasurement m{2, g, r0 + late_m, sigma, score};
+      const factor_graph::NlosMixtureRangeFactor f(m, lever, false, score, mean, sigma_n);
+      ASSERT_EQ(f.num_residuals(), 2);
+      // Row 0 is the taken component's whitened RangeFactor row, row 1 zero.
+      // Against numeric differences where the component cannot switch within
+      // the checker's steps (its Ridders steps reach past a nearby switch).
+      const bool far_from_switch = late_m >= 3.0 || score < 0.1;
+      if (far_from_switch) {
+        EXPECT_LT(test::jacobian_error(f, {s.q, s.p}, {kR, kE}), 1e-5) << score << " " << late_m;
+      }
+      {
+        const factor_graph::RangeFactor plain(m, lever, false);
+        double r_plain = 0.0, jq_p[4], jp_p[3], res2[2], jq[8], jp[6];
+        double* jp_plain[] = {jq_p, jp_p};
+        double* jm[] = {jq, jp};
+        plain.Evaluate(par, &r_plain, jp_plain);
+        f.Evaluate(par, res2, jm);
+        const double scale = f.nlos_at(par) ? sigma / sigma_n : 1.0;
+        for (int i = 0; i < 4; ++i) EXPECT_NEAR(jq[i], scale * jq_p[i], 1e-12) << i;
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(jp[i], scale * jp_p[i], 1e-12) << i;
+        for (int i = 4; i < 8; ++i) EXPECT_EQ(jq[i], 0.0);
+        for (int i = 3; i < 6; ++i) EXPECT_EQ(jp[i], 0.0);
+      }
+      // The cost is the taken component's negative log-likelihood, and the
+      // taken one is the smaller; both up to the same constant.
+      const double nll_los = 0.5 * std::pow(late_m / sigma, 2) - std::log((1.0 - score) / sigma);
+      const double nll_nlos = 0.5 * std::pow((late_m - mean) / sigma_n, 2) - std::log(score / sigma_n);
+      const double l_max = std::max(std::log((1.0 - score) / sigma), std::log(score / sigma_n));
+      double res[2];
+      f.Evaluate(par, res, nullptr);
+      EXPECT_NEAR(0.5 * (res[0] * res[0] + res[1] * res[1]), std::min(nll_los, nll_nlos) + l_max, 1e-6)
+          << score << " " << late_m;
+      EXPECT_EQ(f.nlos_at(par), nll_nlos < nll_los) << score << " " << late_m;
+    }
+  // A range on its geometry is LoS even when the receiver is fairly sure it
+  // is not; one 15 m long is NLoS even when the receiver thinks it is LoS.
+  EXPECT_FALSE(factor_graph::NlosMixtureRangeFactor({2, g, r0, sigma}, lever, false, 0.9, mean, sigma_n).nlos_at(par));
+  EXPECT_TRUE(
+      factor_graph::NlosMixtureRangeFactor({2, g, r0 + 15.0, sigma}, lever, false, 0.05, mean, sigma_n).nlos_at(par));
 }
 
 TEST(PositionFactor, JacobianMatchesNumericAntennaPlanarAndBase) {

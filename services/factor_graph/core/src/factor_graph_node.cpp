@@ -30,7 +30,7 @@ bool FactorGraphNode::measurements(const radio::MeasurementEpoch& m) {
     if (!(g.flags & radio::kMeasRangeValid)) continue;
     const auto it = p_GinW_.find(g.gnb_id);
     if (it == p_GinW_.end()) continue;
-    e.ranges.push_back({g.gnb_id, it->second, g.range_m, g.range_sigma_m});
+    e.ranges.push_back({g.gnb_id, it->second, g.range_m, g.range_sigma_m, g.nlos_score});
   }
   if (e.ranges.empty()) return false;  // nothing usable (unknown gNBs or no valid range)
   smoother_.add_range_epoch(e);

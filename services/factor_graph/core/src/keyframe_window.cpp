@@ -210,7 +210,14 @@ void KeyframeWindow::attach_radio(Keyframe& kf, const RadioEpoch& r) {
     for (const auto& m : r.epoch.ranges) {
       std::vector<double*> blocks{kf.q, kf.p};
       if (r.epoch.tdoa) blocks.push_back(kf.c);
-      add_factor(kf, new RangeFactor(m, cfg_.p_AinB, r.epoch.tdoa), make_loss(), blocks);
+      const NlosMixtureConfig& mix = cfg_.nlos_mixture;
+      if (mix.enabled && std::isfinite(m.nlos_score))  // the mixture is the robust treatment: no loss on top
+        add_factor(kf,
+                   new NlosMixtureRangeFactor(m, cfg_.p_AinB, r.epoch.tdoa, m.nlos_score, mix.excess_mean_m,
+                                              mix.excess_sigma_m),
+                   nullptr, blocks);
+      else
+        add_factor(kf, new RangeFactor(m, cfg_.p_AinB, r.epoch.tdoa), make_loss(), blocks);
     }
     counters_.accept(Stream::Range);
   } else {

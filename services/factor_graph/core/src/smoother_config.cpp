@@ -35,6 +35,11 @@ SmootherConfig parse_smoother_config(const config::Node& root) {
   c.prior_sigma_scale = s.number("prior_sigma_scale", 1.0, 100.0, c.prior_sigma_scale);
   c.mlat_antenna_z_m = s.number("mlat_antenna_z_m", -1e4, 1e4, c.mlat_antenna_z_m, "m");
   c.mlat_antenna_z_sigma_m = s.number("mlat_antenna_z_sigma_m", 1e-3, 1e4, c.mlat_antenna_z_sigma_m, "m");
+  const config::Node nm = s.child_or_empty("nlos_mixture");
+  c.nlos_mixture.enabled = nm.flag("enabled", c.nlos_mixture.enabled);
+  c.nlos_mixture.excess_mean_m = nm.number("excess_mean_m", 0.0, 1e4, c.nlos_mixture.excess_mean_m, "m");
+  c.nlos_mixture.excess_sigma_m = nm.number("excess_sigma_m", 0.01, 1e4, c.nlos_mixture.excess_sigma_m, "m");
+  nm.check_unknown();
   s.check_unknown();
   // The start-up EKF takes the pose_fusion section (its own keys and defaults).
   c.init_ekf = nav::parse_ekf_config(root);

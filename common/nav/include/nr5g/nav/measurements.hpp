@@ -6,6 +6,8 @@
 // (p_AinB lever arm), G a gNB antenna.
 #pragma once
 
+#include <limits>
+
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +24,8 @@ struct RangeMeasurement {
   Eigen::Vector3d p_GinW = Eigen::Vector3d::Zero();
   double range_m = 0.0;
   double sigma_m = 1.0;
+  /// The receiver's NLoS score in [0, 1] (nr5g/ue_measurements); NaN: none.
+  double nlos_score = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// All ranges of one PRS epoch. tdoa: ranges share one unknown clock bias

@@ -22,8 +22,20 @@ enum class Coupling { Tight, Loose };
 enum class RssiPolicy { Weighted, Swap };
 enum class RobustLoss { None, Huber, Cauchy };
 
+/// The receiver's NLoS score in the range factors (docs/estimation.md,
+/// "NLoS mixture"): each range with a score is a max-mixture of LoS and a
+/// late NLoS first path, N(excess_mean_m, excess_sigma_m²) metres long. The
+/// smoother's own model of the excess, set on tuning drops; never the
+/// emulator's `channel:`.
+struct NlosMixtureConfig {
+  bool enabled = false;
+  double excess_mean_m = 15.0;
+  double excess_sigma_m = 20.0;
+};
+
 struct SmootherConfig {
   nav::ImuNoise imu;
+  NlosMixtureConfig nlos_mixture;
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
   Coupling coupling = Coupling::Tight;  ///< default: ranges; paper: position fixes
   RssiPolicy rssi_policy = RssiPolicy::Weighted;
