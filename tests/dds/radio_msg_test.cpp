@@ -8,12 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "measurement_compare.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g_msgPubSubTypes.h"
-
-namespace {
-bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-}  // namespace
 
 TEST(RadioMsg, MeasurementEpochSurvivesTheWire) {
   nr5g::radio::MeasurementEpoch e;
@@ -50,21 +47,7 @@ TEST(RadioMsg, MeasurementEpochSurvivesTheWire) {
   EXPECT_EQ(r.epoch, e.epoch);
   ASSERT_EQ(r.gnbs.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
-    const auto &x = e.gnbs[i], &y = r.gnbs[i];
-    EXPECT_EQ(x.gnb_id, y.gnb_id);
-    EXPECT_EQ(x.flags, y.flags);
-    EXPECT_EQ(x.reject_reason, y.reject_reason);
-    for (const auto& [u, v] : {std::pair{x.range_m, y.range_m},
-                               {x.range_sigma_m, y.range_sigma_m},
-                               {x.rssi_dbm, y.rssi_dbm},
-                               {x.snr_db, y.snr_db},
-                               {x.range_crlb_m, y.range_crlb_m},
-                               {x.first_path_rel_db, y.first_path_rel_db},
-                               {x.strongest_delay_s, y.strongest_delay_s},
-                               {x.rms_delay_spread_s, y.rms_delay_spread_s},
-                               {x.cir_kurtosis, y.cir_kurtosis},
-                               {x.nlos_score, y.nlos_score}})
-      EXPECT_TRUE(same(u, v)) << i << ": " << u << " vs " << v;
+    nr5g::radio::test::expect_same_bits(e.gnbs[i], r.gnbs[i], "gNB " + std::to_string(i));
   }
   EXPECT_TRUE(std::isnan(r.gnbs[1].nlos_score));
 }

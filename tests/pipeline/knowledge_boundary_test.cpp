@@ -8,7 +8,6 @@
 // measurements (ranges, NLoS evidence and score) are the same whatever the
 // observations' truth says.
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <map>
 #include <string>
@@ -16,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "measurement_compare.hpp"
 #include "nr5g/common/config.hpp"
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/factor_graph/smoother_config.hpp"
@@ -87,9 +87,6 @@ TEST(KnowledgeBoundary, ConsumersParseTheSameWithoutTheTruthSections) {
 
 namespace {
 
-/// Bitwise equality (NaN equals NaN): the same computation, not a close one.
-bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 /// ue_receiver's measurements over 2 s of rma_fr1 (a straight line across
 /// the field), with each observation's truth passed through `edit` first.
 std::vector<radio::MeasurementEpoch> measure(const std::function<void(radio::PrsObservation&)>& edit) {
@@ -135,19 +132,8 @@ TEST(KnowledgeBoundary, ReceiverMeasurementsDoNotDependOnTheTruth) {
   for (std::size_t i = 0; i < plain.size(); ++i) {
     ASSERT_EQ(plain[i].gnbs.size(), lied[i].gnbs.size()) << i;
     for (std::size_t j = 0; j < plain[i].gnbs.size(); ++j) {
-      const radio::GnbMeasurement &a = plain[i].gnbs[j], &b = lied[i].gnbs[j];
-      EXPECT_EQ(a.gnb_id, b.gnb_id);
-      EXPECT_EQ(a.flags, b.flags);
-      EXPECT_EQ(a.reject_reason, b.reject_reason);
-      for (const auto& [x, y] : {std::pair{a.range_m, b.range_m},
-                                 {a.range_sigma_m, b.range_sigma_m},
-                                 {a.snr_db, b.snr_db},
-                                 {a.first_path_rel_db, b.first_path_rel_db},
-                                 {a.strongest_delay_s, b.strongest_delay_s},
-                                 {a.rms_delay_spread_s, b.rms_delay_spread_s},
-                                 {a.cir_kurtosis, b.cir_kurtosis},
-                                 {a.nlos_score, b.nlos_score}})
-        EXPECT_TRUE(same(x, y)) << "epoch " << i << " gNB " << a.gnb_id << ": " << x << " vs " << y;
+      const radio::GnbMeasurement& a = plain[i].gnbs[j];
+      radio::test::expect_same_bits(a, lied[i].gnbs[j], "epoch " + std::to_string(i));
       scored += std::isfinite(a.nlos_score);
     }
   }
