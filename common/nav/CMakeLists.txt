@@ -13,6 +13,7 @@ add_library(nr5g_nav
   src/imu_noise.cpp
   src/measurement_models.cpp
   src/multilateration.cpp
+  src/nlos_weighting.cpp
   src/nav_state.cpp
   src/replay_ekf.cpp
   src/validate.cpp)

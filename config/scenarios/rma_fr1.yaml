@@ -39,10 +39,16 @@ channel:
   survey_error: {horizontal_sigma_m: 0.5, vertical_sigma_m: 0.5}   # mast antennas surveyed to ~0.5 m
 
 ue_receiver:
-  multilateration: {mode: tdoa} # the UE clock is unknown: ranges carry a common bias
+  multilateration:
+    mode: tdoa                  # the UE clock is unknown: ranges carry a common bias
+    nlos_weighting: {enabled: true}   # the NLoS score as the mixture's mean and σ (docs/estimation.md)
 
 factor_graph:
   robust_loss: huber            # the default; field_* chose `none` on a scored seed
+  nlos_weighting: {enabled: true}     # as the receiver's fix: every range by its score
+
+pose_fusion:
+  heading_init_max_sigma_rad: 0.10    # rma_fr1 tuning seeds: 0.06 waits for 40-80 % of the run
 
 rem_mapper:                     # the prior a mapper would assume for rural macro cells
   path_loss: {model: rma_los, building_height_m: 5, street_width_m: 20}

@@ -41,13 +41,19 @@ channel:
   survey_error: {horizontal_sigma_m: 0.5, vertical_sigma_m: 0.5}   # mast antennas surveyed to ~0.5 m
 
 ue_receiver:
-  multilateration: {mode: tdoa} # the UE clock is unknown: ranges carry a common bias
+  multilateration:
+    mode: tdoa                  # the UE clock is unknown: ranges carry a common bias
+    nlos_weighting: {enabled: true}   # the NLoS score as the mixture's mean and σ (docs/estimation.md)
   nlos:                         # FR2's own NLoS score: `nlos_evidence -s rma_fr2 --set tuning --fit`
     logistic: {intercept: 5.4468, first_path_rel_db: -0.15215, strongest_delay_ns: -0.024793,
                rms_delay_spread_ns: 0.047759, log10_kurtosis: 3.1679, snr_out_db: -0.38993}
 
 factor_graph:
   robust_loss: huber            # the default; field_* chose `none` on a scored seed
+  nlos_weighting: {enabled: true}     # as the receiver's fix: every range by its score
+
+pose_fusion:
+  heading_init_max_sigma_rad: 0.10    # rma_fr1 tuning seeds: 0.06 waits for 40-80 % of the run
 
 rem_mapper:                     # the prior a mapper would assume for rural macro cells
   path_loss: {model: rma_los, building_height_m: 5, street_width_m: 20}

@@ -313,6 +313,8 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   spdlog::info("rem_mapper: {} measured cells; {}", rem->mapper().map().measured_cells(),
                rem->mapper().counters().summary());
   cmp.report(scenario.name + " / " + scenario.profile);
+  if (pf) spdlog::info("pose_fusion: {} poses withheld; {}", pf->withheld(), pf->ekf().counters().summary());
+  spdlog::info("factor_graph: {}", fg->smoother().counters().summary());
   fg->smoother().write_tum(layout.estimate_tum("localization_smoothed"));
   if (!export_csv.empty()) {
     CutSource src(nr5g::sim::make_sim_source(run.sim), end_ns);

@@ -394,5 +394,45 @@ TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
   EXPECT_LT(anees, hi);
 }
 
+// A receiver that de-weights NLoS ranges reports fixes from decimetres to tens
+// of metres (nav/nlos_weighting.hpp). The heading fit weighs each fix by its
+// reported variance: interleaved 8 m fixes must not hide the good ones (a
+// plain fit with their mean variance never reaches the heading threshold in
+// 30 s), and the heading it takes must be consistent with its sigma.
+TEST(Ekf, HeadingInitWeighsEachFixByItsVariance) {
+  const int runs = 8;
+  for (int k = 0; k < runs; ++k) {
+    Ekf ekf(EkfConfig{});
+    test::SynthOptions o;
+    o.seed = 500 + static_cast<uint64_t>(k);
+    o.duration_s = 30.0;
+    std::mt19937_64 rng(o.seed + 99);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    sim::TruthSample truth;
+    double nees = -1.0;
+    int i = 0;
+    test::SynthSink sink;
+    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+    sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
+    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
+    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+      const double sf = (i++ % 2 == 0) ? 0.5 : 8.0;
+      PositionFix f;
+      f.stamp_ns = e.stamp_ns;
+      f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
+      f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
+      ekf.process_fix(f);
+      if (nees < 0.0 && ekf.heading_initialised()) {
+        const double d0 = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
+        const double d = std::atan2(std::sin(d0), std::cos(d0));
+        nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
+      }
+    };
+    test::run_synthetic(o, sink);
+    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading in 30 s";
+    EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
+  }
+}
+
 }  // namespace
 }  // namespace nr5g

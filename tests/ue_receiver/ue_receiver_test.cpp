@@ -112,6 +112,46 @@ TEST_F(UeReceiverRejects, BadSamplesDoNotPreventAFixFromTheRest) {
   EXPECT_LT((f.fix.p_UinW - Eigen::Vector3d(0, 0, 1)).head<2>().norm(), 0.05);
 }
 
+// multilateration.nlos_weighting: a range the detector scores NLoS enters the
+// fix with the mixture's mean and variance (nav/nlos_weighting.hpp), so one
+// late first path no longer drags the fix, and the fix's covariance says
+// which direction the remaining ranges leave open.
+TEST(UeReceiverNlosWeighting, AScoredLateRangeNoLongerDragsTheFix) {
+  Fixture fx{"paper_fr1.yaml"};
+  const Eigen::Vector3d truth(20.0, -10.0, 1.0);
+  auto epoch = [&](double late_score) {
+    std::vector<RangeResult> ranges;
+    for (const radio::CellConfig& c : fx.cells) {
+      RangeResult r;
+      r.gnb_id = c.gnb_id;
+      r.stamp_ns = kEpochNs;
+      r.range_m = (truth - c.p_GinW).norm();
+      r.sigma_m = 0.3;
+      r.nlos_score = 0.02;
+      ranges.push_back(r);
+    }
+    ranges[1].range_m += 18.0;  // a late first path
+    ranges[1].nlos_score = late_score;
+    return ranges;
+  };
+  UeReceiverConfig plain = fx.rx, weighted = fx.rx;
+  weighted.nlos_weighting.enabled = true;
+  UeReceiver a{fx.radio, fx.cells, plain}, b{fx.radio, fx.cells, weighted};
+  const FixResult fa = a.solve(kEpochNs, epoch(0.95)), fb = b.solve(kEpochNs, epoch(0.95));
+  ASSERT_EQ(fa.reason, RejectReason::None);
+  ASSERT_EQ(fb.reason, RejectReason::None);
+  const double ea = (fa.fix.p_UinW - truth).head<2>().norm(), eb = (fb.fix.p_UinW - truth).head<2>().norm();
+  EXPECT_GT(ea, 2.0);  // unweighted: the late range pulls the fix metres off
+  EXPECT_LT(eb, 0.5);
+  EXPECT_GT((fb.fix.cov_p_m2.topLeftCorner<2, 2>().trace()), (fa.fix.cov_p_m2.topLeftCorner<2, 2>().trace()));
+  // A missed detection (scored LoS among ranges scored a little NLoS) drags
+  // the weighted fix further than the plain one: the weighting is only as
+  // good as the detector, and a small score already costs metres of σ.
+  UeReceiver c{fx.radio, fx.cells, weighted};
+  const FixResult fc = c.solve(kEpochNs, epoch(0.0));
+  EXPECT_GT((fc.fix.p_UinW - truth).head<2>().norm(), ea);
+}
+
 // The pipeline on a short straight line: both profiles against their expectations.
 TEST(UeReceiverPipeline, PaperFr1StraightLineBothProfiles) {
   Fixture fx("paper_fr1.yaml");

@@ -261,21 +261,31 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   // (gyro) heading turned by less than heading_init_max_sigma_rad.
   while (std::fabs(heading_track_.back().psi - heading_track_.front().psi) > max_sig) heading_track_.pop_front();
   if (heading_track_.size() < 4) return;
+  // Weighted least squares, each fix by its reported variance: the track of a
+  // receiver whose fixes range from decimetres (LoS) to tens of metres (NLoS
+  // ranges de-weighted, nav/nlos_weighting.hpp) is set by its good fixes.
+  // With equal variances this is the plain fit.
   const double n = static_cast<double>(heading_track_.size());
-  double tm = 0.0, sm = 0.0, var_reported = 0.0;
+  double sw = 0.0, tm = 0.0, sm = 0.0;
   Eigen::Vector2d pm = Eigen::Vector2d::Zero();
   for (const auto& q : heading_track_) {
-    tm += q.t / n;
-    sm += q.s / n;
-    pm += q.xy / n;
-    var_reported += q.var / n;
+    const double w = 1.0 / q.var;
+    sw += w;
+    tm += w * q.t;
+    sm += w * q.s;
+    pm += w * q.xy;
   }
+  if (!(sw > 0.0) || !std::isfinite(sw)) return;
+  tm /= sw;
+  sm /= sw;
+  pm /= sw;
   double stt = 0.0, sts = 0.0;
   Eigen::Vector2d stp = Eigen::Vector2d::Zero();
   for (const auto& q : heading_track_) {
-    stt += (q.t - tm) * (q.t - tm);
-    sts += (q.t - tm) * (q.s - sm);
-    stp += (q.t - tm) * (q.xy - pm);
+    const double w = 1.0 / q.var;
+    stt += w * (q.t - tm) * (q.t - tm);
+    sts += w * (q.t - tm) * (q.s - sm);
+    stp += w * (q.t - tm) * (q.xy - pm);
   }
   if (stt <= 0.0) return;
   const Eigen::Vector2d vel = stp / stt;
@@ -286,20 +296,21 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   // inflates.
   const double along = std::max(sts / stt, 0.05);
   // Noise level: the reported one, or the fit residuals' when larger (a
-  // covariance that claims too little). Residuals correlated in time (a fix
-  // held over several epochs, a filtered input) carry fewer independent
-  // samples: AR(1) effective sample size, factor (1 - rho) / (1 + rho).
+  // covariance that claims too little: the whitened residuals' chi^2 per
+  // degree of freedom scales it). Residuals correlated in time (a fix held
+  // over several epochs, a filtered input) carry fewer independent samples:
+  // AR(1) effective sample size, factor (1 - rho) / (1 + rho).
   double ss = 0.0, s1 = 0.0;
   Eigen::Vector2d r_prev = Eigen::Vector2d::Zero();
   bool first = true;
   for (const auto& q : heading_track_) {
-    const Eigen::Vector2d r = q.xy - pm - vel * (q.t - tm);
+    const Eigen::Vector2d r = (q.xy - pm - vel * (q.t - tm)) / std::sqrt(q.var);  // whitened
     ss += r.squaredNorm();
     if (!first) s1 += r.dot(r_prev);
     r_prev = r;
     first = false;
   }
-  const double var = std::max(var_reported, ss / (2.0 * (n - 2.0)));
+  const double scale = std::max(1.0, ss / (2.0 * (n - 2.0)));
   const double rho = ss > 0.0 ? std::clamp(s1 / ss, 0.0, 0.99) : 0.0;
   const double n_eff_factor = (1.0 - rho) / (1.0 + rho);
   // And the fitted speed must agree with the wheels: its along-track error,
@@ -308,12 +319,12 @@ void Ekf::try_heading_init(const PositionFix& fix) {
   // and not in the residuals).
   const double dv = vel.norm() - along;
   const double sig_vel =
-      std::max(std::sqrt(var / (stt * n_eff_factor)), std::sqrt(std::max(0.0, dv * dv - odom_sigma_ * odom_sigma_)));
+      std::max(std::sqrt(scale / (stt * n_eff_factor)), std::sqrt(std::max(0.0, dv * dv - odom_sigma_ * odom_sigma_)));
   const double sig_noise = sig_vel / along;
   // The regression gives about the mean heading of the track; the heading
   // now differs from it by what the gyro turned since.
   double psi_mean = 0.0;
-  for (const auto& q : heading_track_) psi_mean += q.psi / n;
+  for (const auto& q : heading_track_) psi_mean += q.psi / (q.var * sw);
   const double turn = std::fabs(heading_track_.back().psi - psi_mean);
   const double s_fit = std::sqrt(sig_noise * sig_noise + turn * turn);
   if (s_fit > max_sig) return;

@@ -217,7 +217,8 @@ void KeyframeWindow::attach_radio(Keyframe& kf, const RadioEpoch& r) {
                                               mix.excess_sigma_m),
                    nullptr, blocks);
       else
-        add_factor(kf, new RangeFactor(m, cfg_.p_AinB, r.epoch.tdoa), make_loss(), blocks);
+        add_factor(kf, new RangeFactor(nav::nlos_weighted(m, cfg_.nlos_weighting), cfg_.p_AinB, r.epoch.tdoa),
+                   make_loss(), blocks);
     }
     counters_.accept(Stream::Range);
   } else {

@@ -40,6 +40,10 @@ SmootherConfig parse_smoother_config(const config::Node& root) {
   c.nlos_mixture.excess_mean_m = nm.number("excess_mean_m", 0.0, 1e4, c.nlos_mixture.excess_mean_m, "m");
   c.nlos_mixture.excess_sigma_m = nm.number("excess_sigma_m", 0.01, 1e4, c.nlos_mixture.excess_sigma_m, "m");
   nm.check_unknown();
+  c.nlos_weighting = nav::parse_nlos_weighting(s.child_or_empty("nlos_weighting"), c.nlos_weighting);
+  if (c.nlos_weighting.enabled && c.nlos_mixture.enabled)
+    throw config::ConfigError(s.where("nlos_weighting") +
+                              ": nlos_weighting and nlos_mixture are two treatments of one score; enable one");
   s.check_unknown();
   // The start-up EKF takes the pose_fusion section (its own keys and defaults).
   c.init_ekf = nav::parse_ekf_config(root);

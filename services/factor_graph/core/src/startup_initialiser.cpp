@@ -29,7 +29,7 @@ std::optional<PositionFix> StartupInitialiser::multilaterate(const RangeEpoch& e
   ls.z_prior_sigma_m = cfg_.mlat_antenna_z_sigma_m;
   ls.huber_k = 0.0;
   const Eigen::Vector3d p0 = last_mlat_ ? last_mlat_->p_inW : Eigen::Vector3d(0.0, 0.0, cfg_.mlat_antenna_z_m);
-  const nav::MlatSolution sol = nav::solve_least_squares(e.ranges, ls, p0, cfg_.mlat_antenna_z_m);
+  const nav::MlatSolution sol = nav::solve_nlos_weighted(e.ranges, cfg_.nlos_weighting, ls, p0, cfg_.mlat_antenna_z_m);
   if (!sol.ok || !sol.p_UinW.allFinite() || !sol.cov_p_m2.allFinite()) return std::nullopt;
   PositionFix f;
   f.stamp_ns = e.stamp_ns;

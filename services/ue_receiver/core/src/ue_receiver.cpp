@@ -135,7 +135,7 @@ FixResult UeReceiver::solve(int64_t epoch_stamp_ns, std::vector<RangeResult> ran
   for (const auto& [id, r] : best) {
     const auto cell = cells_.find(id);
     if (cell == cells_.end()) continue;
-    meas.push_back({id, cell->second.p_GinW, r->range_m, r->sigma_m});
+    meas.push_back({id, cell->second.p_GinW, r->range_m, r->sigma_m, r->nlos_score});
     p_g.push_back(cell->second.p_GinW);
     crlb.push_back(std::max(std::isfinite(r->range_crlb_m) ? r->range_crlb_m : r->sigma_m, 1e-6));
   }
@@ -148,7 +148,7 @@ FixResult UeReceiver::solve(int64_t epoch_stamp_ns, std::vector<RangeResult> ran
   const Eigen::Vector3d p0 = centre();
   const double z_prior = cfg_.z_prior_mode == ZPriorMode::LastFix && last_fix_ ? last_fix_->z() : cfg_.z_prior_m;
   if (cfg_.solver == Solver::LeastSquares) {
-    out.fix = solve_least_squares(meas, cfg_.ls, p0, z_prior);
+    out.fix = nav::solve_nlos_weighted(meas, cfg_.nlos_weighting, cfg_.ls, p0, z_prior);
   } else {
     out.fix = solve_genetic(meas, cfg_.ga, Eigen::Vector3d(p0.x(), p0.y(), z_prior), rng_);
   }

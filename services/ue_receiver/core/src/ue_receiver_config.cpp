@@ -54,6 +54,7 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   c.ls.model = m.pick("mode", {{"toa", RangeModel::Toa}, {"tdoa", RangeModel::Tdoa}}, c.ls.model);
   c.ls.huber_k = m.number("huber_k", 0.0, 100.0, c.ls.huber_k);
   c.ls.max_iterations = static_cast<int>(m.integer("max_iterations", 1, 500, c.ls.max_iterations));
+  c.nlos_weighting = nav::parse_nlos_weighting(m.child_or_empty("nlos_weighting"), c.nlos_weighting);
   const config::Node z = m.child_or_empty("z_prior");
   c.z_prior_mode = z.pick("mode", {{"fixed", ZPriorMode::Fixed}, {"last_fix", ZPriorMode::LastFix}}, c.z_prior_mode);
   c.z_prior_m = z.number("z_m", -1e4, 1e4, c.z_prior_m, "m");

@@ -10,6 +10,7 @@
 #include "nr5g/nav/ekf_config.hpp"
 #include "nr5g/nav/imu_noise.hpp"
 #include "nr5g/nav/measurements.hpp"
+#include "nr5g/nav/nlos_weighting.hpp"
 
 namespace nr5g::factor_graph {
 
@@ -36,6 +37,7 @@ struct NlosMixtureConfig {
 struct SmootherConfig {
   nav::ImuNoise imu;
   NlosMixtureConfig nlos_mixture;
+  nav::NlosWeighting nlos_weighting;  ///< the NLoS score as one Gaussian per range (nlos_weighting.hpp)
   Eigen::Vector3d p_AinB{0.0, 0.0, 1.0};
   Coupling coupling = Coupling::Tight;  ///< default: ranges; paper: position fixes
   RssiPolicy rssi_policy = RssiPolicy::Weighted;

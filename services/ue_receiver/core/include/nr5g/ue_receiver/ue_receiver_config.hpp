@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "nr5g/common/config.hpp"
+#include "nr5g/nav/nlos_weighting.hpp"
 #include "nr5g/ue_receiver/genetic_fix.hpp"
 #include "nr5g/ue_receiver/nlos_detector.hpp"
 #include "nr5g/ue_receiver/position_fix.hpp"
@@ -23,6 +24,7 @@ struct UeReceiverConfig {
   ToaEstimatorConfig toa;
   NlosDetectorConfig nlos;
   LeastSquaresConfig ls;
+  nav::NlosWeighting nlos_weighting;  // multilateration.nlos_weighting: the NLoS score in the fix
   GeneticConfig ga;
   ZPriorMode z_prior_mode = ZPriorMode::Fixed;
   double z_prior_m = 1.0;  // terrain height + antenna height (flat field)
