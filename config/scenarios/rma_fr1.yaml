@@ -45,7 +45,8 @@ ue_receiver:
 
 factor_graph:
   robust_loss: huber            # the default; field_* chose `none` on a scored seed
-  nlos_weighting: {enabled: true}     # as the receiver's fix: every range by its score
+  # nlos_weighting stays off: on rma_fr1's tuning drops it sharpened the smoother
+  # once running (p90 23.6 -> 19.9 m) but started it later (availability 0.78 -> 0.50)
 
 pose_fusion:
   heading_init_max_sigma_rad: 0.10    # rma_fr1 tuning seeds: 0.06 waits for 40-80 % of the run
