@@ -3,6 +3,7 @@ add_library(nr5g_common
   src/log.cpp
   src/time.cpp
   src/progress_gate.cpp
+  src/stamp_guard.cpp
   src/shutdown.cpp
   src/scenario.cpp)
 add_library(nr5g::common ALIAS nr5g_common)

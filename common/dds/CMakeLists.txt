@@ -4,6 +4,7 @@ add_library(nr5g_dds
   src/counters.cpp
   src/status.cpp
   src/service.cpp
+  src/input_guard.cpp
   # Participant::writer/reader/batch_* and the endpoint classes, instantiated
   # once per IDL type here instead of in every shell (participant_impl.hpp).
   src/endpoints_sensors.cpp

@@ -1,7 +1,9 @@
 // nr5g_status (`./nr5g status`): listens to nr5g/status for a few seconds
 // (or keeps refreshing with --watch) and prints one table of every process
 // that answered: its state, and per topic rate, samples, matched peers, lost,
-// rejected, deadline misses, QoS mismatches and latency. Below it, one line
+// rejected, deadline misses, QoS mismatches and latency, and under a topic
+// with any, its reject and gating reasons with their counts (stamp_future,
+// non_finite, gated, cell_moved, ...: docs/topics.md). Below it, one line
 // per topic across processes says who writes and who reads it, so a silent
 // topic shows at once whether nobody publishes it, nobody matched, or QoS
 // differs.
@@ -109,6 +111,12 @@ void print_table(const std::map<std::string, Seen>& seen, nr5g::time::Ns now, do
          << rpad(std::to_string(t.deadline_missed()), 8) << rpad(std::to_string(t.incompatible_qos()), 6)
          << rpad(lat50, 8) << rpad(lat99, 8) << "  " << (flags.empty() ? "" : (bad ? st.bad(flags) : st.warn(flags)))
          << "\n";
+      if (!t.reasons().empty()) {
+        std::string reasons;
+        for (const auto& r : t.reasons())
+          reasons += (reasons.empty() ? "" : ", ") + str(r.reason()) + " " + std::to_string(r.count());
+        os << "      " << pad("", 22) << "reasons: " << st.warn(reasons) << "\n";
+      }
     }
   }
   // Per topic, across processes: who writes, who reads.

@@ -14,11 +14,14 @@
 #include "nr5g/common/hold_service.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/input_guard.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/factor_graph/factor_graph_node.hpp"
 #include "nr5g/nav_msg/convert.hpp"
+#include "nr5g/nav_msg/reasons.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/radio/cell_guard.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 
 int main(int argc, char** argv) {
@@ -105,29 +108,43 @@ int main(int argc, char** argv) {
       hold.set_watermark(w);
       release();
     };
+    // Bounded stamps on every input, before the hold (docs/topics.md, "Stamp rules").
+    nr5g::dds::InputGuard guard;
+    const auto imu_s = guard.stream(nr5g::dds::topic::kImu.name);
+    const auto odom_s = guard.stream(nr5g::dds::topic::kWheelOdom.name);
+    const auto radio_s = guard.stream(loose ? nr5g::dds::topic::kUePose.name : nr5g::dds::topic::kUeMeasurements.name);
+    const auto rssi_s = guard.stream(nr5g::dds::topic::kRssiPose.name);
+    // A known gNB moves only with a higher announcement version.
+    nr5g::radio::CellGuard cell_guard;
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
-        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
-          node.cell(m.gnb_id(), Eigen::Vector3d(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z()));
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo& info) {
+          const Eigen::Vector3d p(m.p_GinW().x(), m.p_GinW().y(), m.p_GinW().z());
+          if (!nr5g::dds::admit_cell(cell_guard, m.gnb_id(), p, m.version(), info.counters)) return;
+          node.cell(m.gnb_id(), p);
         });
     // The radio input of the coupling: the EKF pose (loose) or the ranges.
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::UeMeasurements>> meas_r;
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PoseEstimateBatch>> ue_pose_r;
     if (loose) {
       ue_pose_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
-          nr5g::dds::topic::kUePose, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) node.ue_pose(nr5g::nav_msg::position_of(m));
+          nr5g::dds::topic::kUePose, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& info) {
+            if (m.robot_id() != scenario.robot_id || !guard.admit(radio_s, m.header().stamp_ns(), info.counters))
+              return;
+            node.ue_pose(nr5g::nav_msg::position_of(m));
           });
     } else {
       meas_r = participant.reader<nr5g::msg::UeMeasurements>(
           nr5g::dds::topic::kUeMeasurements,
           [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
-            if (m.robot_id() != scenario.robot_id) return;
-            if (!node.measurements(nr5g::radio_msg::from_msg(m))) info.reject();  // nothing usable
+            if (m.robot_id() != scenario.robot_id || !guard.admit(radio_s, m.header().stamp_ns(), info.counters))
+              return;
+            if (!node.measurements(nr5g::radio_msg::from_msg(m))) info.reject("no_usable_range");
           });
     }
     auto rssi_r = participant.reader<nr5g::msg::RssiPose>(
-        nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) node.rssi_pose(nr5g::nav_msg::from_msg(m));
+        nr5g::dds::topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(rssi_s, m.header().stamp_ns(), info.counters)) return;
+          node.rssi_pose(nr5g::nav_msg::from_msg(m));
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r, rem_progress_r;
     if (hold.enabled()) {
@@ -159,16 +176,33 @@ int main(int argc, char** argv) {
       if (hold_rssi) rem_progress_r = follow("rem_mapper", &rssi_mark, &rssi_heard);
     }
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
-        nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
+        nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(odom_s, m.header().stamp_ns(), info.counters)) return;
+          hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
         });
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,
-        [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() != scenario.robot_id) return;
+        [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(imu_s, m.header().stamp_ns(), info.counters)) return;
           hold.push(m.header().stamp_ns(), m);
         },
         release);
+    // The smoother's own input counters (non-finite, gated, ...) in
+    // nr5g/status, by reason, next to the guard's.
+    auto* imu_c = &imu_r->counters();
+    auto* odom_c = &odom_r->counters();
+    auto* radio_c = loose ? &ue_pose_r->counters() : &meas_r->counters();
+    auto* rssi_c = &rssi_r->counters();
+    const auto refresh = status.refresh_while([&] {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      const auto& c = node.smoother().counters();
+      using nr5g::nav::Stream;
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, Stream::Imu)) imu_c->set_reason(r, n);
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, Stream::Odom)) odom_c->set_reason(r, n);
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, loose ? Stream::Fix : Stream::Range))
+        radio_c->set_reason(r, n);
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, Stream::RssiPose)) rssi_c->set_reason(r, n);
+    });
     status.ready();  // every reader is up: a lockstep robot_sim may start
     const std::string producers =
         std::string(loose ? "pose_fusion" : "ue_receiver") + (hold_rssi ? " or rem_mapper" : "");
@@ -200,7 +234,8 @@ int main(int argc, char** argv) {
       const std::string path = dir + "/localization_smoothed.tum";
       if (!node.smoother().write_tum(path)) spdlog::error("cannot write {}", path);
     }
-    spdlog::info("published {} localization samples; {}{}", node.published(), node.smoother().counters().summary(),
+    spdlog::info("published {} localization samples; {}; stamps refused: {}{}", node.published(),
+                 node.smoother().counters().summary(), guard.summary(),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

@@ -9,9 +9,11 @@
 #include "nr5g/common/hold_service.hpp"
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
+#include "nr5g/dds/input_guard.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/nav_msg/convert.hpp"
+#include "nr5g/nav_msg/reasons.hpp"
 #include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/pose_fusion/pose_fusion_node.hpp"
 
@@ -53,11 +55,16 @@ int main(int argc, char** argv) {
         status.set_state("running", h == EkfHealth::Initialising ? why : "");
     };
     nr5g::pose_fusion::PoseFusionNode node(run.ekf, sink);
-    auto fix_r = participant.reader<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix,
-                                                      [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo&) {
-                                                        if (m.robot_id() == scenario.robot_id)
-                                                          node.fix(nr5g::nav_msg::from_msg(m));
-                                                      });
+    // Bounded stamps on every input, before the hold (docs/topics.md, "Stamp rules").
+    nr5g::dds::InputGuard guard;
+    const auto imu_s = guard.stream(nr5g::dds::topic::kImu.name);
+    const auto odom_s = guard.stream(nr5g::dds::topic::kWheelOdom.name);
+    const auto fix_s = guard.stream(nr5g::dds::topic::kUeFix.name);
+    auto fix_r = participant.reader<nr5g::msg::UeFix>(
+        nr5g::dds::topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(fix_s, m.header().stamp_ns(), info.counters)) return;
+          node.fix(nr5g::nav_msg::from_msg(m));
+        });
     // IMU and odometry in stamp order through the hold (lockstep: until
     // ue_receiver has got there, so the EKF sees fixes and IMU in stamp order).
     using Clock = std::variant<nr5g::msg::Imu, nr5g::msg::WheelOdom>;
@@ -79,16 +86,31 @@ int main(int argc, char** argv) {
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> progress_r;
     if (hold.enabled()) progress_r = nr5g::dds::hold_for(participant, "ue_receiver", hold, release);
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
-        nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() == scenario.robot_id) hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
+        nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(odom_s, m.header().stamp_ns(), info.counters)) return;
+          hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
         });
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,
-        [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() != scenario.robot_id) return;
+        [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(imu_s, m.header().stamp_ns(), info.counters)) return;
           hold.push(m.header().stamp_ns(), m);
         },
         release);
+    // The EKF's own input counters (non-finite, gated, too old, ...) in
+    // nr5g/status, by reason, next to the guard's.
+    auto* imu_c = &imu_r->counters();
+    auto* odom_c = &odom_r->counters();
+    auto* fix_c = &fix_r->counters();
+    const auto refresh = status.refresh_while([&] {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      const auto c = node.counters();
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, nr5g::nav::Stream::Imu)) imu_c->set_reason(r, n);
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, nr5g::nav::Stream::Gravity, "gravity_"))
+        imu_c->set_reason(r, n);
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, nr5g::nav::Stream::Odom)) odom_c->set_reason(r, n);
+      for (const auto& [r, n] : nr5g::nav_msg::reasons(c, nr5g::nav::Stream::Fix)) fix_c->set_reason(r, n);
+    });
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500)))
       nr5g::time::tick_hold(hold, participant.callback_mutex(), "ue_receiver", release);
@@ -107,9 +129,9 @@ int main(int argc, char** argv) {
     const auto& ekf = node.ekf();
     const auto& rs = ekf.replay_stats();
     spdlog::info(
-        "published {} poses ({} withheld as diverged); {}; {} replays ({} IMU, {} inputs re-run); "
-        "health {}{}",
-        node.published(), node.withheld(), ekf.counters().summary(), rs.replays, rs.replayed_imu,
+        "published {} poses ({} withheld as diverged); {}; stamps refused: {}; {} replays ({} IMU, {} inputs "
+        "re-run); health {}{}",
+        node.published(), node.withheld(), node.counters().summary(), guard.summary(), rs.replays, rs.replayed_imu,
         rs.replayed_measurements, nr5g::nav::to_string(ekf.health()),
         acked ? "" : " (some readers did not acknowledge everything)");
     return 0;

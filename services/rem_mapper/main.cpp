@@ -17,10 +17,12 @@
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
+#include "nr5g/dds/input_guard.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/radio/cell_guard.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/rem_mapper/rem_node.hpp"
 
@@ -89,9 +91,12 @@ int main(int argc, char** argv) {
 
     // Cells first (as ue_receiver): the grid and the prior depend on them.
     nr5g::radio::CellTable cells;
+    nr5g::radio::CellGuard cell_guard;  // a known gNB moves only with a higher announcement version
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
-        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
-          cells.learn(nr5g::radio_msg::from_msg(m), m.n_cells());
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo& info) {
+          const auto c = nr5g::radio_msg::from_msg(m);
+          if (nr5g::dds::admit_cell(cell_guard, c.gnb_id, c.p_GinW, m.version(), info.counters))
+            cells.learn(c, m.n_cells());
         });
     status.set_state("waiting", "waiting for nr5g/cell_info");
     if (!service.wait_until(participant, [&] { return cells.complete(); })) {
@@ -175,15 +180,21 @@ int main(int argc, char** argv) {
     publish();  // construction and reload leave every tile dirty
     status.set_state("running");
 
+    // Bounded stamps on every input, before the hold (docs/topics.md, "Stamp rules").
+    nr5g::dds::InputGuard guard;
+    const auto loc_s = guard.stream(nr5g::dds::topic::kLocalization.name);
+    const auto meas_s = guard.stream(nr5g::dds::topic::kUeMeasurements.name);
+    const auto imu_s = guard.stream(nr5g::dds::topic::kImu.name);
+    const auto odom_s = guard.stream(nr5g::dds::topic::kWheelOdom.name);
     nr5g::dds::EndpointCounters* meas_counters = nullptr;  // set by the first epoch
     // One 5G epoch: its RSSI vector into the map and the RSSI pose. A
     // sample the map refused marks the epoch rejected.
     auto on_epoch = [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo* info) {
       if (!node.measurements(nr5g::radio_msg::from_msg(m))) {
         if (info)
-          info->reject();
+          info->reject("map_refused");
         else
-          meas_counters->rejected.fetch_add(1, std::memory_order_relaxed);
+          meas_counters->count_reason("map_refused");
       }
       if (m.header().stamp_ns() > last_epoch_ns.load()) last_epoch_ns = m.header().stamp_ns();
     };
@@ -201,8 +212,8 @@ int main(int argc, char** argv) {
       status.set_scenario_time(hold.released_through(receiver_ns));
     };
     auto loc_r = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
-        nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo&) {
-          if (m.robot_id() != scenario.robot_id) return;
+        nr5g::dds::topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& info) {
+          if (m.robot_id() != scenario.robot_id || !guard.admit(loc_s, m.header().stamp_ns(), info.counters)) return;
           node.localization(m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW()));
         });
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::Progress>> feb_progress_r, rx_progress_r;
@@ -217,6 +228,7 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kUeMeasurements, [&](const nr5g::msg::UeMeasurements& m, const nr5g::dds::ReceiveInfo& info) {
           if (m.robot_id() != scenario.robot_id) return;
           meas_counters = info.counters;
+          if (!guard.admit(meas_s, m.header().stamp_ns(), info.counters)) return;
           if (!hold.enabled()) {
             on_epoch(m, &info);
             status.set_scenario_time(m.header().stamp_ns());  // answered: lockstep progress
@@ -230,12 +242,14 @@ int main(int argc, char** argv) {
     std::unique_ptr<nr5g::dds::Reader<nr5g::msg::WheelOdomBatch>> odom_r;
     if (node.tracks()) {
       imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
-          nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) node.imu(nr5g::nav_msg::from_msg(m));
+          nr5g::dds::topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& info) {
+            if (m.robot_id() == scenario.robot_id && guard.admit(imu_s, m.header().stamp_ns(), info.counters))
+              node.imu(nr5g::nav_msg::from_msg(m));
           });
       odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
-          nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo&) {
-            if (m.robot_id() == scenario.robot_id) node.odom(nr5g::nav_msg::from_msg(m));
+          nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo& info) {
+            if (m.robot_id() == scenario.robot_id && guard.admit(odom_s, m.header().stamp_ns(), info.counters))
+              node.odom(nr5g::nav_msg::from_msg(m));
           });
     }
 
@@ -268,8 +282,8 @@ int main(int argc, char** argv) {
       std::string error;
       if (!rm::write_rem_exports(mapper.map(), rem_dir, &error)) spdlog::error("cannot export the REMs: {}", error);
     }
-    spdlog::info("{} RSSI poses, {} map tiles published, {} measured cells; {}{}", node.poses(), tiles_sent,
-                 mapper.map().measured_cells(), mapper.counters().summary(),
+    spdlog::info("{} RSSI poses, {} map tiles published, {} measured cells; {}; stamps refused: {}{}", node.poses(),
+                 tiles_sent, mapper.map().measured_cells(), mapper.counters().summary(), guard.summary(),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

@@ -6,13 +6,16 @@
 // gNBs) gives no fix, a counted reject in nr5g/status and a rate-limited log
 // line - never a crash.
 #include <cmath>
+#include <map>
 
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
+#include "nr5g/dds/input_guard.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/radio/cell_guard.hpp"
 #include "nr5g/radio_msg/convert.hpp"
 #include "nr5g/ue_receiver/receiver_node.hpp"
 
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
     nr5g::ue_receiver::ReceiverNode::Sink sink;
     sink.reject = [&](nr5g::ue_receiver::RejectKind kind, RejectReason why, const std::string& what) {
       auto* counters = kind == nr5g::ue_receiver::RejectKind::Fix ? &fix_w->counters() : prs_counters;
-      if (counters) counters->rejected.fetch_add(1, std::memory_order_relaxed);
+      if (counters) counters->count_reason(nr5g::ue_receiver::to_string(why));
       uint64_t suppressed = 0;
       if (reject_log.allow(suppressed))
         spdlog::warn("rejected {}: {} ({} similar suppressed)", what, nr5g::ue_receiver::to_string(why), suppressed);
@@ -89,9 +92,20 @@ int main(int argc, char** argv) {
 
     // The cells come from nr5g/cell_info, as a real UE learns them; the
     // scenario's `cells:` belong to gnb_emulator.
+    // Bounded stamps: one stream per known gNB (its PRS slots), so the
+    // receiver's clock is what the gNBs agree on (docs/topics.md, "Stamp rules").
+    nr5g::dds::InputGuard guard;
+    std::map<uint32_t, nr5g::time::StampGuard::StreamId> prs_streams;
+    // A known gNB moves only with a higher announcement version.
+    nr5g::radio::CellGuard cell_guard;
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
-        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo&) {
-          node.cell(nr5g::radio_msg::from_msg(m), m.n_cells());
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo& info) {
+          const auto c = nr5g::radio_msg::from_msg(m);
+          if (!nr5g::dds::admit_cell(cell_guard, c.gnb_id, c.p_GinW, m.version(), info.counters)) return;
+          node.cell(c, m.n_cells());
+          if (prs_streams.count(c.gnb_id) == 0)
+            prs_streams[c.gnb_id] =
+                guard.stream(std::string(nr5g::dds::topic::kPrs.name) + " gNB " + std::to_string(c.gnb_id));
           spdlog::info("cell {} learnt ({} known)", m.gnb_id(), node.cells().known());
         });
     // Subscribe to the PRS only once every announced cell is known, so that
@@ -104,7 +118,12 @@ int main(int argc, char** argv) {
     auto prs_r = participant.reader<nr5g::msg::PrsObservation>(
         nr5g::dds::topic::kPrs, [&](const nr5g::msg::PrsObservation& m, const nr5g::dds::ReceiveInfo& info) {
           prs_counters = info.counters;
-          if (m.robot_id() == scenario.robot_id) node.prs(nr5g::radio_msg::from_msg(m));
+          if (m.robot_id() != scenario.robot_id) return;
+          // An unknown gNB has no stream: the receiver refuses it (unknown_gnb).
+          if (const auto it = prs_streams.find(m.gnb_id());
+              it != prs_streams.end() && !guard.admit(it->second, m.header().stamp_ns(), info.counters))
+            return;
+          node.prs(nr5g::radio_msg::from_msg(m));
         });
     // --follow: gnb_emulator reports a stamp once every epoch up to it is
     // written: the epochs it closes are handed out now, complete or not, and
@@ -136,7 +155,8 @@ int main(int argc, char** argv) {
     for (std::size_t i = 1; i < counts.size(); ++i)
       if (counts[i])
         rejects += fmt::format(" {}={}", nr5g::ue_receiver::to_string(static_cast<RejectReason>(i)), counts[i]);
-    spdlog::info("{} epochs, {} fixes; rejects:{}{}", node.epochs(), node.fixes(), rejects.empty() ? " none" : rejects,
+    spdlog::info("{} epochs, {} fixes; rejects:{}; stamps refused: {}{}", node.epochs(), node.fixes(),
+                 rejects.empty() ? " none" : rejects, guard.summary(),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

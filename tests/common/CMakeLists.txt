@@ -1,3 +1,4 @@
-add_executable(common_tests config_test.cpp scenario_test.cpp progress_gate_test.cpp watermark_test.cpp genetic_test.cpp)
+add_executable(common_tests config_test.cpp scenario_test.cpp progress_gate_test.cpp watermark_test.cpp genetic_test.cpp
+  stamp_guard_test.cpp)
 target_link_libraries(common_tests PRIVATE nr5g::common GTest::gtest_main nr5g_warnings)
 gtest_discover_tests(common_tests)

@@ -37,6 +37,27 @@ uint32_t EndpointCounters::received_from(const std::array<uint8_t, 12>& prefix) 
   return n;
 }
 
+void EndpointCounters::count_reason(const std::string& reason, uint64_t n, bool reject) {
+  {
+    std::lock_guard<std::mutex> lock(reasons_mutex_);
+    counted_[reason] += n;
+  }
+  if (reject) rejected.fetch_add(n, std::memory_order_relaxed);
+}
+
+void EndpointCounters::set_reason(const std::string& reason, uint64_t total) {
+  std::lock_guard<std::mutex> lock(reasons_mutex_);
+  set_[reason] = total;
+}
+
+std::map<std::string, uint64_t> EndpointCounters::reasons() const {
+  std::lock_guard<std::mutex> lock(reasons_mutex_);
+  std::map<std::string, uint64_t> all = counted_;
+  for (const auto& [r, n] : set_) all[r] += n;
+  for (auto it = all.begin(); it != all.end();) it = it->second == 0 ? all.erase(it) : std::next(it);
+  return all;
+}
+
 void EndpointCounters::add_latency_us(double us) {
   std::lock_guard<std::mutex> lock(latency_mutex_);
   if (latencies_us_.size() < kMaxLatencySamples) latencies_us_.push_back(us);
@@ -51,6 +72,7 @@ EndpointCounters::Snapshot EndpointCounters::snapshot(double period_s) {
   s.deadline_missed = deadline_missed.load();
   s.incompatible_qos = incompatible_qos.load();
   s.matched = matched.load();
+  s.reasons = reasons();
   s.rate_hz = period_s > 0.0 ? static_cast<double>(s.samples - samples_at_last_snapshot_) / period_s : 0.0;
   samples_at_last_snapshot_ = s.samples;
   std::vector<double> lat;

@@ -219,7 +219,25 @@ void StatusPublisher::run() {
   }
 }
 
+std::shared_ptr<void> StatusPublisher::refresh_while(std::function<void()> refresh) {
+  {
+    std::lock_guard<std::mutex> lock(refresh_mutex_);
+    refresh_ = std::move(refresh);
+  }
+  return std::shared_ptr<void>(nullptr, [this](void*) {
+    std::lock_guard<std::mutex> lock(refresh_mutex_);  // waits for a refresh that is running
+    refresh_ = nullptr;
+  });
+}
+
 void StatusPublisher::publish_now() {
+  {
+    // The process copies its cores' counters into the endpoints' (it takes
+    // its callback mutex); only refresh_mutex_ is held meanwhile, so the
+    // handle's release waits for it.
+    std::lock_guard<std::mutex> lock(refresh_mutex_);
+    if (refresh_) refresh_();
+  }
   msg::ProcessStatus s;
   const time::Ns now = time::steady_now_ns();
   const double period = std::max(1e-3, time::to_sec(now - last_publish_ns_));
@@ -256,6 +274,13 @@ void StatusPublisher::publish_now() {
     t.latency_p50_us(snap.latency_p50_us);
     t.latency_p99_us(snap.latency_p99_us);
     t.latency_max_us(snap.latency_max_us);
+    for (const auto& [reason, n] : snap.reasons) {
+      if (t.reasons().size() >= msg::MAX_STATUS_REASONS) break;
+      msg::ReasonCount r;
+      r.reason(reason.substr(0, 32));
+      r.count(n);
+      t.reasons().push_back(r);
+    }
     s.topics().push_back(t);
   }
   writer_->write(s);

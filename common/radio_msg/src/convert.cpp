@@ -4,11 +4,12 @@
 
 namespace nr5g::radio_msg {
 
-msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, uint32_t n_cells,
-                     int64_t stamp_ns) {
+msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, uint32_t n_cells, int64_t stamp_ns,
+                     uint32_t version) {
   msg::CellInfo m;
   m.gnb_id(cell.gnb_id);
   m.n_cells(n_cells);
+  m.version(version);
   m.header().stamp_ns(stamp_ns);
   m.pci(cell.n_id % 1008);
   m.prs_id(cell.n_id);

@@ -9,16 +9,19 @@ FactorGraphNode::FactorGraphNode(const SmootherConfig& cfg, time::Ns epoch_ns, b
       loose_(cfg.coupling == Coupling::Loose),
       sink_(std::move(sink)) {}
 
-void FactorGraphNode::imu(const nav::ImuSample& s) {
+bool FactorGraphNode::imu(const nav::ImuSample& s) {
+  const uint64_t before = smoother_.counters().accepted_of(nav::Stream::Imu);
   smoother_.add_imu(s);
+  if (smoother_.counters().accepted_of(nav::Stream::Imu) == before) return false;  // refused: counted there
   const auto l = smoother_.latest();
-  if (!l.valid) return;
+  if (!l.valid) return true;
   if (l.coasting != coasting_) {
     coasting_ = l.coasting;
     if (sink_.coasting) sink_.coasting(coasting_, l.stamp_ns);
   }
   ++published_;
   if (sink_.localization) sink_.localization(l);
+  return true;
 }
 
 bool FactorGraphNode::measurements(const radio::MeasurementEpoch& m) {

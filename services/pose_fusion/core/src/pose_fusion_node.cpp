@@ -2,7 +2,18 @@
 
 namespace nr5g::pose_fusion {
 
-void PoseFusionNode::imu(const nav::ImuSample& s) {
+bool PoseFusionNode::imu(const nav::ImuSample& s) {
+  // The filter's own IMU admission (ReplayEkf::process_imu), made here so
+  // that a refused sample gives no pose with the previous stamp.
+  if (const auto why = nav::invalid(s)) {
+    refused_.count(nav::Stream::Imu, *why);
+    return false;
+  }
+  if (last_imu_ns_ != INT64_MIN && s.stamp_ns <= last_imu_ns_) {
+    refused_.count(nav::Stream::Imu, nav::Reason::OutOfOrder);
+    return false;
+  }
+  last_imu_ns_ = s.stamp_ns;
   ekf_.process_imu(s);
   if (const nav::EkfHealth h = ekf_.health(); h != health_) {
     const nav::EkfHealth from = health_;
@@ -12,10 +23,17 @@ void PoseFusionNode::imu(const nav::ImuSample& s) {
   const auto p = ekf_.state();
   if (!p.valid) {  // initialising, or diverged: not published
     if (ekf_.initialised()) ++withheld_;
-    return;
+    return true;
   }
   ++published_;
   if (sink_.pose) sink_.pose(p);
+  return true;
+}
+
+nav::Counters PoseFusionNode::counters() const {
+  nav::Counters c = ekf_.counters();
+  c.merge(refused_);
+  return c;
 }
 
 }  // namespace nr5g::pose_fusion

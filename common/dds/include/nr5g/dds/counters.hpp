@@ -43,6 +43,15 @@ class EndpointCounters {
   /// with GUID prefix `prefix` (0 if none yet).
   uint32_t received_from(const std::array<uint8_t, 12>& prefix) const;
 
+  /// Samples refused for `reason` (a stamp_guard reason, "cell_moved", ...):
+  /// counted by reason and, with `reject`, in `rejected` too.
+  void count_reason(const std::string& reason, uint64_t n = 1, bool reject = true);
+  /// Sets a reason's count to `total` (an estimator's own input counters,
+  /// copied in before each status sample; not added to `rejected`).
+  void set_reason(const std::string& reason, uint64_t total);
+  /// Every reason with a non-zero count, by name.
+  std::map<std::string, uint64_t> reasons() const;
+
   /// Records one delivery latency (source timestamp to reception), in us.
   void add_latency_us(double us);
 
@@ -50,6 +59,7 @@ class EndpointCounters {
     uint64_t samples, lost, joined_late, rejected, deadline_missed, incompatible_qos;
     int32_t matched;
     double rate_hz, latency_p50_us, latency_p99_us, latency_max_us;
+    std::map<std::string, uint64_t> reasons;
   };
   /// Rate since the previous snapshot over `period_s`; latency percentiles
   /// over the samples since the previous snapshot (cleared after).
@@ -61,6 +71,8 @@ class EndpointCounters {
   std::mutex latency_mutex_;
   std::vector<double> latencies_us_;
   uint64_t samples_at_last_snapshot_ = 0;
+  mutable std::mutex reasons_mutex_;
+  std::map<std::string, uint64_t> counted_, set_;
   mutable std::mutex writers_mutex_;
   std::map<std::array<uint8_t, 16>, uint32_t> writer_next_;
 };

@@ -119,8 +119,9 @@ struct ReceiveInfo {
   time::Ns receive_wall_ns;    // when our callback took it (system clock)
   EndpointCounters* counters;  // this reader's counters
   ParticipantPrefix source;    // the writer's participant
-  /// Counts a sample the service refused (bad input); shows in nr5g/status.
-  void reject() const { counters->rejected.fetch_add(1, std::memory_order_relaxed); }
+  /// Counts a sample the service refused (bad input) for `reason`; shows in
+  /// nr5g/status (rejected, and by reason).
+  void reject(const std::string& reason) const { counters->count_reason(reason); }
 };
 
 template <class T>
@@ -156,8 +157,8 @@ class Reader {
   using Callback = std::function<void(const T&, const ReceiveInfo&)>;
   int matched() const { return counters_->matched.load(); }
   EndpointCounters& counters() { return *counters_; }
-  /// Counts a sample the service refused (bad input); shows in nr5g/status.
-  void reject() { counters_->rejected.fetch_add(1, std::memory_order_relaxed); }
+  /// Counts a sample the service refused (bad input) for `reason`; shows in nr5g/status.
+  void reject(const std::string& reason) { counters_->count_reason(reason); }
   ~Reader();
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;

@@ -54,7 +54,7 @@ class Reader<T>::Listener : public detail::ReaderListenerBase {
       try {
         cb_(sample_, ri);
       } catch (const std::exception& e) {
-        c_->rejected.fetch_add(1, std::memory_order_relaxed);
+        c_->count_reason("handler_failed");
         uint64_t suppressed = 0;
         if (error_log_.allow(suppressed))
           spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", c_->topic(), e.what(), suppressed);
@@ -131,7 +131,7 @@ std::unique_ptr<Reader<B>> Participant::batch_reader(
           try {
             each(s, ri);
           } catch (const std::exception& e) {
-            ri.reject();
+            ri.reject("handler_failed");
             uint64_t suppressed = 0;
             if (limiter->allow(suppressed))
               spdlog::error("{}: sample handler failed: {} ({} similar suppressed)", name, e.what(), suppressed);

@@ -73,6 +73,13 @@ class StatusPublisher {
   void set_scenario_time(time::Ns t);
   /// Publishes one status sample now (also done by the timer thread).
   void publish_now();
+  /// `refresh` runs before each status sample (on the status thread, no
+  /// other lock of this publisher held) while the returned handle lives:
+  /// the process copies its cores' input counters into its endpoints'
+  /// (EndpointCounters::set_reason), taking its participant's callback
+  /// mutex itself. Keep the handle after what `refresh` refers to is made,
+  /// so it goes first; never release it under the callback mutex.
+  [[nodiscard]] std::shared_ptr<void> refresh_while(std::function<void()> refresh);
 
  private:
   void run();
@@ -93,6 +100,8 @@ class StatusPublisher {
   std::atomic<time::Ns> written_ns_{INT64_MIN};
   std::atomic<time::Ns> written_wall_ns_{0};
   void write_progress(time::Ns t);
+  std::mutex refresh_mutex_;
+  std::function<void()> refresh_;
   std::mutex mutex_;
   std::condition_variable cv_;
   bool stop_ = false;

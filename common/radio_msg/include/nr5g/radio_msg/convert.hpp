@@ -10,9 +10,10 @@
 
 namespace nr5g::radio_msg {
 
-/// `n_cells`: how many cells the network announces in all.
-msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, uint32_t n_cells,
-                     int64_t stamp_ns);
+/// `n_cells`: how many cells the network announces in all; `version`: of
+/// this announcement (a receiver takes a moved gNB only with a higher one).
+msg::CellInfo to_msg(const radio::RadioConfig& radio, const radio::CellConfig& cell, uint32_t n_cells, int64_t stamp_ns,
+                     uint32_t version = 1);
 radio::CellConfig from_msg(const msg::CellInfo& m);
 
 /// Fills `out` (reusing its RE buffer). Throws std::length_error when the

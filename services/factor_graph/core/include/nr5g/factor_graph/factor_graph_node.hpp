@@ -31,7 +31,9 @@ class FactorGraphNode {
   /// A gNB's position (cell announcement).
   void cell(uint32_t gnb_id, const Eigen::Vector3d& p_GinW) { p_GinW_[gnb_id] = p_GinW; }
 
-  void imu(const nav::ImuSample& s);
+  /// Propagates and hands out the localization; false (nothing handed out)
+  /// when the smoother's gate refused the sample: an output is always a new stamp.
+  bool imu(const nav::ImuSample& s);
   void odom(const nav::OdomSample& s) { smoother_.add_odom(s); }
   /// Tight coupling: the epoch's usable ranges (valid, gNB known) go into
   /// the graph. False: the epoch has none (a reject). Loose: ignored (true).
