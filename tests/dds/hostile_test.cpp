@@ -7,6 +7,7 @@
 //   pose_fusion   a far-future IMU sample, a NaN IMU sample, a duplicate one
 //   factor_graph  a far-future nr5g/ue_measurements sample
 //   ue_receiver   a far-future PRS epoch, a cell_info moving a known gNB
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -304,6 +305,11 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
     std::lock_guard<std::mutex> lock(m);
     return fixes.size();
   };
+  // Fixes stamped in [t0, t1), and any stamped beyond the real data.
+  auto fixes_in = [&](int64_t t0, int64_t t1) {
+    std::lock_guard<std::mutex> lock(m);
+    return std::count_if(fixes.begin(), fixes.end(), [&](const auto& f) { return f.first >= t0 && f.first < t1; });
+  };
   auto last_fix = [&] {
     std::lock_guard<std::mutex> lock(m);
     return fixes.empty() ? std::make_pair(int64_t{-1}, Eigen::Vector3d::Zero().eval()) : fixes.back();
@@ -320,9 +326,11 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
   const int64_t period = emulator.epoch_period_ns();
   const Eigen::Vector3d p_A(0, 0, 1);
   nr5g::msg::PrsObservation o;
+  // offset_ns: the rogue's, a whole number of epochs (stamp and epoch index agree).
   auto send_epoch = [&](int64_t k, int64_t offset_ns = 0) {
     for (auto obs : emulator.epoch(k, k * period, p_A)) {
       obs.stamp_ns += offset_ns;
+      obs.epoch_index += offset_ns / period;
       nr5g::radio_msg::to_msg(obs, scenario.robot_id, o);
       prs_w->write(o);
     }
@@ -333,13 +341,14 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
   EXPECT_LT((before - p_A).norm(), 0.5) << before.transpose();
 
   // A far-future epoch (every gNB's PRS 1e6 s ahead), then real epochs.
-  send_epoch(5, kFar);
+  send_epoch(5, kFar / period * period);
   for (int64_t k = 6; k < 10; ++k) send_epoch(k);
-  EXPECT_TRUE(nr5g::test::eventually([&] { return last_fix().first >= 8 * period; }, 10s))
+  EXPECT_TRUE(nr5g::test::eventually([&] { return fixes_in(6 * period, 9 * period) == 3; }, 10s))
       << "fixes must go on after the far-future epoch; last at " << last_fix().first << "\n"
       << rx.output();
   EXPECT_TRUE(nr5g::test::eventually([&] { return status.count("nr5g/prs", "stamp_future") >= 5; }, 5s))
-      << "stamp_future " << status.count("nr5g/prs", "stamp_future");
+      << "stamp_future " << status.count("nr5g/prs", "stamp_future") << "\n"
+      << rx.output();
 
   // gNB 1 announced 200 m away, same version: refused; the fixes do not move.
   auto moved = cells.front();
@@ -348,7 +357,7 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
   cell_w->write(moved_msg);
   std::this_thread::sleep_for(300ms);
   for (int64_t k = 10; k < 15; ++k) send_epoch(k);
-  ASSERT_TRUE(nr5g::test::eventually([&] { return last_fix().first >= 13 * period; }, 10s)) << rx.output();
+  ASSERT_TRUE(nr5g::test::eventually([&] { return fixes_in(10 * period, 14 * period) == 4; }, 10s)) << rx.output();
   EXPECT_LT((last_fix().second - before).norm(), 0.05) << "a refused cell must not move the fixes";
   EXPECT_TRUE(nr5g::test::eventually([&] { return status.count("nr5g/cell_info", "cell_moved") >= 1; }, 5s));
 
@@ -360,6 +369,7 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
 
   rx.signal(SIGINT);
   EXPECT_EQ(rx.wait(20s), 0) << rx.output();
+  EXPECT_EQ(fixes_in(15 * period, INT64_MAX), 0) << "no fix of the far-future epoch";
   const std::string log = rx.output();
   EXPECT_NE(log.find("REFUSED gNB " + std::to_string(moved.gnb_id) + ": cell_moved by 200.000 m"), std::string::npos)
       << log;
