@@ -3,14 +3,22 @@
 // split as segments.json, and at shutdown what it saw of each stream
 // (streams.json: rates, lost samples, reordering, pose latency, pose flags).
 // nr5g_report scores the files and checks the run's health from them; the
-// recording is what everything else is checked from.
+// recording is what everything else is checked from. Only the stack's own
+// producer of each topic is recorded (its DDS participant is named after
+// the process: robot_sim for ground truth and IMU, ue_receiver for fixes,
+// ...), never a row with a non-finite value; the others are counted
+// (streams.json refused_not_stack / refused_non_finite, nr5g/status
+// reasons not_stack_writer / non_finite) and logged. header.seq is
+// accounted per writer.
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <set>
 
+#include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
 #include "nr5g/dds/service.hpp"
@@ -91,29 +99,69 @@ int main(int argc, char** argv) {
     streams.emplace(topic::kRssiPose.name, StreamStats(false, "rssi_pose.tum"));
     streams.emplace(topic::kUePose.name, StreamStats(true, "ue_pose.tum", true));
     streams.emplace(topic::kLocalization.name, StreamStats(true, "localization.tum", true));
+    // The stack's producer of each recorded topic: the process whose
+    // participant (by its DDS participant name) may write it.
+    const std::map<std::string, std::string> producer{
+        {topic::kGroundTruth.name, "robot_sim"}, {topic::kImu.name, "robot_sim"},
+        {topic::kUeFix.name, "ue_receiver"},     {topic::kRssiPose.name, "rem_mapper"},
+        {topic::kUePose.name, "pose_fusion"},    {topic::kLocalization.name, "factor_graph"}};
+    nr5g::dds::Participant* dds = nullptr;                          // set below, before any reader
+    std::map<nr5g::dds::ParticipantPrefix, std::string> strangers;  // logged once each
+    nr5g::log::RateLimiter refused_log;
     nr5g::time::Ns wall_first_ns = 0, wall_last_ns = 0;
-    auto count = [&](StreamStats& s, const auto& header, const nr5g::dds::ReceiveInfo& ri) {
+    // A sample of the stack's producer of `name` is counted (seq per
+    // writer); true when its values are also finite: to be recorded.
+    auto count = [&](const std::string& name, const auto& header, const nr5g::dds::ReceiveInfo& ri,
+                     bool finite) -> bool {
+      StreamStats& s = streams.at(name);
+      const auto who = dds->participant_name(ri.source);
+      if (!who || *who != producer.at(name)) {
+        s.refuse_not_stack();
+        ri.reject("not_stack_writer");
+        if (strangers.emplace(ri.source, who.value_or("?")).second)
+          spdlog::warn("{}: not recording the writer of participant '{}': the stack's producer is {}", name,
+                       who.value_or("(not discovered)"), producer.at(name));
+        return false;
+      }
       if (wall_first_ns == 0) wall_first_ns = ri.receive_wall_ns;
       wall_last_ns = ri.receive_wall_ns;
-      s.add(header.seq(), header.stamp_ns(), ri.source_wall_ns, ri.receive_wall_ns);
+      uint64_t writer = 1469598103934665603ull;  // FNV-1a of the writer's participant
+      for (uint8_t b : ri.source) writer = (writer ^ b) * 1099511628211ull;
+      // Counted (it came, in its writer's sequence) but not recorded.
+      s.add_from(writer, header.seq(), header.stamp_ns(), ri.source_wall_ns, ri.receive_wall_ns);
+      if (!finite) {
+        s.refuse_non_finite();
+        ri.reject("non_finite");
+        uint64_t suppressed = 0;
+        if (refused_log.allow(suppressed))
+          spdlog::warn("{}: not recording a sample stamped {} with a non-finite value ({} similar suppressed)", name,
+                       header.stamp_ns(), suppressed);
+        return false;
+      }
+      return true;
+    };
+    auto finite = [](const auto& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); };
+    auto finite_q = [](const auto& q) {
+      return std::isfinite(q.x()) && std::isfinite(q.y()) && std::isfinite(q.z()) && std::isfinite(q.w());
     };
     // Files are created on the first sample, so a run leaves only what it produced.
-    auto pose_recorder = [&](const std::string& name, StreamStats& stats) {
-      return [&, name](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
-        if (m.robot_id() != scenario.robot_id) return;
-        count(stats, m.header(), ri);
-        stats.add_flags(m.flags());  // degraded-flag fractions for nr5g_report's health check
+    auto pose_recorder = [&](const std::string& name, const std::string& topic_name) {
+      return [&, name, topic_name](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) -> bool {
+        if (m.robot_id() != scenario.robot_id) return false;
+        if (!count(topic_name, m.header(), ri, finite(m.p_BinW()) && finite_q(m.q_BtoW()))) return false;
+        streams.at(topic_name).add_flags(m.flags());  // degraded-flag fractions for nr5g_report's health check
         track(name, layout.estimate_tum(name)).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), to_eigen(m.q_BtoW())});
+        return true;
       };
     };
 
     nr5g::dds::Participant participant("evaluator", service.args().dds);
+    dds = &participant;
     nr5g::dds::StatusPublisher status(participant);
-    auto& gt_stats = streams.at(topic::kGroundTruth.name);
     auto gt = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
         topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
-          count(gt_stats, m.header(), ri);
+          if (!count(topic::kGroundTruth.name, m.header(), ri, finite(m.p_BinW()) && finite_q(m.q_BtoW()))) return;
           status.set_scenario_time(m.header().stamp_ns());
           const Eigen::Quaterniond q = to_eigen(m.q_BtoW());
           track("ground_truth", layout.ground_truth_tum()).add({m.header().stamp_ns(), to_eigen(m.p_BinW()), q});
@@ -121,11 +169,10 @@ int main(int argc, char** argv) {
           track("ground_truth_antenna", layout.scenario_dir() + "/ground_truth_antenna.tum")
               .add({m.header().stamp_ns(), to_eigen(m.p_BinW()) + q * scenario.p_AinB, q});
         });
-    auto& imu_stats = streams.at(topic::kImu.name);
     auto imu = participant.batch_reader<nr5g::msg::ImuBatch>(
         topic::kImu, [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
-          count(imu_stats, m.header(), ri);  // counted, not recorded
+          if (!count(topic::kImu.name, m.header(), ri, finite(m.f_B()) && finite(m.w_B()))) return;  // not recorded
           imu_sent.emplace_back(m.header().stamp_ns(), ri.source_wall_ns);
           if (imu_sent.size() > 800) imu_sent.pop_front();
         });
@@ -133,28 +180,27 @@ int main(int argc, char** argv) {
     auto fix = participant.reader<nr5g::msg::UeFix>(
         topic::kUeFix, [&](const nr5g::msg::UeFix& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
-          count(fix_stats, m.header(), ri);
+          if (!count(topic::kUeFix.name, m.header(), ri, finite(m.p_AinW()))) return;
           if (!imu_sent.empty())
             fix_stats.add_behind_imu(nr5g::time::to_sec(imu_sent.back().first - m.header().stamp_ns()));
           track("ue_fix", layout.estimate_tum("ue_fix"))
               .add({m.header().stamp_ns(), to_eigen(m.p_AinW()), Eigen::Quaterniond::Identity()});
         });
-    auto& rssi_stats = streams.at(topic::kRssiPose.name);
     auto rssi = participant.reader<nr5g::msg::RssiPose>(
         topic::kRssiPose, [&](const nr5g::msg::RssiPose& m, const nr5g::dds::ReceiveInfo& ri) {
           if (m.robot_id() != scenario.robot_id) return;
-          count(rssi_stats, m.header(), ri);
+          if (!count(topic::kRssiPose.name, m.header(), ri, finite(m.p_BinW()))) return;
           track("rssi_pose", layout.estimate_tum("rssi_pose"))
               .add({m.header().stamp_ns(), to_eigen(m.p_BinW()), Eigen::Quaterniond::Identity()});
         });
     auto ue_pose = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
-        topic::kUePose, pose_recorder("ue_pose", streams.at(topic::kUePose.name)));
+        topic::kUePose, [rec = pose_recorder("ue_pose", topic::kUePose.name)](
+                            const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) { rec(m, ri); });
     auto& e2e_stats = streams.at(kImuToLoc);
-    auto loc_recorder = pose_recorder("localization", streams.at(topic::kLocalization.name));
+    auto loc_recorder = pose_recorder("localization", topic::kLocalization.name);
     auto loc = participant.batch_reader<nr5g::msg::PoseEstimateBatch>(
         topic::kLocalization, [&](const nr5g::msg::PoseEstimate& m, const nr5g::dds::ReceiveInfo& ri) {
-          loc_recorder(m, ri);
-          if (m.robot_id() != scenario.robot_id) return;
+          if (!loc_recorder(m, ri)) return;  // another robot's, not the stack's, or not finite
           const auto it =
               std::lower_bound(imu_sent.begin(), imu_sent.end(), std::make_pair(m.header().stamp_ns(), INT64_MIN));
           if (it != imu_sent.end() && it->first == m.header().stamp_ns())

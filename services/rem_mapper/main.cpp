@@ -253,6 +253,19 @@ int main(int argc, char** argv) {
           });
     }
 
+    // The map's own refusals (per RSSI value) and epochs without a pose, in
+    // nr5g/status by reason on nr5g/ue_measurements, next to the guard's.
+    auto* meas_c = &meas_r->counters();
+    const auto refresh = status.refresh_while([&] {
+      std::lock_guard<std::mutex> lock(participant.callback_mutex());
+      const auto& c = mapper.counters();
+      meas_c->set_reason("rssi_not_finite", c.not_finite);
+      meas_c->set_reason("rssi_out_of_range", c.out_of_range);
+      meas_c->set_reason("rssi_unknown_gnb", c.unknown_gnb);
+      meas_c->set_reason("outside_area", c.outside_area);
+      meas_c->set_reason("no_pose", c.no_pose);
+      meas_c->set_reason("solve_failed", c.solve_failures);
+    });
     const auto period = std::chrono::duration<double>(1.0 / std::max(0.1, cfg.publish_hz));
     status.ready();  // every reader is up: a lockstep robot_sim may start
     while (!nr5g::wait_for_shutdown(std::chrono::duration_cast<std::chrono::milliseconds>(period))) {

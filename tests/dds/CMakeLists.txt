@@ -4,7 +4,7 @@ add_executable(dds_tests robot_sim_dds_test.cpp service_cli_test.cpp status_qos_
   radio_chain_test.cpp late_fix_test.cpp radio_msg_test.cpp hostile_test.cpp)
 target_link_libraries(dds_tests PRIVATE nr5g::dds nr5g::robot_sim_core nr5g::gnb_emulator_core nr5g::radio_msg
   nr5g::evaluator_core nr5g_test_support GTest::gtest_main nr5g_warnings)
-add_dependencies(dds_tests robot_sim evaluator batch_runner gnb_emulator ue_receiver pose_fusion factor_graph
+add_dependencies(dds_tests robot_sim evaluator batch_runner gnb_emulator ue_receiver pose_fusion factor_graph rem_mapper
   nr5g_launch)
 # Multi-process tests take both cores: no CPU-heavy unit test runs beside them
 # (a starved subscriber would lose samples and fail a delivery assertion).

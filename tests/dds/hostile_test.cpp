@@ -7,17 +7,23 @@
 //   pose_fusion   a far-future IMU sample, a NaN IMU sample, a duplicate one
 //   factor_graph  a far-future nr5g/ue_measurements sample
 //   ue_receiver   a far-future PRS epoch, a cell_info moving a known gNB
+//   rem_mapper    a far-future nr5g/localization sample
+//   evaluator     a stranger's nr5g/localization writer, a NaN row
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "nr5g/common/scenario.hpp"
 #include "nr5g/dds/participant.hpp"
+#include "nr5g/evaluator/tum.hpp"
 #include "nr5g/gnb_emulator/gnb_emulator.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/measurements.hpp"
@@ -374,4 +380,138 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
   EXPECT_NE(log.find("REFUSED gNB " + std::to_string(moved.gnb_id) + ": cell_moved by 200.000 m"), std::string::npos)
       << log;
   EXPECT_NE(log.find("moved by 200.000 m with version 2 (was 1): taken"), std::string::npos) << log;
+}
+
+// evaluator: a stranger's participant writes nr5g/localization beside the
+// stack's factor_graph (its own sequence, far from ours), and factor_graph
+// itself sends one NaN row. Only factor_graph's finite rows reach the TUM
+// file; streams.json counts the refused ones and no "lost" samples.
+TEST(HostileDds, EvaluatorRecordsOnlyTheStacksWritersAndNoNonFiniteRow) {
+  const int domain = 194;
+  const std::string out = testing::TempDir() + "/hostile_evaluator";
+  std::filesystem::remove_all(out);
+  nr5g::dds::Participant ours("factor_graph", on_domain(domain));
+  nr5g::dds::Participant stranger("stranger", on_domain(domain));
+  auto loc_w = ours.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization);
+  auto rogue_w = stranger.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization);
+  const auto scenario = nr5g::load_scenario("smoke", "default");
+  auto pose = [&](int64_t t, double x) {
+    nr5g::msg::PoseEstimate p;
+    p.robot_id(scenario.robot_id);
+    p.header().stamp_ns(t);
+    p.p_BinW().x(x);
+    p.q_BtoW().w(1.0);
+    return p;
+  };
+  nr5g::test::Process ev(
+      {nr5g::test::bin("evaluator"), "--scenario", "smoke", "--domain", std::to_string(domain), "--out", out});
+  ASSERT_TRUE(nr5g::test::eventually([&] { return loc_w->matched() >= 1 && rogue_w->matched() >= 1; }, 20s))
+      << ev.output();
+  std::this_thread::sleep_for(300ms);
+  for (int k = 0; k < 100; ++k) {
+    loc_w->add(pose(k * 5 * kMs, k == 50 ? std::nan("") : 0.01 * k));
+    loc_w->publish();
+    if (k % 10 == 0) {  // the stranger's own samples in between, with its own sequence
+      rogue_w->add(pose(k * 5 * kMs + 2 * kMs, 1000.0));
+      rogue_w->publish();
+    }
+  }
+  std::this_thread::sleep_for(500ms);
+  ev.signal(SIGINT);
+  ASSERT_EQ(ev.wait(30s), 0) << ev.output();
+  const auto rows = nr5g::eval::read_tum(out + "/smoke/default/localization.tum");
+  ASSERT_EQ(rows.size(), 99u) << "factor_graph's 100 rows but the NaN one\n" << ev.output();
+  for (const auto& r : rows) {
+    EXPECT_TRUE(r.p.allFinite());
+    EXPECT_LT(r.p.x(), 1.0) << "a stranger's row at t = " << r.stamp_ns;
+    EXPECT_EQ(r.stamp_ns % (5 * kMs), 0) << "a stranger's row at t = " << r.stamp_ns;
+  }
+  std::ifstream in(out + "/smoke/default/streams.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto& t = j["topics"]["nr5g/localization"];
+  EXPECT_EQ(t["seq_gaps"].get<uint64_t>(), 0u);
+  EXPECT_EQ(t["seq_out_of_order"].get<uint64_t>(), 0u);
+  EXPECT_EQ(t["writers"].get<uint64_t>(), 1u);
+  EXPECT_EQ(t["refused_non_finite"].get<uint64_t>(), 1u);
+  EXPECT_GE(t["refused_not_stack"].get<uint64_t>(), 10u);
+  EXPECT_NE(ev.output().find("not recording the writer of participant 'stranger'"), std::string::npos) << ev.output();
+}
+
+// rem_mapper: one nr5g/localization sample stamped 1e6 s ahead is refused;
+// the FEB poses go on being used, so the RSSI poses go on.
+TEST(HostileDds, RemMapperSurvivesAFarFutureLocalizationSample) {
+  const int domain = 195;
+  const auto scenario = nr5g::load_scenario("smoke", "default");
+  const auto radio = nr5g::radio::parse_radio(scenario.root);
+  const auto cells = nr5g::radio::parse_cells(scenario.root, radio);
+  nr5g::dds::Participant p("hostile_probe", on_domain(domain));
+  StatusProbe status(p, "rem_mapper");
+  auto cell_w = p.writer<nr5g::msg::CellInfo>(nr5g::dds::topic::kCellInfo);
+  auto meas_w = p.writer<nr5g::msg::UeMeasurements>(nr5g::dds::topic::kUeMeasurements);
+  auto loc_w = p.batch_writer<nr5g::msg::PoseEstimateBatch>(nr5g::dds::topic::kLocalization);
+  std::mutex m;
+  std::vector<int64_t> rssi_stamps;
+  auto rssi_r = p.reader<nr5g::msg::RssiPose>(nr5g::dds::topic::kRssiPose,
+                                              [&](const nr5g::msg::RssiPose& r, const nr5g::dds::ReceiveInfo&) {
+                                                std::lock_guard<std::mutex> lock(m);
+                                                rssi_stamps.push_back(r.header().stamp_ns());
+                                              });
+  auto poses_in = [&](int64_t t0, int64_t t1) {
+    std::lock_guard<std::mutex> lock(m);
+    return std::count_if(rssi_stamps.begin(), rssi_stamps.end(), [&](int64_t t) { return t >= t0 && t < t1; });
+  };
+  for (const auto& c : cells) {
+    auto msg = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(cells.size()), 0);
+    cell_w->write(msg);
+  }
+  nr5g::test::Process rm({nr5g::test::bin("rem_mapper"), "--scenario", "smoke", "--domain", std::to_string(domain),
+                          "--map", "none", "--wait", "nr5g/rssi_pose:1"});
+  ASSERT_TRUE(nr5g::test::eventually([&] { return meas_w->matched() >= 1 && loc_w->matched() >= 1; }, 20s))
+      << rm.output();
+  std::this_thread::sleep_for(300ms);
+  auto loc = [&](int64_t t) {
+    nr5g::msg::PoseEstimate e;
+    e.robot_id(scenario.robot_id);
+    e.header().stamp_ns(t);
+    e.p_BinW().x(1e-9 * static_cast<double>(t));
+    e.q_BtoW().w(1.0);
+    return e;
+  };
+  auto run = [&](int64_t t0, int64_t t1) {
+    for (int64_t t = t0; t < t1; t += 40 * kMs) {
+      // (t, t + 40 ms]: the poses around the epoch at t + 20 ms (it is interpolated).
+      for (int64_t k = t + 5 * kMs; k <= t + 40 * kMs; k += 5 * kMs) loc_w->add(loc(k));
+      loc_w->publish();
+      nr5g::msg::UeMeasurements e;
+      e.robot_id(scenario.robot_id);
+      e.header().stamp_ns(t + 20 * kMs);
+      e.epoch(static_cast<uint64_t>(t / (40 * kMs)));
+      for (const auto& c : cells) {
+        nr5g::msg::GnbMeasurement g;
+        g.gnb_id(c.gnb_id);
+        g.rssi_dbm(-80.0 - 0.01 * (c.p_GinW.head<2>() - Eigen::Vector2d(1e-9 * static_cast<double>(t), 0)).norm());
+        g.flags(nr5g::radio::kMeasRssiValid | nr5g::radio::kMeasValid);
+        g.range_m(NAN);
+        g.range_sigma_m(NAN);
+        e.gnbs().push_back(g);
+      }
+      meas_w->write(e);
+      std::this_thread::sleep_for(5ms);
+    }
+  };
+  run(0, 2000 * kMs);
+  if (!nr5g::test::eventually([&] { return poses_in(1000 * kMs, 2000 * kMs) >= 20; }, 10s)) {
+    rm.signal(SIGINT);
+    rm.wait(20s);
+    FAIL() << "no RSSI poses from the well-formed input\n" << rm.output();
+  }
+  loc_w->add(loc(2000 * kMs + kFar));
+  loc_w->publish();
+  run(2040 * kMs, 4000 * kMs);
+  EXPECT_TRUE(nr5g::test::eventually([&] { return poses_in(2100 * kMs, 4000 * kMs) >= 40; }, 10s))
+      << "RSSI poses after the far-future localization: " << poses_in(2100 * kMs, 4000 * kMs) << "\n"
+      << rm.output();
+  EXPECT_TRUE(nr5g::test::eventually([&] { return status.count("nr5g/localization", "stamp_future") >= 1; }, 5s));
+  rm.signal(SIGINT);
+  EXPECT_EQ(rm.wait(30s), 0) << rm.output();
 }

@@ -79,3 +79,21 @@ TEST(StreamStats, PoseFlagsAreCountedPerNamedBit) {
   EXPECT_EQ(f["bit3"], 1);
   EXPECT_FALSE(j["topics"]["nr5g/imu"].contains("flags"));
 }
+
+// header.seq is per writer: two writers of one topic (a stranger beside
+// ours, or a restarted process) are accounted separately, never as ~2e9
+// "lost" samples or as reordering.
+TEST(StreamStats, SeqIsAccountedPerWriter) {
+  StreamStats s;
+  for (uint64_t k = 0; k < 10; ++k) {
+    s.add_from(1, k, static_cast<nr5g::time::Ns>(k) * 10, 0, 0);
+    s.add_from(2, 4'000'000'000u + k, static_cast<nr5g::time::Ns>(k) * 10 + 5, 0, 0);
+  }
+  s.add_from(1, 12, 200, 0, 0);  // writer 1 lost 10 and 11
+  s.add_from(3, 0, 210, 0, 0);   // a restarted writer starts again at 0
+  s.add_from(3, 1, 220, 0, 0);
+  EXPECT_EQ(s.writers(), 3u);
+  EXPECT_EQ(s.samples(), 23u);
+  EXPECT_EQ(s.seq_gaps(), 2u);
+  EXPECT_EQ(s.seq_out_of_order(), 0u);
+}

@@ -167,7 +167,15 @@ Participant::Participant(std::string process_name, const Options& options) : pro
   load_profiles_once(profiles_file_);
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  participant_ = factory->create_participant_with_profile(static_cast<fdds::DomainId_t>(domain_), profile);
+  // The profile's QoS with the process name as the participant name: what
+  // other participants see on discovery (the evaluator records only the
+  // stack's producers by it; Fast DDS tools show it).
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw DdsError("no DDS participant profile '" + profile + "' in " + profiles_file_ + " (missing profile name?)");
+  qos.name(process_name_);
+  participant_ =
+      factory->create_participant(static_cast<fdds::DomainId_t>(domain_), qos, &discovery_, fdds::StatusMask::none());
   if (!participant_)
     throw DdsError("cannot create DDS participant from profile '" + profile + "' in " + profiles_file_ +
                    " (missing profile name?)");
@@ -178,6 +186,27 @@ Participant::Participant(std::string process_name, const Options& options) : pro
   spdlog::info("DDS participant '{}' on domain {} from profile '{}' ({})", process_name_, domain_, profile,
                profiles_file_);
 }
+
+namespace detail {
+
+void DiscoveryListener::on_participant_discovery(fdds::DomainParticipant*,
+                                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  if (info.status != Status::DISCOVERED_PARTICIPANT && info.status != Status::CHANGED_QOS_PARTICIPANT) return;
+  ParticipantPrefix p{};
+  std::copy(info.info.m_guid.guidPrefix.value, info.info.m_guid.guidPrefix.value + p.size(), p.begin());
+  std::lock_guard<std::mutex> lock(m_);
+  names_[p] = info.info.m_participantName.to_string();
+}
+
+std::optional<std::string> DiscoveryListener::name_of(const ParticipantPrefix& p) const {
+  std::lock_guard<std::mutex> lock(m_);
+  const auto it = names_.find(p);
+  if (it == names_.end()) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace detail
 
 Participant::~Participant() {
   alive_.reset();  // endpoints destroyed after this point must not touch DDS

@@ -15,18 +15,25 @@ StreamStats::StreamStats(bool latency, std::string recorded_as, bool pose_flags)
   if (latency_) latency_ms_.reserve(1u << 17);
 }
 
-void StreamStats::add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns) {
+void StreamStats::add_from(uint64_t writer, uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns,
+                           time::Ns receive_wall_ns) {
   if (samples_ == 0) {
     first_ns_ = min_ns_ = max_ns_ = stamp_ns;
   } else {
-    if (seq > last_seq_ + 1) seq_gaps_ += seq - last_seq_ - 1;
-    if (seq <= last_seq_) ++seq_ooo_;
     if (stamp_ns <= last_ns_) ++stamp_ooo_;
     min_ns_ = std::min(min_ns_, stamp_ns);
     max_ns_ = std::max(max_ns_, stamp_ns);
   }
-  // After a reordered (older) sample, count gaps from the newest seq seen.
-  if (samples_ == 0 || seq > last_seq_) last_seq_ = seq;
+  // A writer's first sample starts its sequence (what came before it is
+  // a late join, counted by the readers' nr5g/status); after a reordered
+  // (older) sample, gaps count from the newest seq seen.
+  const auto [it, first] = last_seq_.try_emplace(writer, seq);
+  if (!first) {
+    uint64_t& last = it->second;
+    if (seq > last + 1) seq_gaps_ += seq - last - 1;
+    if (seq <= last) ++seq_ooo_;
+    if (seq > last) last = seq;
+  }
   last_ns_ = stamp_ns;
   ++samples_;
   if (latency_) latency_ms_.push_back(static_cast<float>(static_cast<double>(receive_wall_ns - source_wall_ns) * 1e-6));
@@ -113,6 +120,9 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
     o["seq_gaps"] = s.seq_gaps();
     o["seq_out_of_order"] = s.seq_out_of_order();
     o["stamp_out_of_order"] = s.stamp_out_of_order();
+    o["writers"] = s.writers();
+    o["refused_not_stack"] = s.refused_not_stack();
+    o["refused_non_finite"] = s.refused_non_finite();
     if (s.keeps_latency()) {
       const auto l = s.latency();
       o["latency_ms"] = {

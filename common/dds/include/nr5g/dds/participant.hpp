@@ -13,6 +13,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -112,6 +114,21 @@ class AfterSample {
 
 /// The GUID prefix of a DDS participant (the first 12 bytes of its endpoints' GUIDs).
 using ParticipantPrefix = std::array<uint8_t, 12>;
+
+namespace detail {
+/// The names of the participants discovered (SPDP, before any of their
+/// endpoints match), by GUID prefix.
+class DiscoveryListener : public fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  std::optional<std::string> name_of(const ParticipantPrefix& p) const;
+
+ private:
+  mutable std::mutex m_;
+  std::map<ParticipantPrefix, std::string> names_;
+};
+}  // namespace detail
 
 /// Where a sample came from and when it arrived (for latency accounting).
 struct ReceiveInfo {
@@ -238,6 +255,10 @@ class Participant {
                                           std::function<void()> after = {});
 
   const std::string& process_name() const { return process_name_; }
+  /// The DDS participant name of the participant with GUID prefix `p` as
+  /// discovered (ours are named by their process: Participant(name, ...)),
+  /// or nullopt if it was never discovered.
+  std::optional<std::string> participant_name(const ParticipantPrefix& p) const { return discovery_.name_of(p); }
   int domain() const { return domain_; }
   const std::string& profiles_file() const { return profiles_file_; }
   /// The mutex that serialises reader callbacks (lock it to touch service
@@ -263,6 +284,7 @@ class Participant {
   fdds::DataReader* create_reader(const TopicSpec& spec, fdds::Topic* t, fdds::DataReaderListener* l);
 
   std::string process_name_;
+  detail::DiscoveryListener discovery_;  // outlives participant_ (declared before it)
   std::string profiles_file_;
   int domain_ = 0;
   fdds::DomainParticipant* participant_ = nullptr;

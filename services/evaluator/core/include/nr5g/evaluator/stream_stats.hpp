@@ -33,7 +33,24 @@ class StreamStats {
   /// `pose_flags`: count PoseEstimate flags (add_flags) into streams.json.
   explicit StreamStats(bool latency = false, std::string recorded_as = "", bool pose_flags = false);
 
-  void add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns);
+  /// One sample of writer `writer` (an opaque id, e.g. a hash of its DDS
+  /// GUID): seq gaps and seq reordering are counted per writer, since
+  /// header.seq is a per-writer counter (a second writer, or a restarted
+  /// one, starts its own sequence). add() is add_from(0, ...).
+  void add_from(uint64_t writer, uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns);
+  void add(uint64_t seq, time::Ns stamp_ns, time::Ns source_wall_ns, time::Ns receive_wall_ns) {
+    add_from(0, seq, stamp_ns, source_wall_ns, receive_wall_ns);
+  }
+  /// Writers seen (distinct add_from ids).
+  std::size_t writers() const { return last_seq_.size(); }
+  /// Samples not recorded: from a writer that is not the stack's producer
+  /// of the topic (not counted above either), or with a non-finite value
+  /// (counted above: it came, in its writer's sequence); streams.json
+  /// "refused_not_stack", "refused_non_finite".
+  void refuse_not_stack() { ++refused_not_stack_; }
+  void refuse_non_finite() { ++refused_non_finite_; }
+  uint64_t refused_not_stack() const { return refused_not_stack_; }
+  uint64_t refused_non_finite() const { return refused_non_finite_; }
   /// One sample's PoseEstimate.flags (call once per add() on pose topics).
   void add_flags(uint32_t flags);
   /// How far (scenario time) the sample's stamp was behind the newest IMU
@@ -80,7 +97,8 @@ class StreamStats {
   uint64_t flagged_ = 0;
   std::array<uint64_t, 32> flag_counts_{};
   uint64_t samples_ = 0, seq_gaps_ = 0, seq_ooo_ = 0, stamp_ooo_ = 0;
-  uint64_t last_seq_ = 0;
+  uint64_t refused_not_stack_ = 0, refused_non_finite_ = 0;
+  std::map<uint64_t, uint64_t> last_seq_;  ///< per writer: the newest seq seen
   time::Ns first_ns_ = 0, last_ns_ = 0, min_ns_ = 0, max_ns_ = 0;
   std::vector<float> latency_ms_;
   std::vector<float> behind_s_;
