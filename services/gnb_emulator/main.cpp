@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
     nr5g::gnb_emulator::GnbNode node(radio, cells, run.channel, scenario.p_AinB, sink);
     // The surveyed positions (channel.survey_error), not the truth.
     for (const auto& c : node.cells()) {
-      auto info = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(node.cells().size()), 0);
+      // Version 1: the scenario's cells, announced once; a receiver takes a
+      // moved gNB only with a higher version (docs/topics.md, "Cell versions").
+      auto info = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(node.cells().size()), 0, 1);
       cell_w->write(info);
     }
     spdlog::info("{} cells on {} ({} at {:.3f} GHz, {} kHz SCS, {} PRBs{}), PRS epochs at {:.1f} Hz", cells.size(),

@@ -6,6 +6,7 @@ add_executable(radio_tests
   path_loss_test.cpp
   large_scale_test.cpp
   bounds_test.cpp
+  cell_guard_test.cpp
   config_test.cpp)
 target_link_libraries(radio_tests PRIVATE nr5g::radio nr5g_test_support GTest::gtest_main nr5g_warnings)
 target_compile_definitions(radio_tests PRIVATE NR5G_SCENARIO_DIR="${NR5G_SOURCE_DIR}/config/scenarios")
