@@ -21,6 +21,7 @@
 #include "nr5g/common/log.hpp"
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
+#include "nr5g/dds/input_guard.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/evaluator/pcrb.hpp"
@@ -108,6 +109,9 @@ int main(int argc, char** argv) {
     nr5g::dds::Participant* dds = nullptr;                          // set below, before any reader
     std::map<nr5g::dds::ParticipantPrefix, std::string> strangers;  // logged once each
     nr5g::log::RateLimiter refused_log;
+    nr5g::dds::InputGuard guard;  // bounded stamps per recorded topic (docs/topics.md, "Stamp rules")
+    std::map<std::string, nr5g::time::StampGuard::StreamId> guard_streams;
+    for (const auto& [name, process] : producer) guard_streams[name] = guard.stream(name);
     nr5g::time::Ns wall_first_ns = 0, wall_last_ns = 0;
     // A sample of the stack's producer of `name` is counted (seq per
     // writer); true when its values are also finite: to be recorded.
@@ -127,8 +131,14 @@ int main(int argc, char** argv) {
       wall_last_ns = ri.receive_wall_ns;
       uint64_t writer = 1469598103934665603ull;  // FNV-1a of the writer's participant
       for (uint8_t b : ri.source) writer = (writer ^ b) * 1099511628211ull;
-      // Counted (it came, in its writer's sequence) but not recorded.
       s.add_from(writer, header.seq(), header.stamp_ns(), ri.source_wall_ns, ri.receive_wall_ns);
+      // Counted (it came, in its writer's sequence) but not recorded: a stamp
+      // the guard refuses (one sample 1e6 s ahead would keep every later row
+      // out of the TUM file), a non-finite value.
+      if (!guard.admit(guard_streams.at(name), header.stamp_ns(), ri.counters)) {
+        s.refuse_stamp();
+        return false;
+      }
       if (!finite) {
         s.refuse_non_finite();
         ri.reject("non_finite");

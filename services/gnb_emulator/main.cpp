@@ -6,6 +6,7 @@
 // (the evaluator turns them into the run's radio-inertial PCRB).
 #include "nr5g/common/shutdown.hpp"
 #include "nr5g/dds/eigen_msg.hpp"
+#include "nr5g/dds/input_guard.hpp"
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/gnb_emulator/bound_writer.hpp"
@@ -54,9 +55,13 @@ int main(int argc, char** argv) {
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
 
+    // Bounded stamps (docs/topics.md, "Stamp rules"): one ground-truth
+    // sample 1e6 s ahead would otherwise emit every epoch up to it.
+    nr5g::dds::InputGuard guard;
+    const auto gt_s = guard.stream(nr5g::dds::topic::kGroundTruth.name);
     auto gt_r = participant.batch_reader<nr5g::msg::GroundTruthBatch>(
-        nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo&) {
-          if (g.robot_id() != scenario.robot_id) return;
+        nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth& g, const nr5g::dds::ReceiveInfo& info) {
+          if (g.robot_id() != scenario.robot_id || !guard.admit(gt_s, g.header().stamp_ns(), info.counters)) return;
           node.ground_truth({g.header().stamp_ns(), nr5g::dds::to_eigen(g.p_BinW()), nr5g::dds::to_eigen(g.q_BtoW())});
           // Every epoch up to this stamp is written (ue_receiver closes them on it).
           status.set_scenario_time(g.header().stamp_ns());
@@ -69,7 +74,7 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(participant.callback_mutex());
     if (bound) bound->close();
     const bool acked = prs_w->flush(5.0);
-    spdlog::info("emulated {} PRS epochs{}", node.epochs(),
+    spdlog::info("emulated {} PRS epochs; stamps refused: {}{}", node.epochs(), guard.summary(),
                  acked ? "" : " (some readers did not acknowledge everything)");
     return 0;
   });

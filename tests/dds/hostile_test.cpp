@@ -8,7 +8,7 @@
 //   factor_graph  a far-future nr5g/ue_measurements sample
 //   ue_receiver   a far-future PRS epoch, a cell_info moving a known gNB
 //   rem_mapper    a far-future nr5g/localization sample
-//   evaluator     a stranger's nr5g/localization writer, a NaN row
+//   evaluator     a stranger's nr5g/localization writer, a NaN row, a far-future row
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -383,8 +383,8 @@ TEST(HostileDds, UeReceiverRefusesAFarFuturePrsEpochAndAMovedGnb) {
 }
 
 // evaluator: a stranger's participant writes nr5g/localization beside the
-// stack's factor_graph (its own sequence, far from ours), and factor_graph
-// itself sends one NaN row. Only factor_graph's finite rows reach the TUM
+// stack's factor_graph (its own sequence), and factor_graph itself sends one
+// NaN row and one stamped 1e6 s ahead. Only factor_graph's finite rows reach the TUM
 // file; streams.json counts the refused ones and no "lost" samples.
 TEST(HostileDds, EvaluatorRecordsOnlyTheStacksWritersAndNoNonFiniteRow) {
   const int domain = 194;
@@ -410,6 +410,7 @@ TEST(HostileDds, EvaluatorRecordsOnlyTheStacksWritersAndNoNonFiniteRow) {
   std::this_thread::sleep_for(300ms);
   for (int k = 0; k < 100; ++k) {
     loc_w->add(pose(k * 5 * kMs, k == 50 ? std::nan("") : 0.01 * k));
+    if (k == 60) loc_w->add(pose(k * 5 * kMs + kFar, 0.5));  // and one far-future row
     loc_w->publish();
     if (k % 10 == 0) {  // the stranger's own samples in between, with its own sequence
       rogue_w->add(pose(k * 5 * kMs + 2 * kMs, 1000.0));
@@ -420,7 +421,7 @@ TEST(HostileDds, EvaluatorRecordsOnlyTheStacksWritersAndNoNonFiniteRow) {
   ev.signal(SIGINT);
   ASSERT_EQ(ev.wait(30s), 0) << ev.output();
   const auto rows = nr5g::eval::read_tum(out + "/smoke/default/localization.tum");
-  ASSERT_EQ(rows.size(), 99u) << "factor_graph's 100 rows but the NaN one\n" << ev.output();
+  ASSERT_EQ(rows.size(), 99u) << "factor_graph's 101 rows but the NaN and the far-future ones\n" << ev.output();
   for (const auto& r : rows) {
     EXPECT_TRUE(r.p.allFinite());
     EXPECT_LT(r.p.x(), 1.0) << "a stranger's row at t = " << r.stamp_ns;
@@ -433,6 +434,8 @@ TEST(HostileDds, EvaluatorRecordsOnlyTheStacksWritersAndNoNonFiniteRow) {
   EXPECT_EQ(t["seq_out_of_order"].get<uint64_t>(), 0u);
   EXPECT_EQ(t["writers"].get<uint64_t>(), 1u);
   EXPECT_EQ(t["refused_non_finite"].get<uint64_t>(), 1u);
+  EXPECT_EQ(t["refused_stamp"].get<uint64_t>(), 1u);
+  EXPECT_EQ(t["samples"].get<uint64_t>(), 101u) << "every sample of ours counted, in its sequence";
   EXPECT_GE(t["refused_not_stack"].get<uint64_t>(), 10u);
   EXPECT_NE(ev.output().find("not recording the writer of participant 'stranger'"), std::string::npos) << ev.output();
 }

@@ -123,6 +123,7 @@ std::string streams_json(const std::map<std::string, StreamStats>& topics, const
     o["writers"] = s.writers();
     o["refused_not_stack"] = s.refused_not_stack();
     o["refused_non_finite"] = s.refused_non_finite();
+    o["refused_stamp"] = s.refused_stamp();
     if (s.keeps_latency()) {
       const auto l = s.latency();
       o["latency_ms"] = {

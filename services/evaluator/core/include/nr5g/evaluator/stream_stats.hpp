@@ -49,6 +49,9 @@ class StreamStats {
   /// "refused_not_stack", "refused_non_finite".
   void refuse_not_stack() { ++refused_not_stack_; }
   void refuse_non_finite() { ++refused_non_finite_; }
+  /// Counted above but not recorded: its stamp refused (stamp guard).
+  void refuse_stamp() { ++refused_stamp_; }
+  uint64_t refused_stamp() const { return refused_stamp_; }
   uint64_t refused_not_stack() const { return refused_not_stack_; }
   uint64_t refused_non_finite() const { return refused_non_finite_; }
   /// One sample's PoseEstimate.flags (call once per add() on pose topics).
@@ -97,7 +100,7 @@ class StreamStats {
   uint64_t flagged_ = 0;
   std::array<uint64_t, 32> flag_counts_{};
   uint64_t samples_ = 0, seq_gaps_ = 0, seq_ooo_ = 0, stamp_ooo_ = 0;
-  uint64_t refused_not_stack_ = 0, refused_non_finite_ = 0;
+  uint64_t refused_not_stack_ = 0, refused_non_finite_ = 0, refused_stamp_ = 0;
   std::map<uint64_t, uint64_t> last_seq_;  ///< per writer: the newest seq seen
   time::Ns first_ns_ = 0, last_ns_ = 0, min_ns_ = 0, max_ns_ = 0;
   std::vector<float> latency_ms_;
