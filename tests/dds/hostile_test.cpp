@@ -5,7 +5,7 @@
 // keeps being accepted, the outputs go on) and that the reject is counted in
 // nr5g/status by reason (TopicStatus.reasons).
 //   pose_fusion   a far-future IMU sample, a NaN IMU sample, a duplicate one
-//   factor_graph  a far-future nr5g/ue_measurements sample
+//   factor_graph  a far-future nr5g/ue_measurements sample, a NaN IMU sample
 //   ue_receiver   a far-future PRS epoch, a cell_info moving a known gNB
 //   rem_mapper    a far-future nr5g/localization sample
 //   evaluator     a stranger's nr5g/localization writer, a NaN row, a far-future row
@@ -86,6 +86,10 @@ struct PoseProbe {
   int64_t last() {
     std::lock_guard<std::mutex> lock(m);
     return stamps.empty() ? -1 : stamps.back();
+  }
+  bool has(int64_t t) {
+    std::lock_guard<std::mutex> lock(m);
+    return std::find(stamps.begin(), stamps.end(), t) != stamps.end();
   }
   /// Every stamp is newer than the one before, none beyond `limit`.
   std::string problems(int64_t limit) {
@@ -215,14 +219,16 @@ TEST(HostileDds, PoseFusionSurvivesAFarFutureANanAndADuplicateImuSample) {
       << "stamp_future " << status.count("nr5g/imu", "stamp_future") << ", non_finite "
       << status.count("nr5g/imu", "non_finite") << ", stamp_duplicate " << status.count("nr5g/imu", "stamp_duplicate");
   EXPECT_EQ(poses.problems(4000 * kMs), "") << "a rejected sample gives no pose";
+  EXPECT_TRUE(poses.has(2000 * kMs)) << "the NaN sample must not take the real one's stamp";
   pf.signal(SIGINT);
   EXPECT_EQ(pf.wait(20s), 0) << pf.output();
   EXPECT_NE(pf.output().find("refused a sample stamped"), std::string::npos) << pf.output();
 }
 
-// factor_graph (tight): one nr5g/ue_measurements epoch stamped 1e6 s ahead.
-// It is refused and counted; the real epochs go on being used (no coasting)
-// and localization continues to the end of the real data.
+// factor_graph (tight): one nr5g/ue_measurements epoch stamped 1e6 s ahead
+// and one NaN IMU sample. Both are refused and counted; the real epochs go
+// on being used (no coasting), localization continues to the end of the
+// real data and never repeats a stamp.
 TEST(HostileDds, FactorGraphSurvivesAFarFutureMeasurementEpoch) {
   const int domain = 192;
   const auto scenario = nr5g::load_scenario("smoke", "default");
@@ -274,12 +280,20 @@ TEST(HostileDds, FactorGraphSurvivesAFarFutureMeasurementEpoch) {
   ASSERT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 1990 * kMs; }, 10s)) << fg.output();
   auto rogue = epoch(2000 * kMs + kFar);
   meas_w->write(rogue);
+  robot.send_imu({robot.imu(2000 * kMs, std::nan(""))});  // and a NaN IMU sample: no localization for it
   run(2000 * kMs, 5000 * kMs);
   EXPECT_TRUE(nr5g::test::eventually([&] { return loc.last() >= 4995 * kMs; }, 10s))
       << "last localization at " << loc.last() << "\n"
       << fg.output();
-  EXPECT_TRUE(nr5g::test::eventually([&] { return status.count("nr5g/ue_measurements", "stamp_future") >= 1; }, 5s));
+  EXPECT_TRUE(nr5g::test::eventually(
+      [&] {
+        return status.count("nr5g/ue_measurements", "stamp_future") >= 1 && status.count("nr5g/imu", "non_finite") >= 1;
+      },
+      5s))
+      << "stamp_future " << status.count("nr5g/ue_measurements", "stamp_future") << ", non_finite "
+      << status.count("nr5g/imu", "non_finite");
   EXPECT_EQ(loc.problems(5000 * kMs), "");
+  EXPECT_TRUE(loc.has(2000 * kMs)) << "the NaN sample must not take the real one's stamp";
   fg.signal(SIGINT);
   EXPECT_EQ(fg.wait(30s), 0) << fg.output();
   EXPECT_EQ(fg.output().find("coasting"), std::string::npos) << "the real ranges kept being used\n" << fg.output();
