@@ -5,6 +5,7 @@
 # containers, no multicast). Same image, different command.
 #   docker-compose -f deploy/docker-compose.yml up --build
 #   SCENARIO=smoke RATE=4 docker-compose -f deploy/docker-compose.yml up
+#   SCENARIO=rma_fr1_pru docker-compose -f deploy/docker-compose.yml up   # the PRU (pru) runs in `mec`
 # Results land in ./results/compose/{robot,mec} on the host.
 # For the discovery-server variant, add to both commands
 #   --set dds=discovery_server --set ds_address=10.78.0.20
@@ -22,7 +23,7 @@ x-nr5g: &nr5g
   init: true              # forwards Ctrl-C / docker stop as a signal to nr5g_launch
 
 services:
-  mec:
+  mec:                    # gnb_emulator, pru (idle unless the scenario deploys a PRU), rem_mapper, evaluator
     <<: *nr5g
     hostname: mec
     command: ["/opt/nr5g-sam/deploy/stacks/mec_host.yaml",

@@ -42,6 +42,12 @@ processes:
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
+  # The PRU (docs/radio.md, "The PRU"): measures the PRS gnb_emulator emits
+  # under its id and publishes nr5g/pru_corrections (latched) for
+  # ue_receiver. Exits at once, cleanly, when the scenario deploys no PRU;
+  # not in lockstep or start_with for that reason (it consumes, it holds no one).
+  - name: pru
+    command: [pru, --scenario, "${scenario}", --profile, "${profile}", --follow, "${follow}"]
   - name: ue_receiver
     command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --follow, "${follow}",
               --wait, "nr5g/ue_fix:2"]

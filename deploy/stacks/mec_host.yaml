@@ -1,6 +1,7 @@
 # The MEC/edge server's half of the two-host deployment (docs/deploy.md):
-# the gNB emulator (stands in for the network's PRS), the radio map and the
-# evaluator. The robot runs deploy/stacks/robot_host.yaml with the same
+# the gNB emulator (stands in for the network's PRS), the positioning
+# reference unit (pru: its corrections go to the robot's ue_receiver), the
+# radio map and the evaluator. The robot runs deploy/stacks/robot_host.yaml with the same
 # scenario, profile and domain; see there for the DDS profiles.
 #
 #   mec$ ./nr5g up deploy/stacks/mec_host.yaml --set local_address=10.0.0.20 --set peer_address=10.0.0.10
@@ -11,7 +12,7 @@
 # Ctrl-C once the robot's stack has stopped. The evaluator's files are
 # complete then.
 name: mec_host
-description: MEC side of the robot + MEC deployment (gnb_emulator, rem_mapper, evaluator) over UDP
+description: MEC side of the robot + MEC deployment (gnb_emulator, pru, rem_mapper, evaluator) over UDP
 vars:
   scenario: paper_fr1
   profile: default
@@ -44,6 +45,11 @@ processes:
   - name: gnb_emulator
     command: [gnb_emulator, --scenario, "${scenario}", --profile, "${profile}", --out, "${out}",
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1", --wait-timeout, "${wait_timeout}"]
+  # The PRU on the MEC host (the farm's building): it hears the PRS
+  # gnb_emulator emits under its id and sends nr5g/pru_corrections to the
+  # robot's ue_receiver. Exits at once, cleanly, when the scenario deploys no PRU.
+  - name: pru
+    command: [pru, --scenario, "${scenario}", --profile, "${profile}", --wait-timeout, "${wait_timeout}"]
   # rem_mapper reads nr5g/localization from the robot and waits only for the
   # evaluator's rssi_pose reader (factor_graph subscribes to rssi_pose after
   # its own wait, which includes rem_mapper: waiting for both would deadlock).

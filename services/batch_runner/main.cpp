@@ -4,10 +4,12 @@
 // compared: robot_sim -> gnb_emulator -> ue_receiver -> pose_fusion (EKF),
 // factor_graph (smoother) and rem_mapper (REMs, RSSI pose back into the
 // smoother), in the order the DDS services see the data.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <variant>
 
@@ -25,6 +27,7 @@
 #include "nr5g/gnb_emulator/gnb_node.hpp"
 #include "nr5g/pipeline/run_config.hpp"
 #include "nr5g/pose_fusion/pose_fusion_node.hpp"
+#include "nr5g/pru/pru_node.hpp"
 #include "nr5g/rem_mapper/rem_node.hpp"
 #include "nr5g/robot_sim/csv_log.hpp"
 #include "nr5g/robot_sim/sim_source.hpp"
@@ -84,6 +87,36 @@ struct LazyCov {
 
 struct Counts {
   uint64_t truth = 0, imu = 0, odom = 0, epochs = 0, fixes = 0, poses = 0, localizations = 0, rssi_poses = 0;
+  uint64_t pru_epochs = 0, pru_updates = 0, pru_applied = 0;
+};
+
+/// A CSV opened on its first row, written to NAME.part and renamed on close
+/// (a run without a PRU leaves none).
+struct LazyCsv {
+  LazyCsv(std::string p, std::string h) : path(std::move(p)), header(std::move(h)) {}
+  LazyCsv(const LazyCsv&) = delete;
+  LazyCsv& operator=(const LazyCsv&) = delete;
+  ~LazyCsv() {
+    if (f) std::fclose(f);
+  }
+  std::string path, header;
+  std::FILE* f = nullptr;
+  std::FILE* get() {
+    if (!f) {
+      std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+      f = std::fopen((path + ".part").c_str(), "w");
+      if (!f) throw std::runtime_error("cannot write " + path + ".part");
+      std::fputs(header.c_str(), f);
+    }
+    return f;
+  }
+  void close() {
+    if (!f) return;
+    const bool ok = std::fclose(f) == 0;
+    f = nullptr;
+    if (!ok) throw std::runtime_error("cannot write " + path + ".part");
+    std::filesystem::rename(path + ".part", path);
+  }
 };
 
 /// A TUM file opened on its first pose, so a run leaves only what it produced.
@@ -160,6 +193,21 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   nr5g::pose_fusion::PoseFusionNode::Sink pf_sink;
   nr5g::ue_receiver::ReceiverNode::Sink rx_sink;
   nr5g::gnb_emulator::GnbNode::Sink gnb_sink;
+  nr5g::pru::PruNode::Sink pru_sink;
+  std::optional<nr5g::pru::PruNode> pru;
+  // The PRU's results against the truth (docs/radio.md, "The PRU"): its
+  // corrections per epoch and the UE's ranges with and without them.
+  LazyCsv pru_csv(layout.scenario_dir() + "/pru_corrections.csv",
+                  "stamp_ns,gnb_id,correction_m,sigma_m,epochs_used,truth_sync_tx_m,truth_shared_m,pru_nlos\n");
+  LazyCsv ue_csv(
+      layout.profile_dir() + "/pru_ue_ranges.csv",
+      "stamp_ns,gnb_id,d_pru_m,nlos,corrected,correction_m,sigma_m,error_m,truth_sync_tx_m,truth_shared_m\n");
+  LazyCsv pru_ranges_csv(layout.scenario_dir() + "/pru_ranges.csv",
+                         "stamp_ns,gnb_id,reason,z_m,innovation_m,nlos_score,truth_nlos,truth_excess_m\n");
+  std::vector<nr5g::radio::PrsObservation> ue_truth;  // the epoch being received (its truth)
+  std::vector<double> sync_tx_m;                      // its sync + Tx TEG per cell, m
+  std::map<uint32_t, std::size_t> cell_index;
+  for (std::size_t i = 0; i < run.cells.size(); ++i) cell_index[run.cells[i].gnb_id] = i;
   // Built once their sinks are wired (the RSSI cycle makes the graph circular).
   std::optional<nr5g::factor_graph::FactorGraphNode> fg;
   std::optional<nr5g::rem_mapper::RemNode> rem;
@@ -179,6 +227,9 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   std::deque<RssEpoch> rss_held;
   nr5g::time::Ns feb_ns = INT64_MIN;                      // factor_graph's progress: its latest IMU stamp
   Eigen::Vector2d p_AinW_true = Eigen::Vector2d::Zero();  // of the epoch being received
+  Eigen::Vector3d p_ant_true = Eigen::Vector3d::Zero();
+  std::map<uint32_t, bool> pru_nlos;  // the PRU's links' truth at its last epoch
+  std::map<uint32_t, double> pru_excess_m;
   auto answer_up_to = [&](nr5g::time::Ns t) {
     while (!rss_held.empty() && rss_held.front().meas.stamp_ns <= t) {
       const RssEpoch& h = rss_held.front();
@@ -228,6 +279,26 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   // nr5g/ue_measurements -> factor_graph (tight) and rem_mapper (held for
   // the FEB); nr5g/ue_fix -> pose_fusion.
   rx_sink.epoch = [&](const nr5g::ue_receiver::ReceiverEpoch& e) {
+    if (pru) {  // the UE's ranges against the truth (announced gNB positions, as the receiver knows them)
+      for (const auto& g : e.measurements.gnbs) {
+        if (!(g.flags & nr5g::radio::kMeasRangeValid)) continue;
+        const auto t = std::find_if(ue_truth.begin(), ue_truth.end(),
+                                    [&](const nr5g::radio::PrsObservation& o) { return o.gnb_id == g.gnb_id; });
+        const auto c = std::find_if(rx->cells().list().begin(), rx->cells().list().end(),
+                                    [&](const nr5g::radio::CellConfig& k) { return k.gnb_id == g.gnb_id; });
+        if (t == ue_truth.end() || c == rx->cells().list().end()) continue;
+        const Eigen::Vector3d& p_ant = p_ant_true;
+        const double d_pru = (p_ant - run.pru.surveyed_position_m).norm();
+        const bool corrected = g.flags & nr5g::radio::kMeasPruCorrected;
+        // What a correction should remove for this UE: sync + Tx TEG and the
+        // announced gNB position's error along this line of sight.
+        const std::size_t ci = cell_index.at(g.gnb_id);
+        const double shared = sync_tx_m[ci] + (p_ant - run.cells[ci].p_GinW).norm() - (p_ant - c->p_GinW).norm();
+        std::fprintf(ue_csv.get(), "%lld,%u,%.3f,%d,%d,%.6f,%.6f,%.6f,%.6f,%.6f\n", static_cast<long long>(e.stamp_ns),
+                     g.gnb_id, d_pru, t->truth.nlos ? 1 : 0, corrected ? 1 : 0, corrected ? g.pru_correction_m : 0.0,
+                     g.range_sigma_m, g.range_m - (p_ant - c->p_GinW).norm(), sync_tx_m[ci], shared);
+      }
+    }
     fg->measurements(e.measurements);
     rss_held.push_back({e.measurements, p_AinW_true});
     if (!e.has_fix()) return;
@@ -246,13 +317,56 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
     ++n.epochs;
     bound.write(e.bound);
     p_AinW_true = e.pose.p_AinW.head<2>();
+    p_ant_true = e.pose.p_AinW;
+    if (pru) {
+      ue_truth = e.observations;
+      sync_tx_m.clear();
+      for (const double s : e.sync_tx_s) sync_tx_m.push_back(nr5g::radio::kSpeedOfLight_mps * s);
+    }
     for (const auto& o : e.observations) rx->prs(o);
     rx->close_through(e.pose.epoch_index);
+    // The PRU's epoch after the UE's: its corrections apply from the next
+    // epoch on (in a DDS run they arrive after the pru process has measured).
+    if (pru && !e.pru_observations.empty()) {
+      pru_nlos.clear();
+      pru_excess_m.clear();
+      for (const auto& o : e.pru_observations) {
+        pru_nlos[o.gnb_id] = o.truth.nlos;
+        pru_excess_m[o.gnb_id] = (o.truth.toa_s - o.truth.sync_error_s - o.truth.teg_s - o.truth.ue_clock_s) *
+                                     nr5g::radio::kSpeedOfLight_mps -
+                                 o.truth.range_m;
+      }
+      pru->epoch(e.pru_observations);
+    }
+  };
+  // nr5g/pru_corrections -> ue_receiver.
+  pru_sink.epoch = [&](const nr5g::pru::PruEpochResult& r) {
+    ++n.pru_epochs;
+    if (r.updated) ++n.pru_updates;
+    for (const auto& u : r.ranges)
+      std::fprintf(pru_ranges_csv.get(), "%lld,%u,%s,%.6f,%.6f,%.4f,%d,%.4f\n", static_cast<long long>(r.stamp_ns),
+                   u.gnb_id, nr5g::pru::to_string(u.reason), u.z_m, u.innovation_m, u.nlos_score,
+                   pru_nlos.count(u.gnb_id) && pru_nlos[u.gnb_id] ? 1 : 0,
+                   pru_excess_m.count(u.gnb_id) ? pru_excess_m[u.gnb_id] : 0.0);
+    for (const auto& g : r.corrections.gnbs) {
+      // What the correction should be for a UE at the surveyed point: sync +
+      // Tx TEG and the announced gNB position's error along that line of sight.
+      const std::size_t ci = cell_index.at(g.gnb_id);
+      const auto a = std::find_if(rx->cells().list().begin(), rx->cells().list().end(),
+                                  [&](const nr5g::radio::CellConfig& k) { return k.gnb_id == g.gnb_id; });
+      const Eigen::Vector3d& ps = run.pru.surveyed_position_m;
+      const double shared = sync_tx_m[ci] + (ps - run.cells[ci].p_GinW).norm() - (ps - a->p_GinW).norm();
+      std::fprintf(pru_csv.get(), "%lld,%u,%.6f,%.6f,%u,%.6f,%.6f,%d\n", static_cast<long long>(r.stamp_ns), g.gnb_id,
+                   g.correction_m, g.sigma_m, g.epochs_used, sync_tx_m[ci], shared,
+                   pru_nlos.count(g.gnb_id) && pru_nlos[g.gnb_id] ? 1 : 0);
+    }
+    rx->pru_corrections(r.corrections);
   };
 
   // The network first: every other node knows the gNBs from what it
   // announces (nr5g/cell_info: surveyed positions), never from `cells:`.
-  nr5g::gnb_emulator::GnbNode gnb(run.radio, run.cells, run.channel, scenario.p_AinB, gnb_sink);
+  nr5g::gnb_emulator::GnbNode gnb(run.radio, run.cells, run.channel, scenario.p_AinB, gnb_sink, run.pru_site());
+  if (run.pru.enabled) pru.emplace(run.radio, run.rx, run.pru, run.epoch_ns(), pru_sink);
   fg.emplace(run.smoother, run.epoch_ns(), run.tdoa(), fg_sink);
   rem.emplace(run.rem, run.radio, gnb.cells(), run.ekf, scenario.p_AinB, scenario.seed, 0, rem_sink);
   pf.emplace(run.ekf, pf_sink);
@@ -260,6 +374,7 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   for (const auto& c : gnb.cells()) {  // nr5g/cell_info
     rx->cell(c, static_cast<uint32_t>(gnb.cells().size()));
     fg->cell(c.gnb_id, c.p_GinW);
+    if (pru) pru->cell(c, static_cast<uint32_t>(gnb.cells().size()));
   }
 
   while (auto ev = source.next()) {
@@ -289,6 +404,26 @@ Counts run_one(const nr5g::pipeline::RunConfig& run, const std::string& out, dou
   gt.close();
   gt_antenna.close();
   bound.close();
+  pru_csv.close();
+  pru_ranges_csv.close();
+  ue_csv.close();
+  if (pru) {
+    n.pru_applied = rx->pru_table().applied();
+    std::string rej;
+    const auto& counts = pru->corrector().rejects();
+    for (std::size_t i = 1; i < counts.size(); ++i)
+      if (counts[i])
+        rej += fmt::format(" {}={}", nr5g::pru::to_string(static_cast<nr5g::pru::PruReject>(i)), counts[i]);
+    std::string refused;
+    const auto& rc = rx->pru_table().refusals();
+    for (std::size_t i = 1; i < rc.size(); ++i)
+      if (rc[i])
+        refused +=
+            fmt::format(" {}={}", nr5g::ue_receiver::to_string(static_cast<nr5g::ue_receiver::PruRefusal>(i)), rc[i]);
+    spdlog::info("PRU {}: {} epochs, {} updates; unused ranges:{}; UE ranges corrected: {}, refused:{}", run.pru.id,
+                 n.pru_epochs, n.pru_updates, rej.empty() ? " none" : rej, n.pru_applied,
+                 refused.empty() ? " none" : refused);
+  }
   if (!pcrb) {
     spdlog::info("pcrb.csv skipped (--skip-pcrb)");
   } else {

@@ -37,9 +37,14 @@ int main(int argc, char** argv) {
         nr5g::radio_msg::to_msg(o, scenario.robot_id, m);
         prs_w->write(m);
       }
+      // The PRU's PRS under its own id (pru.id; every consumer filters robot_id).
+      for (const auto& o : e.pru_observations) {
+        nr5g::radio_msg::to_msg(o, run.pru.id, m);
+        prs_w->write(m);
+      }
       if (bound) bound->write(e.bound);
     };
-    nr5g::gnb_emulator::GnbNode node(radio, cells, run.channel, scenario.p_AinB, sink);
+    nr5g::gnb_emulator::GnbNode node(radio, cells, run.channel, scenario.p_AinB, sink, run.pru_site());
     // The surveyed positions (channel.survey_error), not the truth.
     for (const auto& c : node.cells()) {
       auto info = nr5g::radio_msg::to_msg(radio, c, static_cast<uint32_t>(node.cells().size()), 0);

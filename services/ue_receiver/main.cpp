@@ -85,6 +85,11 @@ int main(int argc, char** argv) {
       }
       report_progress(e.stamp_ns);
     };
+    sink.pru_refused = [&](nr5g::ue_receiver::PruRefusal why, const std::string& what) {
+      uint64_t suppressed = 0;
+      if (reject_log.allow(suppressed))
+        spdlog::warn("refused {}: {} ({} similar suppressed)", what, nr5g::ue_receiver::to_string(why), suppressed);
+    };
     nr5g::ue_receiver::ReceiverNode node(run.radio, run.rx, run.epoch_ns(), run.tdoa(), sink);
 
     // The cells come from nr5g/cell_info, as a real UE learns them; the
@@ -101,6 +106,18 @@ int main(int argc, char** argv) {
       spdlog::warn("{} of {} announced cells known after {:.0f} s: going on with those", node.cells().known(),
                    node.cells().announced(), service.args().wait_timeout_s);
     }
+    // A PRU's corrections (ue_receiver.pru_corrections.enabled; docs/radio.md, "The PRU").
+    std::unique_ptr<nr5g::dds::Reader<nr5g::msg::PruCorrections>> pru_r;
+    if (run.rx.pru.enabled)
+      pru_r = participant.reader<nr5g::msg::PruCorrections>(
+          nr5g::dds::topic::kPruCorrections,
+          [&](const nr5g::msg::PruCorrections& m, const nr5g::dds::ReceiveInfo& info) {
+            const auto before = node.pru_table().refusals();
+            node.pru_corrections(nr5g::radio_msg::from_msg(m));
+            uint64_t refused = 0;
+            for (std::size_t i = 0; i < before.size(); ++i) refused += node.pru_table().refusals()[i] - before[i];
+            if (refused && info.counters) info.counters->rejected.fetch_add(refused, std::memory_order_relaxed);
+          });
     auto prs_r = participant.reader<nr5g::msg::PrsObservation>(
         nr5g::dds::topic::kPrs, [&](const nr5g::msg::PrsObservation& m, const nr5g::dds::ReceiveInfo& info) {
           prs_counters = info.counters;
@@ -128,6 +145,7 @@ int main(int argc, char** argv) {
     }
     gnb_progress_r.reset();
     prs_r.reset();
+    pru_r.reset();
     cell_r.reset();
     status.set_state("stopping");
     const bool acked = meas_w->flush(5.0) && fix_w->flush(5.0);
@@ -138,6 +156,7 @@ int main(int argc, char** argv) {
         rejects += fmt::format(" {}={}", nr5g::ue_receiver::to_string(static_cast<RejectReason>(i)), counts[i]);
     spdlog::info("{} epochs, {} fixes; rejects:{}{}", node.epochs(), node.fixes(), rejects.empty() ? " none" : rejects,
                  acked ? "" : " (some readers did not acknowledge everything)");
+    if (run.rx.pru.enabled) spdlog::info("{} ranges PRU-corrected", node.pru_table().applied());
     return 0;
   });
 }

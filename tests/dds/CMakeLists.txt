@@ -1,10 +1,10 @@
 # Multi-process tests over DDS. Every test uses its own domain id and the
 # loopback profile; nothing leaves 127.0.0.1.
 add_executable(dds_tests robot_sim_dds_test.cpp service_cli_test.cpp status_qos_test.cpp replay_test.cpp
-  radio_chain_test.cpp late_fix_test.cpp radio_msg_test.cpp)
+  radio_chain_test.cpp late_fix_test.cpp radio_msg_test.cpp pru_dds_test.cpp)
 target_link_libraries(dds_tests PRIVATE nr5g::dds nr5g::robot_sim_core nr5g::gnb_emulator_core nr5g::radio_msg
-  nr5g::evaluator_core nr5g_test_support GTest::gtest_main nr5g_warnings)
-add_dependencies(dds_tests robot_sim evaluator batch_runner gnb_emulator ue_receiver pose_fusion nr5g_launch)
+  nr5g::evaluator_core nr5g::pipeline nr5g_test_support GTest::gtest_main nr5g_warnings)
+add_dependencies(dds_tests robot_sim evaluator batch_runner gnb_emulator ue_receiver pru pose_fusion nr5g_launch)
 # Multi-process tests take both cores: no CPU-heavy unit test runs beside them
 # (a starved subscriber would lose samples and fail a delivery assertion).
 gtest_discover_tests(dds_tests PROPERTIES TIMEOUT 180 PROCESSORS 2)

@@ -22,6 +22,7 @@
 #include "nr5g/gnb_emulator/gnb_node.hpp"
 #include "nr5g/nav/ekf_config.hpp"
 #include "nr5g/pipeline/run_config.hpp"
+#include "nr5g/pru/pru_config.hpp"
 #include "nr5g/rem_mapper/rem_config.hpp"
 #include "nr5g/ue_receiver/receiver_node.hpp"
 #include "nr5g/ue_receiver/ue_receiver_config.hpp"
@@ -30,7 +31,8 @@ using namespace nr5g;
 
 namespace {
 
-const char* kScenarios[] = {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2"};
+const char* kScenarios[] = {"smoke",   "paper_fr1", "paper_fr2",   "field_fr1",  "field_fr2",
+                            "rma_fr1", "rma_fr2",   "rma_fr1_pru", "rma_fr2_pru"};
 const char* kTruth[] = {"channel", "cells"};
 
 struct Consumer {
@@ -42,7 +44,8 @@ std::vector<Consumer> consumers() {
   return {{"ue_receiver", [](const config::Node& r) { ue_receiver::parse_ue_receiver(r); }},
           {"pose_fusion", [](const config::Node& r) { nav::parse_ekf_config(r); }},
           {"factor_graph", [](const config::Node& r) { factor_graph::parse_smoother_config(r); }},
-          {"rem_mapper", [](const config::Node& r) { rem_mapper::parse_rem_config(r); }}};
+          {"rem_mapper", [](const config::Node& r) { rem_mapper::parse_rem_config(r); }},
+          {"pru", [](const config::Node& r) { pru::parse_pru_config(r, 1); }}};
 }
 
 /// The scenario's root without its truth sections.

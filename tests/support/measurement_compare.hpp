@@ -29,7 +29,8 @@ inline void expect_same_bits(const GnbMeasurement& a, const GnbMeasurement& b, c
                                    {"strongest_delay_s", a.strongest_delay_s, b.strongest_delay_s},
                                    {"rms_delay_spread_s", a.rms_delay_spread_s, b.rms_delay_spread_s},
                                    {"cir_kurtosis", a.cir_kurtosis, b.cir_kurtosis},
-                                   {"nlos_score", a.nlos_score, b.nlos_score}})
+                                   {"nlos_score", a.nlos_score, b.nlos_score},
+                                   {"pru_correction_m", a.pru_correction_m, b.pru_correction_m}})
     EXPECT_TRUE(same_bits(x, y)) << where << " " << name << ": " << x << " vs " << y;
 }
 

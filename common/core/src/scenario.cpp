@@ -19,6 +19,8 @@ const std::vector<std::string>& known_sections() {
                                           "cells", "radio", "channel", "ue_receiver",
                                           // estimation and mapping
                                           "pose_fusion", "factor_graph", "rem_mapper",
+                                          // the positioning reference unit (its process; its truth: channel.pru)
+                                          "pru",
                                           // evaluation
                                           "evaluation"};
   return s;

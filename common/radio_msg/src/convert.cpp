@@ -86,7 +86,7 @@ radio::PrsObservation from_msg(const msg::PrsObservation& m) {
 
 static_assert(radio::kMeasValid == msg::MEAS_VALID && radio::kMeasRangeValid == msg::MEAS_RANGE_VALID &&
                   radio::kMeasRssiValid == msg::MEAS_RSSI_VALID && radio::kMeasLowSnr == msg::MEAS_LOW_SNR &&
-                  radio::kMeasNlos == msg::MEAS_NLOS,
+                  radio::kMeasNlos == msg::MEAS_NLOS && radio::kMeasPruCorrected == msg::MEAS_PRU_CORRECTED,
               "radio::MeasurementFlag must match the IDL's MEAS_* bits");
 
 void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurements& out) {
@@ -110,6 +110,7 @@ void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurem
     m.rms_delay_spread_s(g.rms_delay_spread_s);
     m.cir_kurtosis(g.cir_kurtosis);
     m.nlos_score(g.nlos_score);
+    m.pru_correction_m(g.pru_correction_m);
     out.gnbs().push_back(m);
   }
 }
@@ -122,8 +123,37 @@ radio::MeasurementEpoch from_msg(const msg::UeMeasurements& m) {
   for (const auto& g : m.gnbs())
     e.gnbs.push_back({g.gnb_id(), g.range_m(), g.range_sigma_m(), g.rssi_dbm(), g.snr_db(), g.range_crlb_m(),
                       static_cast<uint32_t>(g.flags()), g.reject_reason(), g.first_path_rel_db(), g.strongest_delay_s(),
-                      g.rms_delay_spread_s(), g.cir_kurtosis(), g.nlos_score()});
+                      g.rms_delay_spread_s(), g.cir_kurtosis(), g.nlos_score(), g.pru_correction_m()});
   return e;
+}
+
+void to_msg(const radio::PruCorrections& c, msg::PruCorrections& out) {
+  out.pru_id(c.pru_id);
+  out.header().stamp_ns(c.stamp_ns);
+  out.p_surveyed().x(c.p_surveyed.x());
+  out.p_surveyed().y(c.p_surveyed.y());
+  out.p_surveyed().z(c.p_surveyed.z());
+  out.gnbs().clear();
+  for (const auto& g : c.gnbs) {
+    if (out.gnbs().size() >= msg::MAX_GNB) break;
+    msg::GnbCorrection m;
+    m.gnb_id(g.gnb_id);
+    m.correction_m(g.correction_m);
+    m.sigma_m(g.sigma_m);
+    m.stamp_ns(g.stamp_ns);
+    m.epochs_used(g.epochs_used);
+    out.gnbs().push_back(m);
+  }
+}
+
+radio::PruCorrections from_msg(const msg::PruCorrections& m) {
+  radio::PruCorrections c;
+  c.pru_id = m.pru_id();
+  c.stamp_ns = m.header().stamp_ns();
+  c.p_surveyed = Eigen::Vector3d(m.p_surveyed().x(), m.p_surveyed().y(), m.p_surveyed().z());
+  for (const auto& g : m.gnbs())
+    c.gnbs.push_back({g.gnb_id(), g.correction_m(), g.sigma_m(), g.stamp_ns(), g.epochs_used()});
+  return c;
 }
 
 }  // namespace nr5g::radio_msg

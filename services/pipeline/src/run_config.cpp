@@ -8,6 +8,11 @@ namespace nr5g::pipeline {
 
 time::Ns RunConfig::epoch_ns() const { return static_cast<time::Ns>(std::llround(1e9 / radio.epoch_hz)); }
 
+std::optional<gnb_emulator::PruSite> RunConfig::pru_site() const {
+  if (!pru.enabled) return std::nullopt;
+  return gnb_emulator::PruSite{pru.id, pru.surveyed_position_m, pru.every_n_epochs};
+}
+
 RunConfig parse_run_config(const Scenario& scenario) {
   const config::Node& root = scenario.root;
   const radio::RadioConfig radio = radio::parse_radio(root);
@@ -19,7 +24,8 @@ RunConfig parse_run_config(const Scenario& scenario) {
               ue_receiver::parse_ue_receiver(root),
               nav::parse_ekf_config(root),
               factor_graph::parse_smoother_config(root),
-              rem_mapper::parse_rem_config(root)};
+              rem_mapper::parse_rem_config(root),
+              pru::parse_pru_config(root, scenario.robot_id)};
   r.ekf.p_AinB = scenario.p_AinB;
   r.smoother.p_AinB = scenario.p_AinB;
   return r;

@@ -8,7 +8,8 @@ add_library(nr5g_ue_receiver_core
   src/ue_receiver.cpp
   src/epoch_assembler.cpp
   src/fix_quality.cpp
-  src/receiver_node.cpp)
+  src/receiver_node.cpp
+  src/pru_corrections.cpp)
 add_library(nr5g::ue_receiver_core ALIAS nr5g_ue_receiver_core)
 target_include_directories(nr5g_ue_receiver_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nr5g_ue_receiver_core

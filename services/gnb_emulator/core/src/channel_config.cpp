@@ -139,6 +139,7 @@ ChannelConfig parse_channel(const config::Node& root) {
 
   out.rssi_noise_db = c.number("rssi_noise_db", 0.0, 30.0, "dB");
   out.timing = parse_timing(c);
+  out.pru = parse_pru_truth(c);
   out.rssi_fast_fading = c.flag("rssi_fast_fading", out.rssi_fast_fading);
   parse_los_state(root, c, out);
   c.check_unknown();

@@ -5,6 +5,7 @@
 #include <complex>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include <boost/random/normal_distribution.hpp>
 
@@ -219,6 +220,48 @@ std::vector<radio::PrsObservation> GnbEmulator::epoch(int64_t epoch_index, int64
 
 std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t epoch_index, int64_t epoch_stamp_ns,
                                                           const Eigen::Vector3d& p_AinW) {
+  Receiver ue;
+  ue.rx_teg_s = rx_teg_s_;
+  ue.clock = &ue_clock_;
+  return observe_by(i, epoch_index, epoch_stamp_ns, p_AinW, ue);
+}
+
+void GnbEmulator::add_pru(uint32_t pru_id, const Eigen::Vector3d& p_true) {
+  // Streams of its own (tags 0x9e0.. with its id): no draw of the UE's world moves.
+  std::mt19937_64 rng(splitmix64(channel_.seed ^ (0x9e0ull << 32) ^ pru_id));
+  std::normal_distribution<double> n01(0.0, 1.0);
+  Pru p{pru_id, p_true, 1e-9 * channel_.pru.rx_teg_sigma_ns * n01(rng),
+        UeClock(channel_.timing.ue_clock, splitmix64(channel_.seed ^ (0x9e1ull << 32) ^ pru_id))};
+  pru_.emplace(std::move(p));
+}
+
+double GnbEmulator::pru_rx_teg_s() const {
+  if (!pru_) throw std::logic_error("GnbEmulator: no PRU deployed");
+  return pru_->rx_teg_s;
+}
+
+const UeClock& GnbEmulator::pru_clock() const {
+  if (!pru_) throw std::logic_error("GnbEmulator: no PRU deployed");
+  return pru_->clock;
+}
+
+std::vector<radio::PrsObservation> GnbEmulator::pru_epoch(int64_t epoch_index, int64_t epoch_stamp_ns) {
+  if (!pru_) throw std::logic_error("GnbEmulator::pru_epoch: no PRU deployed");
+  pru_->clock.advance(epoch_stamp_ns);
+  Receiver rx;
+  rx.rx_teg_s = pru_->rx_teg_s;
+  rx.clock = &pru_->clock;
+  rx.salt = splitmix64((0x9e2ull << 32) ^ pru_->id);
+  rx.advances_sync = false;
+  std::vector<radio::PrsObservation> out;
+  out.reserve(cells_.size());
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    if (auto o = observe_by(i, epoch_index, epoch_stamp_ns, pru_->p_true, rx)) out.push_back(std::move(*o));
+  return out;
+}
+
+std::optional<radio::PrsObservation> GnbEmulator::observe_by(std::size_t i, int64_t epoch_index, int64_t epoch_stamp_ns,
+                                                             const Eigen::Vector3d& p_AinW, const Receiver& rx) {
   const radio::CellConfig& cell = cells_.at(i);
   const double t_s = 1e-9 * static_cast<double>(epoch_stamp_ns);
   for (const Outage& o : channel_.outages)
@@ -226,7 +269,7 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
 
   const radio::Numerology& num = radio_.numerology;
   const uint64_t seed = splitmix64(channel_.seed ^ splitmix64(static_cast<uint64_t>(epoch_index)) ^
-                                   (static_cast<uint64_t>(cell.gnb_id) << 40));
+                                   (static_cast<uint64_t>(cell.gnb_id) << 40) ^ rx.salt);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> uphase(0.0, 2.0 * M_PI);
@@ -267,10 +310,14 @@ std::optional<radio::PrsObservation> GnbEmulator::observe(std::size_t i, int64_t
     extra_loss_db += state.loss_db;
   }
   const bool nlos_taps = zone_nlos || nlos_w;  // the taps' profile: a diffracted link keeps LoS's
-  const double sync_s = advance_sync(i, obs.stamp_ns, seed);
-  // TEGs and the UE clock (zero unless configured; timing_errors.hpp).
-  const double clock_s = channel_.timing.ue_clock.enabled() ? ue_clock_.offset_s(obs.stamp_ns) : 0.0;
-  const double teg_s = tx_teg_s_[i] + rx_teg_s_;
+  // The PRU hears the sync error the UE's observation of this slot set.
+  if (!rx.advances_sync && sync_last_ns_[i] != obs.stamp_ns)
+    throw std::logic_error("GnbEmulator: the PRU observes gNB " + std::to_string(cell.gnb_id) +
+                           " at a slot the UE's epoch did not emulate first");
+  const double sync_s = rx.advances_sync ? advance_sync(i, obs.stamp_ns, seed) : sync_error_s(i);
+  // TEGs and the receiver's clock (zero unless configured; timing_errors.hpp).
+  const double clock_s = channel_.timing.ue_clock.enabled() ? rx.clock->offset_s(obs.stamp_ns) : 0.0;
+  const double teg_s = tx_teg_s_[i] + rx.rx_teg_s;
   const double tau1_s = range_m / radio::kSpeedOfLight_mps + sync_s + excess_s + (teg_s + clock_s);
   const double pl_db =
       radio::path_loss_db(nlos_w ? radio::nlos_path_loss_model(channel_.environment) : channel_.path_loss, d2d_m,

@@ -38,6 +38,18 @@ TimingConfig parse_timing(const config::Node& c) {
   return t;
 }
 
+PruTruthConfig parse_pru_truth(const config::Node& c) {
+  PruTruthConfig t;
+  const config::Node p = c.child_or_empty("pru");
+  const config::Node s = p.child_or_empty("survey_error");
+  t.survey_horizontal_sigma_m = s.number("horizontal_sigma_m", 0.0, 100.0, t.survey_horizontal_sigma_m, "m");
+  t.survey_vertical_sigma_m = s.number("vertical_sigma_m", 0.0, 100.0, t.survey_vertical_sigma_m, "m");
+  s.check_unknown();
+  t.rx_teg_sigma_ns = p.number("rx_teg_sigma_ns", 0.0, 1000.0, t.rx_teg_sigma_ns, "ns");
+  p.check_unknown();
+  return t;
+}
+
 UeClock::UeClock(const UeClockConfig& cfg, uint64_t seed) : cfg_(cfg), rng_(seed) {
   std::normal_distribution<double> n01(0.0, 1.0);
   b0_s_ = 1e-9 * cfg_.offset_sigma_ns * n01(rng_);

@@ -8,7 +8,21 @@ namespace nr5g::ue_receiver {
 
 ReceiverNode::ReceiverNode(const radio::RadioConfig& radio, const UeReceiverConfig& cfg, int64_t epoch_period_ns,
                            bool tdoa, Sink sink)
-    : cfg_(cfg), period_ns_(epoch_period_ns), tdoa_(tdoa), sink_(std::move(sink)), receiver_(radio, {}, cfg) {}
+    : cfg_(cfg),
+      period_ns_(epoch_period_ns),
+      tdoa_(tdoa),
+      sink_(std::move(sink)),
+      receiver_(radio, {}, cfg),
+      pru_(cfg.pru) {}
+
+void ReceiverNode::pru_corrections(const radio::PruCorrections& set) {
+  if (!cfg_.pru.enabled) return;
+  std::set<uint32_t> known;
+  for (const auto& c : cells_.list()) known.insert(c.gnb_id);
+  for (const auto& r : pru_.update(set, clock_ns_, [&](uint32_t id) { return known.count(id) > 0; }))
+    if (sink_.pru_refused)
+      sink_.pru_refused(r.why, "PRU " + std::to_string(set.pru_id) + " correction of gNB " + std::to_string(r.gnb_id));
+}
 
 void ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
   cells_.learn(c, announced);
@@ -49,7 +63,17 @@ void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
   out.heard.assign(heard.begin(), heard.end());
   int64_t now = clock_ns_ < 0 ? out.stamp_ns : clock_ns_ + period_ns_;
   if (static_cast<int>(heard.size()) >= cfg_.min_gnbs) now = std::max(now, out.stamp_ns);
-  out.result = receiver_.process_epoch(obs, now, out.stamp_ns);
+  std::vector<RangeResult> ranges;
+  ranges.reserve(obs.size());
+  for (const radio::PrsObservation& o : obs) ranges.push_back(receiver_.measure(o, now));
+  if (cfg_.pru.enabled && !pru_.empty()) {  // the PRU's corrections, before the fix (pru_corrections.hpp)
+    const Eigen::Vector3d p_ue = receiver_.last_fix().value_or(cfg_.initial_position_m);
+    for (RangeResult& r : ranges)
+      if (const PruRefusal why = pru_.apply(r, now, p_ue); why != PruRefusal::None && sink_.pru_refused)
+        sink_.pru_refused(
+            why, "PRU correction of gNB " + std::to_string(r.gnb_id) + " at epoch " + std::to_string(out.epoch_index));
+  }
+  out.result = receiver_.solve(out.stamp_ns, std::move(ranges));
   for (const auto& r : out.result.ranges)
     if (r.reason == RejectReason::None) clock_ns_ = std::max(clock_ns_, out.stamp_ns);
   ++epochs_;
@@ -79,6 +103,10 @@ void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
       g.cir_kurtosis = r.evidence.kurtosis;
       g.nlos_score = r.nlos_score;
       if (r.nlos_flag) g.flags |= radio::kMeasNlos;
+      if (r.pru_corrected) {
+        g.flags |= radio::kMeasPruCorrected;
+        g.pru_correction_m = r.pru_correction_m;
+      }
     }
     out.measurements.gnbs.push_back(g);
   }

@@ -74,6 +74,7 @@ UeReceiverConfig parse_ue_receiver(const config::Node& root) {
   }
   c.ga.fitness_cov_scale = ga.number("fitness_cov_scale", 1e-6, 1e6, c.ga.fitness_cov_scale);
   c.ga.sigma_floor_m = ga.number("sigma_floor_m", 1e-4, 100.0, c.ga.sigma_floor_m, "m");
+  c.pru = parse_pru_corrections(u, c.solver == Solver::LeastSquares && c.ls.model == RangeModel::Tdoa);
   u.check_unknown();
   return c;
 }

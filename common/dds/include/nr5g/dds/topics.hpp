@@ -30,6 +30,7 @@ inline constexpr TopicSpec kUeFix{"nr5g/ue_fix", "radio_epoch"};
 inline constexpr TopicSpec kUePose{"nr5g/ue_pose", "estimate_200hz"};
 inline constexpr TopicSpec kLocalization{"nr5g/localization", "estimate_200hz"};
 inline constexpr TopicSpec kRssiPose{"nr5g/rssi_pose", "radio_epoch"};
+inline constexpr TopicSpec kPruCorrections{"nr5g/pru_corrections", "latched"};
 inline constexpr TopicSpec kRadioMap{"nr5g/radio_map", "latched"};
 inline constexpr TopicSpec kStatus{"nr5g/status", "status"};
 inline constexpr TopicSpec kProgress{"nr5g/progress", "progress"};

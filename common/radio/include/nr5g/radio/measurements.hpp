@@ -11,11 +11,12 @@ namespace nr5g::radio {
 
 /// Bits of GnbMeasurement::flags (the values of the IDL's MEAS_* constants).
 enum MeasurementFlag : uint32_t {
-  kMeasValid = 1,       ///< the measurement passed every check
-  kMeasRangeValid = 2,  ///< range_m / range_sigma_m are usable
-  kMeasRssiValid = 4,   ///< rssi_dbm is usable
-  kMeasLowSnr = 8,      ///< rejected for a low SNR
-  kMeasNlos = 16,       ///< the receiver's NLoS detector flags the range (nlos_score >= its threshold)
+  kMeasValid = 1,          ///< the measurement passed every check
+  kMeasRangeValid = 2,     ///< range_m / range_sigma_m are usable
+  kMeasRssiValid = 4,      ///< rssi_dbm is usable
+  kMeasLowSnr = 8,         ///< rejected for a low SNR
+  kMeasNlos = 16,          ///< the receiver's NLoS detector flags the range (nlos_score >= its threshold)
+  kMeasPruCorrected = 32,  ///< a PRU's correction was applied (range_m corrected, σ includes its terms)
 };
 
 struct GnbMeasurement {
@@ -35,6 +36,7 @@ struct GnbMeasurement {
   double rms_delay_spread_s = std::numeric_limits<double>::quiet_NaN();  ///< of the power-delay profile, s
   double cir_kurtosis = std::numeric_limits<double>::quiet_NaN();        ///< of the CIR magnitude
   double nlos_score = std::numeric_limits<double>::quiet_NaN();          ///< the detector's, [0, 1]
+  double pru_correction_m = std::numeric_limits<double>::quiet_NaN();    ///< subtracted (kMeasPruCorrected), else NaN
 };
 
 struct MeasurementEpoch {

@@ -6,6 +6,7 @@
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/radio/measurements.hpp"
 #include "nr5g/radio/observation.hpp"
+#include "nr5g/radio/pru_corrections.hpp"
 #include "nr5g_msg.h"
 
 namespace nr5g::radio_msg {
@@ -23,5 +24,9 @@ radio::PrsObservation from_msg(const msg::PrsObservation& m);
 /// Fills `out`; gNBs beyond the wire type's bound (MAX_GNB) are dropped.
 void to_msg(const radio::MeasurementEpoch& e, uint32_t robot_id, msg::UeMeasurements& out);
 radio::MeasurementEpoch from_msg(const msg::UeMeasurements& m);
+
+/// Fills `out`; gNBs beyond MAX_GNB are dropped.
+void to_msg(const radio::PruCorrections& c, msg::PruCorrections& out);
+radio::PruCorrections from_msg(const msg::PruCorrections& m);
 
 }  // namespace nr5g::radio_msg

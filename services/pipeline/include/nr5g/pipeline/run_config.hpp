@@ -5,6 +5,7 @@
 // at start and hand each node its part; no node reads another's section.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "nr5g/factor_graph/smoother_config.hpp"
 #include "nr5g/gnb_emulator/channel_config.hpp"
 #include "nr5g/nav/ekf_config.hpp"
+#include "nr5g/pru/pru_config.hpp"
 #include "nr5g/radio/cells.hpp"
 #include "nr5g/rem_mapper/rem_config.hpp"
 #include "nr5g/robot_sim/config.hpp"
@@ -36,12 +38,16 @@ struct RunConfig {
   nav::EkfConfig ekf;                     ///< pose_fusion (lever arm set)
   factor_graph::SmootherConfig smoother;  ///< factor_graph (lever arm set)
   rem_mapper::RemConfig rem;              ///< rem_mapper
+  pru::PruConfig pru;                     ///< the pru process (its `pru:` section; disabled when absent)
 
   /// The 5G epoch period (radio.epoch_hz), ns.
   time::Ns epoch_ns() const;
   /// ue_receiver multilaterates with an unknown UE clock (TDoA): its
   /// ranges carry a common bias the smoother must estimate.
   bool tdoa() const { return rx.ls.model == ue_receiver::RangeModel::Tdoa; }
+  /// The PRU gnb_emulator emulates (id, surveyed point, rate from `pru:`;
+  /// its truth from channel.pru), when one is deployed.
+  std::optional<gnb_emulator::PruSite> pru_site() const;
 };
 
 /// Parses every section of `scenario` once. Throws config::ConfigError

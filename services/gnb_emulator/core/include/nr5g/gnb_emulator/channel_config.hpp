@@ -95,6 +95,7 @@ struct ChannelConfig {
   std::vector<Outage> outages;
   double rssi_noise_db = 0.0;  // Gaussian RSSI measurement noise (stated per scenario)
   TimingConfig timing;         // UE clock, TEGs, slot geometry, survey error
+  PruTruthConfig pru;          // the PRU's survey error and Rx TEG (used only when a PRU is deployed)
   // TR 38.901 world (all off by default).
   radio::Environment environment = radio::Environment::Rma;  // statistics of the tables
   LosStateConfig los_state;

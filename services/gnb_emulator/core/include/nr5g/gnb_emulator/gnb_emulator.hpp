@@ -58,6 +58,23 @@ class GnbEmulator {
   std::optional<radio::PrsObservation> observe(std::size_t cell_index, int64_t epoch_index, int64_t epoch_stamp_ns,
                                                const Eigen::Vector3d& p_AinW);
 
+  /// Deploys a positioning reference unit (docs/radio.md, "The PRU"): a
+  /// second, static receiver whose antenna truly is at p_true. It hears the
+  /// same PRS through the same world: the same per-gNB sync error and Tx TEG
+  /// as the UE at the same instant, the LoS state, shadowing and delay-spread
+  /// fields at its own position, its own Rx TEG (channel.pru) and clock (the
+  /// ue_clock model), its own fading and noise draws. Its draws come from
+  /// streams of their own: the UE's world is unchanged by it.
+  void add_pru(uint32_t pru_id, const Eigen::Vector3d& p_true);
+  bool has_pru() const { return pru_.has_value(); }
+  /// The PRU's observations of the epoch just emulated for the UE (call
+  /// epoch() first with the same index and stamp: the sync error is read,
+  /// not advanced). Throws std::logic_error without a PRU or out of order.
+  std::vector<radio::PrsObservation> pru_epoch(int64_t epoch_index, int64_t epoch_stamp_ns);
+  /// The PRU's Rx TEG and clock (truth, for tests and results).
+  double pru_rx_teg_s() const;
+  const UeClock& pru_clock() const;
+
   int64_t epoch_period_ns() const;
   const std::vector<radio::CellConfig>& cells() const { return cells_; }
   const radio::RadioConfig& radio() const { return radio_; }
@@ -87,6 +104,23 @@ class GnbEmulator {
   double excess_delay_s(std::size_t cell_index, const Eigen::Vector3d& p_AinW) const;
   /// The TDL delay spread of the link at p (s): fixed or from its lgDS field.
   double delay_spread_s(std::size_t cell_index, const Eigen::Vector3d& p_AinW, bool nlos) const;
+
+  /// Who receives: the UE (salt 0: the streams as they always were) or the PRU.
+  struct Receiver {
+    double rx_teg_s = 0.0;
+    const UeClock* clock = nullptr;
+    uint64_t salt = 0;          ///< mixed into the per-(epoch, gNB) seed; 0: the UE's
+    bool advances_sync = true;  ///< the UE advances the sync drift; the PRU reads it at the same stamp
+  };
+  std::optional<radio::PrsObservation> observe_by(std::size_t cell_index, int64_t epoch_index, int64_t epoch_stamp_ns,
+                                                  const Eigen::Vector3d& p_AinW, const Receiver& rx);
+  struct Pru {
+    uint32_t id = 0;
+    Eigen::Vector3d p_true = Eigen::Vector3d::Zero();
+    double rx_teg_s = 0.0;
+    UeClock clock;
+  };
+  std::optional<Pru> pru_;
 
   radio::RadioConfig radio_;
   std::vector<radio::CellConfig> cells_;

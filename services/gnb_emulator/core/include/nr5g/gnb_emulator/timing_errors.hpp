@@ -45,6 +45,28 @@ struct TimingConfig {
   double survey_vertical_sigma_m = 0.0;
 };
 
+/// The truth of a positioning reference unit (`channel.pru`, docs/radio.md,
+/// "The PRU"): where it truly is against its surveyed point, its own Rx TEG.
+/// Its clock is a UE's (the `ue_clock` model, its own draws).
+struct PruTruthConfig {
+  double survey_horizontal_sigma_m = 0.0;  // true = surveyed + N(0, σ_h²) per horizontal axis
+  double survey_vertical_sigma_m = 0.0;
+  double rx_teg_sigma_ns = 0.0;  // the PRU's own Rx TEG, static, common to all gNBs
+};
+
+/// A deployed PRU as the deployment states it (the scenario's `pru:`,
+/// resolved by the RunConfig): its id (robot_id of its PRS), surveyed
+/// antenna position and observation rate. Its truth (survey error, Rx TEG)
+/// is the emulator's `channel.pru`.
+struct PruSite {
+  uint32_t id = 0;
+  Eigen::Vector3d p_surveyed = Eigen::Vector3d::Zero();
+  int every_n_epochs = 25;
+};
+
+/// Reads `channel.pru` of the `channel:` node `c` (the caller checks c).
+PruTruthConfig parse_pru_truth(const config::Node& c);
+
 /// Reads `ue_clock`, `teg`, `slot_geometry` and `survey_error` of the
 /// `channel:` node `c` (the caller checks c for unknown keys).
 TimingConfig parse_timing(const config::Node& c);

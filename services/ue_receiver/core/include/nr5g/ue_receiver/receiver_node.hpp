@@ -16,6 +16,7 @@
 #include "nr5g/radio/measurements.hpp"
 #include "nr5g/ue_receiver/epoch_assembler.hpp"
 #include "nr5g/ue_receiver/fix_quality.hpp"
+#include "nr5g/ue_receiver/pru_corrections.hpp"
 #include "nr5g/ue_receiver/ue_receiver.hpp"
 
 namespace nr5g::ue_receiver {
@@ -39,6 +40,8 @@ class ReceiverNode {
     std::function<void(const ReceiverEpoch&)> epoch;
     /// `what` names it ("PRS of gNB 3", "fix of epoch 12 (heard gNBs 1,2)").
     std::function<void(RejectKind, RejectReason, const std::string& what)> reject;
+    /// A PRU correction refused (on arrival or when applied); `what` names it.
+    std::function<void(PruRefusal, const std::string& what)> pru_refused;
   };
 
   ReceiverNode(const radio::RadioConfig& radio, const UeReceiverConfig& cfg, int64_t epoch_period_ns, bool tdoa,
@@ -55,6 +58,11 @@ class ReceiverNode {
   void close_through(int64_t epoch_index);
   /// End of input: every epoch being assembled is handed out.
   void flush();
+  /// A PRU's corrections (nr5g/pru_corrections): applied to the ranges of
+  /// the epochs handled from now on when ue_receiver.pru_corrections is
+  /// enabled (ignored otherwise).
+  void pru_corrections(const radio::PruCorrections& set);
+  const PruCorrectionTable& pru_table() const { return pru_; }
 
   int64_t epoch_period_ns() const { return period_ns_; }
   uint64_t epochs() const { return epochs_; }
@@ -70,6 +78,7 @@ class ReceiverNode {
   bool tdoa_;
   Sink sink_;
   UeReceiver receiver_;
+  PruCorrectionTable pru_;
   EpochAssembler assembler_{0};
   radio::CellTable cells_;
   int64_t clock_ns_ = -1;  ///< latest accepted epoch: the receiver's notion of now

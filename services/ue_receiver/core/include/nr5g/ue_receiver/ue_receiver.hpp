@@ -54,6 +54,10 @@ struct RangeResult {
   NlosEvidence evidence;  // from the delay profile (first_path method, usable ranges)
   double nlos_score = std::numeric_limits<double>::quiet_NaN();  // the detector's, [0, 1]; NaN: none
   bool nlos_flag = false;                                        // nlos_score >= nlos.flag_threshold
+  // A PRU's correction (pru_corrections.hpp): subtracted from range_m, its
+  // variance and the age / decorrelation terms added to sigma_m.
+  bool pru_corrected = false;
+  double pru_correction_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct FixResult {

@@ -11,6 +11,7 @@
 #include "nr5g/ue_receiver/genetic_fix.hpp"
 #include "nr5g/ue_receiver/nlos_detector.hpp"
 #include "nr5g/ue_receiver/position_fix.hpp"
+#include "nr5g/ue_receiver/pru_corrections.hpp"
 #include "nr5g/ue_receiver/toa_estimator.hpp"
 
 namespace nr5g::ue_receiver {
@@ -30,7 +31,8 @@ struct UeReceiverConfig {
   int min_gnbs = 3;
   int64_t max_age_ns = 200'000'000;
   int64_t max_future_ns = 5'000'000;
-  uint64_t seed = 7;  // GA
+  uint64_t seed = 7;        // GA
+  PruCorrectionConfig pru;  // applying a PRU's corrections (off unless enabled)
 };
 
 /// Reads `ue_receiver:` from the scenario root; an absent key keeps the
