@@ -30,11 +30,11 @@ pru:
   surveyed_position_m: [0.0, 0.0, 7.5]
   every_n_epochs: 35              # 1 Hz at 35 Hz PRS epochs
   filter:                       # per gNB: constant + Gauss-Markov drift (its own model, not the channel's)
-    initial_sigma_m: 1.5        # a few ns of sync + Tx TEG after calibration
+    initial_sigma_m: 1.0        # a few ns of sync + Tx TEG after calibration; 1.0 not 1.5: tuning seeds 1-3
     drift_sigma_m: 0.5
     drift_time_constant_s: 100
     range_sigma_floor_m: 0.05
-  gate: {max_nlos_score: 0.5, innovation_sigmas: 4.0, min_gnbs: 3}
+  gate: {max_nlos_score: 0.3, innovation_sigmas: 4.0, min_gnbs: 3}   # 0.3 not 0.5: tuning seeds 1-3 of rma_fr1 (docs/results/2026-12-18-pru.md)
 
 channel:
   pru:                          # the PRU's truth (gnb_emulator only)
@@ -49,3 +49,7 @@ ue_receiver:
     decorrelation_sigma_m: 0.05
     decorrelation_sigma_per_100m: 0.05
     max_correction_m: 30
+
+profiles:
+  paper:                        # the paper's GA fix has no clock state: relative corrections cannot apply
+    ue_receiver: {pru_corrections: {enabled: false}}

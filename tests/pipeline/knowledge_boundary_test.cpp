@@ -66,7 +66,8 @@ TEST(KnowledgeBoundary, NoConsumerReadsTheEmulatorsTruth) {
         config::record_keys(&read);
         c.parse(root);
         config::record_keys(nullptr);
-        EXPECT_FALSE(read.empty()) << c.name;
+        // A scenario without a PRU has no `pru:` for its parser to read.
+        if (std::string(c.name) != "pru" || root.has("pru")) EXPECT_FALSE(read.empty()) << c.name;
         for (const auto& [key, use] : read)
           for (const char* t : kTruth)
             EXPECT_NE(key.rfind(std::string(t) + ".", 0), 0u)

@@ -77,6 +77,18 @@ TEST(PruCorrector, RecoversSyncErrorAndTxTegWithinSigmaOnACleanWorld) {
     EXPECT_LT(std::abs(e.at(g.gnb_id)), 0.15) << g.gnb_id;
     EXPECT_LT(g.sigma_m, 0.5) << "the filter has converged";
   }
+  // The PRU's own clock (σ 19 ns ≈ 5.7 m, τ 1 s: metres between its 1 Hz
+  // epochs) is removed: the corrections' mean barely moves epoch to epoch.
+  double ss = 0.0;
+  int n = 0;
+  for (std::size_t j = 21; j < r.sets.size(); ++j) {
+    double a = 0.0, b = 0.0;
+    for (const auto& g : r.sets[j].gnbs) a += g.correction_m / 5.0;
+    for (const auto& g : r.sets[j - 1].gnbs) b += g.correction_m / 5.0;
+    ss += (a - b) * (a - b);
+    ++n;
+  }
+  EXPECT_LT(std::sqrt(ss / n), 0.1) << "the PRU's clock leaks into the corrections";
 }
 
 TEST(PruCorrector, FollowsTheDrift) {

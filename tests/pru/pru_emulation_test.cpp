@@ -93,3 +93,19 @@ TEST(PruEmulation, ThePruNeedsTheUesEpochFirst) {
   emu.epoch(0, 0, {0, 0, 1});
   EXPECT_EQ(emu.pru_epoch(0, 0).size(), run.cells.size());
 }
+
+TEST(PruEmulation, ItsFadingIsItsOwnDraw) {
+  // The clean world's first path takes a uniform phase from the per-(epoch,
+  // gNB, receiver) stream: the PRU's must not be the UE's.
+  const auto run = pru::test::world();
+  gnb_emulator::GnbEmulator emu(run.radio, run.cells, run.channel);
+  emu.add_pru(run.pru.id, run.pru.surveyed_position_m);
+  int differ = 0;
+  for (int64_t k = 0; k < 4; ++k) {
+    emu.epoch(k, k * emu.epoch_period_ns(), {0, 0, 1});
+    const double ue = std::arg(emu.last_taps().at(0).a);  // the last gNB's
+    emu.pru_epoch(k, k * emu.epoch_period_ns());
+    differ += std::abs(std::arg(emu.last_taps().at(0).a) - ue) > 1e-9;
+  }
+  EXPECT_EQ(differ, 4);
+}
