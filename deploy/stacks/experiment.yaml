@@ -17,7 +17,7 @@ vars:
   # robot_sim --start-with: the first sample waits until these have said they
   # are ready and robot_sim's writers have matched every reader of ground
   # truth, IMU and odometry they announce (kept with --rate).
-  start_with: gnb_emulator,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
+  start_with: gnb_emulator,pru,ue_receiver,pose_fusion,factor_graph,rem_mapper,evaluator
   lead: "0.2"                 # robot_sim --lead: scenario s the world may run ahead of the slowest
   # pose_fusion / factor_graph / rem_mapper --hold: IMU (epochs) held until
   # the radio input (factor_graph's progress; for factor_graph also
@@ -44,10 +44,14 @@ processes:
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1"]
   # The PRU (docs/radio.md, "The PRU"): measures the PRS gnb_emulator emits
   # under its id and publishes nr5g/pru_corrections (latched) for
-  # ue_receiver. Exits at once, cleanly, when the scenario deploys no PRU;
-  # not in lockstep or start_with for that reason (it consumes, it holds no one).
+  # ue_receiver. Idle (ready, nothing to do) when the scenario deploys no
+  # PRU. In start_with (it hears the first PRU epoch), not in lockstep: it
+  # holds no one; its corrections apply when they arrive.
   - name: pru
-    command: [pru, --scenario, "${scenario}", --profile, "${profile}", --follow, "${follow}"]
+    # No --follow: gnb_emulator's progress can overtake the PRU's PRS samples
+    # (measured: 11 of 26 PRU epochs closed before their samples arrived); a
+    # PRU epoch is complete when its gNBs have reported, or at the next one.
+    command: [pru, --scenario, "${scenario}", --profile, "${profile}"]
   - name: ue_receiver
     command: [ue_receiver, --scenario, "${scenario}", --profile, "${profile}", --follow, "${follow}",
               --wait, "nr5g/ue_fix:2"]

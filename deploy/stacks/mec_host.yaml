@@ -47,7 +47,8 @@ processes:
               --wait, "nr5g/cell_info:1", --wait, "nr5g/prs:1", --wait-timeout, "${wait_timeout}"]
   # The PRU on the MEC host (the farm's building): it hears the PRS
   # gnb_emulator emits under its id and sends nr5g/pru_corrections to the
-  # robot's ue_receiver. Exits at once, cleanly, when the scenario deploys no PRU.
+  # robot's ue_receiver. Idle when the scenario deploys no PRU. The robot's
+  # robot_sim starts with it (robot_host.yaml's start_with).
   - name: pru
     command: [pru, --scenario, "${scenario}", --profile, "${profile}", --wait-timeout, "${wait_timeout}"]
   # rem_mapper reads nr5g/localization from the robot and waits only for the

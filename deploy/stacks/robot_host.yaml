@@ -31,7 +31,7 @@ vars:
   # robot_sim --start-with: the first sample waits until these (on either
   # host) are ready and robot_sim has matched every ground-truth, IMU and
   # odometry reader they announce; drop the MEC processes you do not run.
-  start_with: ue_receiver,pose_fusion,factor_graph,gnb_emulator,rem_mapper,evaluator
+  start_with: ue_receiver,pose_fusion,factor_graph,gnb_emulator,pru,rem_mapper,evaluator
   fix_readers: "2"               # nr5g/ue_fix: pose_fusion, evaluator (MEC)
   localization_readers: "2"      # nr5g/localization: evaluator, rem_mapper (MEC)
   wait_timeout: "120"            # s robot_sim waits for its readers (the MEC may start later)

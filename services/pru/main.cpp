@@ -22,14 +22,20 @@ int main(int argc, char** argv) {
 
   return service.run(argc, argv, [&](const nr5g::Scenario& scenario) {
     const auto run = nr5g::pipeline::parse_run_config(scenario);  // every section, checked once
-    if (!run.pru.enabled) {  // the stacks list pru always: it has nothing to do here
-      spdlog::info("{}: the scenario deploys no PRU (pru.enabled false): nothing to do", scenario.name);
+    nr5g::dds::Participant participant("pru", service.args().dds);
+    nr5g::dds::StatusPublisher status(participant);
+    if (!run.pru.enabled) {
+      // The stacks list pru always (and robot_sim starts with it): here it
+      // has nothing to do but say it is ready and wait for the stop.
+      spdlog::info("{}: the scenario deploys no PRU (pru.enabled false): idle", scenario.name);
+      status.set_state("idle", "no PRU in this scenario");
+      status.ready();
+      while (!nr5g::wait_for_shutdown(std::chrono::milliseconds(500))) {
+      }
       return 0;
     }
     nr5g::log::RateLimiter reject_log;
 
-    nr5g::dds::Participant participant("pru", service.args().dds);
-    nr5g::dds::StatusPublisher status(participant);
     auto corr_w = participant.writer<nr5g::msg::PruCorrections>(nr5g::dds::topic::kPruCorrections);
     if (!service.wait_for_readers(participant)) return nr5g::shutdown_requested() ? 0 : 4;
     status.set_state("running");
