@@ -24,7 +24,8 @@ std::string error_of(const std::string& path, const std::string& profile = "defa
 }  // namespace
 
 TEST(Scenario, EveryShippedScenarioLoadsInBothProfiles) {
-  for (const char* name : {"paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2", "smoke"})
+  for (const char* name : {"paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2", "rma_fr1_pru",
+                           "rma_fr2_pru", "smoke"})
     for (const auto& profile : nr5g::profile_names()) {
       const auto s = nr5g::load_scenario(name, profile);
       EXPECT_EQ(s.name, name);

@@ -25,10 +25,16 @@ std::string error_of(const std::string& path) {
 }  // namespace
 
 TEST(RunConfig, EveryShippedScenarioParsesInBothProfiles) {
-  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2"})
+  for (const char* name : {"smoke", "paper_fr1", "paper_fr2", "field_fr1", "field_fr2", "rma_fr1", "rma_fr2",
+                           "rma_fr1_pru", "rma_fr2_pru"})
     for (const char* profile : {"default", "paper"}) {
       const auto run = load_run_config(name, profile);
       EXPECT_EQ(run.scenario.name, name);
+      // A PRU where the scenario deploys one; its corrections applied only in `default` (TDoA).
+      const bool pru = std::string(name).find("_pru") != std::string::npos;
+      EXPECT_EQ(run.pru.enabled, pru) << name;
+      EXPECT_EQ(run.pru_site().has_value(), pru) << name;
+      EXPECT_EQ(run.rx.pru.enabled, pru && std::string(profile) == "default") << name << " " << profile;
       EXPECT_EQ(run.cells.size(), 5u) << name;
       EXPECT_EQ(run.smoother.coupling == nr5g::factor_graph::Coupling::Loose, std::string(profile) == "paper")
           << name << " " << profile;
