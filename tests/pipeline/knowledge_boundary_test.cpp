@@ -67,7 +67,9 @@ TEST(KnowledgeBoundary, NoConsumerReadsTheEmulatorsTruth) {
         c.parse(root);
         config::record_keys(nullptr);
         // A scenario without a PRU has no `pru:` for its parser to read.
-        if (std::string(c.name) != "pru" || root.has("pru")) EXPECT_FALSE(read.empty()) << c.name;
+        if (std::string(c.name) != "pru" || root.has("pru")) {
+          EXPECT_FALSE(read.empty()) << c.name;
+        }
         for (const auto& [key, use] : read)
           for (const char* t : kTruth)
             EXPECT_NE(key.rfind(std::string(t) + ".", 0), 0u)
