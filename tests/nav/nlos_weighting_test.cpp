@@ -59,7 +59,8 @@ TEST(NlosWeighting, LeavesARangeAloneWhenOffOrUnscored) {
 }
 
 TEST(NlosWeighting, ConfigRefusesUnknownKeysAndNegativeExcess) {
-  EXPECT_THROW(nav::parse_nlos_weighting(config::Node::from_string("{enabled: true, excess_mean: 3}")), config::ConfigError);
+  EXPECT_THROW(nav::parse_nlos_weighting(config::Node::from_string("{enabled: true, excess_mean: 3}")),
+               config::ConfigError);
   EXPECT_THROW(nav::parse_nlos_weighting(config::Node::from_string("{excess_sigma_m: -1}")), config::ConfigError);
   const NlosWeighting w = nav::parse_nlos_weighting(config::Node::from_string("{enabled: true, excess_mean_m: 9}"));
   EXPECT_TRUE(w.enabled);
