@@ -17,7 +17,8 @@ scenario's own; the robot drives the same path more slowly). At the end:
                robot_sim's worst lag behind the wall clock
   health:      nr5g_report's verdict on the run (exit 3: unhealthy)
 
-Writes soak.json and soak.md into --out and prints soak.md. Exits non-zero
+Writes soak.json, soak.md and soak_samples.csv (every /proc sample) into
+--out and prints soak.md. Exits non-zero
 when the stack failed, a stream lost samples, robot_sim fell behind by more
 than 0.5 s or the report found the run unhealthy: a soak that lost data says
 so. Needs a build (./nr5g build). Figures: docs/results/*-soak.md.
@@ -235,11 +236,20 @@ def main():
         problems.append(f"{lost} samples lost")
     if lag >= 0.5:
         problems.append(f"robot_sim fell {lag:.2f} s behind the wall clock")
+    # The stack's own soundness (above) and the estimates' health are told
+    # apart: a world whose estimators diverge is not a resource problem, but
+    # the soak still says so and exits non-zero.
     if rep.returncode != 0:
-        problems.append(f"nr5g_report exit {rep.returncode} (see {out}/report.txt)")
+        problems.append(f"the run's health check failed, nr5g_report exit {rep.returncode} (estimates or coverage: "
+                        f"see {out}/report.txt)")
     if scenario_s is not None and scenario_s < a.minutes * 60 * 0.98:
         problems.append(f"only {scenario_s:.0f} s of scenario time, less than {a.minutes:g} min")
     res["problems"] = problems
+    with open(os.path.join(out, "soak_samples.csv"), "w") as f:
+        f.write("process,wall_s,rss_mib,cpu_s\n")
+        for pname, rows in sorted(sampler.rows.items()):
+            for t, r, c in rows:
+                f.write(f"{pname},{t:.1f},{r:.2f},{c:.2f}\n")
 
     md = [f"# Soak: {soak_name} ({name} at {speed} m/s), profile {a.profile}, 1x real time",
           "", f"wall {wall:.0f} s, scenario {scenario_s or 0:.0f} s, launcher exit {rc}, report exit "
