@@ -47,9 +47,17 @@ int main(int argc, char** argv) {
     };
     // Health changes: logged, and the process state (degraded while
     // coasting or diverged).
+    // A state hovering at a threshold (the horizontal sigma at
+    // diverged_sigma_m before the heading is known) changes every few
+    // epochs: at most one line per 2 s, with the count of those in between
+    // (nr5g/status always carries the current state).
+    nr5g::log::RateLimiter health_log(std::chrono::milliseconds(2000));
     sink.health = [&](EkfHealth from, EkfHealth h, const std::string& why, nr5g::time::Ns t) {
-      spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}", nr5g::nav::to_string(from), nr5g::nav::to_string(h),
-                   nr5g::time::to_sec(t), why.empty() ? "" : ": ", why);
+      uint64_t suppressed = 0;
+      if (health_log.allow(suppressed))
+        spdlog::info("EKF health {} -> {} at t = {:.3f} s{}{}{}", nr5g::nav::to_string(from), nr5g::nav::to_string(h),
+                     nr5g::time::to_sec(t), why.empty() ? "" : ": ", why,
+                     suppressed ? fmt::format(" ({} health changes since the last line not logged)", suppressed) : "");
       if (h == EkfHealth::Coasting || h == EkfHealth::Diverged)
         status.set_state("degraded", why);
       else

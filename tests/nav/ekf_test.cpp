@@ -75,6 +75,10 @@ TEST(EkfModels, GravityJacobianMatchesNumeric) {
   expect_jacobian([](const NavState& x) { return gravity_model(x, {0.1, -0.2, 9.8}, 0.3); });
 }
 
+TEST(EkfModels, ZeroRateJacobianMatchesNumeric) {
+  expect_jacobian([](const NavState& x) { return zero_rate_model(x, {1e-3, -2e-3, 3e-3}, 1e-3); });
+}
+
 struct EkfRun {
   double rmse_2d = 0.0;
   double anees_p = 0.0;  // position NEES per dof
@@ -165,20 +169,21 @@ TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   };
   test::run_synthetic(o, sink);
   ASSERT_TRUE(ekf.heading_initialised());
-  ASSERT_GE(imu.size(), 40u);
-  // A velocity 0.15 s ahead (past the odometry update period), 0.08 m/s off
-  // the motion, so it matters.
+  ASSERT_GE(imu.size(), 70u);
+  // A velocity 0.25 s ahead (past the odometry update period of 0.2 s, so it
+  // is due whenever the last update was), 0.08 m/s off the motion, so it
+  // matters.
   nav::OdomSample odom;
-  odom.stamp_ns = imu[30].stamp_ns;
+  odom.stamp_ns = imu[50].stamp_ns;
   odom.v_B = ekf.nav().R_BtoW.transpose() * ekf.nav().v_BinW + Eigen::Vector3d(0.08, 0.0, 0.0);
   odom.v_sigma_mps = 0.05;
   Ekf early = ekf, in_order = ekf, at_filter_time = ekf;
   early.process_odom(odom);  // before the IMU samples of its time
   EXPECT_EQ(early.nav().v_BinW, ekf.nav().v_BinW) << "applied before the prediction reached its stamp";
-  for (int k = 0; k < 40; ++k) {
+  for (int k = 0; k < 70; ++k) {
     early.process_imu(imu[static_cast<std::size_t>(k)]);
     in_order.process_imu(imu[static_cast<std::size_t>(k)]);
-    if (k == 30) in_order.process_odom(odom);
+    if (k == 50) in_order.process_odom(odom);
   }
   EXPECT_EQ(in_order.counters().accepted_of(Stream::Odom), ekf.counters().accepted_of(Stream::Odom) + 1);
   EXPECT_EQ(early.nav().p_BinW, in_order.nav().p_BinW);
@@ -187,10 +192,10 @@ TEST(Ekf, OdometryAheadOfTheImuIsAppliedAtItsStamp) {
   // Applied on arrival instead (the old behaviour), the same velocity lands
   // 20 ms early and the state differs.
   nav::OdomSample now = odom;
-  now.stamp_ns = imu[26].stamp_ns;
-  for (int k = 0; k < 40; ++k) {
+  now.stamp_ns = imu[46].stamp_ns;
+  for (int k = 0; k < 70; ++k) {
     at_filter_time.process_imu(imu[static_cast<std::size_t>(k)]);
-    if (k == 26) at_filter_time.process_odom(now);
+    if (k == 46) at_filter_time.process_odom(now);
   }
   EXPECT_EQ(at_filter_time.counters().accepted_of(Stream::Odom), in_order.counters().accepted_of(Stream::Odom));
   EXPECT_GT((at_filter_time.nav().p_BinW - in_order.nav().p_BinW).norm(), 1e-6);
@@ -432,6 +437,97 @@ TEST(Ekf, HeadingInitWeighsEachFixByItsVariance) {
     ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading in 30 s";
     EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
   }
+}
+
+// At rest (the wheels say no speed and no turn) the gyro measures its own
+// bias: the z bias, which nothing else observes before the heading is known
+// and which turns the dead-reckoned track the heading fit uses, is learnt.
+// A turn on the spot is not rest.
+TEST(Ekf, ZeroRateAtRestLearnsTheGyroZBias) {
+  for (const double turn : {0.0, 0.03}) {
+    Ekf ekf(EkfConfig{});
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    const double b_z = 1.5e-3, sw = 2e-4 * std::sqrt(200.0);
+    for (int k = 0; k <= 2000; ++k) {  // 10 s at 200 Hz
+      const time::Ns t = time::from_sec(k * 0.005);
+      nav::ImuSample imu;
+      imu.stamp_ns = t;
+      imu.f_B = Eigen::Vector3d(0.0, 0.0, 9.80665) + 0.01 * Eigen::Vector3d(n01(rng), n01(rng), n01(rng));
+      imu.w_B = Eigen::Vector3d(sw * n01(rng), sw * n01(rng), turn + b_z + sw * n01(rng));
+      ekf.process_imu(imu);
+      if (k % 4 == 0) {
+        nav::OdomSample o;
+        o.stamp_ns = t;
+        o.v_B = Eigen::Vector3d(0.01 * n01(rng), 0.0, 0.0);
+        o.w_B = Eigen::Vector3d(0.0, 0.0, turn + 0.005 * n01(rng));
+        o.v_sigma_mps = 0.05;
+        o.w_sigma_radps = 0.02;
+        ekf.process_odom(o);
+      }
+      if (k == 20) ekf.process_fix(test::noisy_fix(t, Eigen::Vector3d(0.0, 0.0, 1.0), rng, n01));
+    }
+    const double sig = std::sqrt(ekf.covariance()(kBg + 2, kBg + 2));
+    const double err = ekf.nav().b_g.z() - b_z;
+    std::printf("  turn %.2f rad/s: b_g,z error %.2e rad/s, sigma %.2e\n", turn, err, sig);
+    if (turn == 0.0) {
+      EXPECT_LT(sig, 2e-4) << "the prior's 2e-3 rad/s: nothing learnt at rest";
+      EXPECT_LT(std::fabs(err), 3.0 * sig);
+    } else {
+      EXPECT_GT(sig, 1.5e-3) << "a turn on the spot taken as rest";
+      EXPECT_LT(std::fabs(ekf.nav().b_g.z()), 1e-3) << "the bias pulled toward the turn rate";
+    }
+  }
+}
+
+// Fixes of 3 m: a straight segment of the track is too short for a heading
+// of 0.06 rad; the dead-reckoned track (odometry along the gyro heading) keeps
+// every fix through the turns. The heading must come, and be consistent.
+TEST(Ekf, HeadingInitUsesTheWholeTurningTrack) {
+  const int runs = 8;
+  const double sf = 3.0;
+  double sum = 0.0, latest = 0.0;
+  for (int k = 0; k < runs; ++k) {
+    Ekf ekf(EkfConfig{});
+    test::SynthOptions o;
+    o.seed = 700 + static_cast<uint64_t>(k);
+    o.duration_s = 120.0;
+    std::mt19937_64 rng(o.seed + 99);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    sim::TruthSample truth;
+    double nees = -1.0, t_init = -1.0;
+    test::SynthSink sink;
+    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+    sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
+    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
+    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+      PositionFix f;
+      f.stamp_ns = e.stamp_ns;
+      f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
+      f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
+      ekf.process_fix(f);
+      if (nees < 0.0 && ekf.heading_initialised()) {
+        const double d0 = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
+        const double d = std::atan2(std::sin(d0), std::cos(d0));
+        nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
+        t_init = time::to_sec(e.stamp_ns);
+      }
+    };
+    test::run_synthetic(o, sink);
+    std::printf("  seed %d: heading at %.1f s, NEES %.2f\n", static_cast<int>(o.seed), t_init, nees);
+    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading in 120 s";
+    EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
+    sum += nees;
+    latest = std::max(latest, t_init);
+  }
+  // Measured: every seed at 15.7-16.9 s (the robot leaves at 5 s), ANEES
+  // 0.98; the straight-segment fit it replaced took 38.4-44.0 s, ANEES 0.19.
+  const double anees = sum / runs;
+  const auto [lo, hi] = anees_band_95(runs);
+  std::printf("heading ANEES at init %.2f, 95%% band [%.2f, %.2f], latest init %.1f s\n", anees, lo, hi, latest);
+  EXPECT_LT(latest, 22.0);
+  EXPECT_GT(anees, lo);
+  EXPECT_LT(anees, hi);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 
 #include "nr5g/nav/chi2.hpp"
 #include "nr5g/nav/measurement_models.hpp"
@@ -14,6 +15,9 @@ namespace nr5g::nav {
 namespace {
 
 constexpr std::size_t kMaxPendingOdom = 50;  // 1 s of 50 Hz odometry
+/// The heading fit's longest track (s): a bound on its memory and cost with
+/// a well-known gyro bias (its own drift bound is usually shorter).
+constexpr double kMaxHeadingTrackS = 120.0;
 
 /// The fix point's offset from B, in W.
 Eigen::Vector3d lever_W(const PositionFix& fix, const Eigen::Matrix3d& R_BtoW, const Eigen::Vector3d& p_AinB) {
@@ -75,20 +79,49 @@ void Ekf::process_imu(const nav::ImuSample& imu) {
     propagate(x_, &P_, last_imu_.f_B, last_imu_.w_B, imu.f_B, imu.w_B, time::to_sec(imu.stamp_ns - stamp_ns_),
               cfg_.imu);
   }
-  // relative heading for the heading initialisation's straight-track test
+  // relative heading: the dead-reckoned track of the heading initialisation
   gyro_heading_rad_ += (0.5 * (last_imu_.w_B + imu.w_B) - x_.b_g).z() * dt;
   last_imu_ = imu;
   stamp_ns_ = imu.stamp_ns;
   apply_pending_odom();
 
+  // The wheels say still (no speed, no turn): the gyro then measures its own
+  // bias. Its samples are averaged until the next at-rest update.
+  const bool wheels_still =
+      std::fabs(odom_vx_) < cfg_.gravity_max_speed_mps && std::fabs(odom_wz_) < cfg_.zero_rate_max_odom_rate_radps;
+  if (wheels_still && (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps) {
+    rest_w_sum_ += imu.w_B * dt;
+    rest_w_time_s_ += dt;
+  } else {
+    rest_w_sum_.setZero();
+    rest_w_time_s_ = 0.0;
+  }
   if (cfg_.use_gravity &&
       (last_gravity_ns_ < 0 || time::to_sec(imu.stamp_ns - last_gravity_ns_) >= cfg_.gravity_period_s)) {
     last_gravity_ns_ = imu.stamp_ns;
     const Eigen::Vector3d f = imu.f_B - x_.b_a;
     if (std::fabs(f.norm() - gravity_W().norm()) < cfg_.gravity_max_deviation_mps2 &&
         (imu.w_B - x_.b_g).norm() < cfg_.gravity_max_rate_radps && std::fabs(odom_vx_) < cfg_.gravity_max_speed_mps) {
-      const Linearized L = gravity_model(x_, imu.f_B, cfg_.gravity_sigma_mps2);
-      update(L.r, L.H, L.R, Stream::Gravity);
+      const Linearized G = gravity_model(x_, imu.f_B, cfg_.gravity_sigma_mps2);
+      if (cfg_.use_zero_rate && wheels_still && rest_w_time_s_ >= 0.5 * cfg_.gravity_period_s) {
+        // At rest: gravity and the zero angular rate in one update (one at-rest
+        // update, counted as gravity). The rate is the gyro's mean over the
+        // still time T: white noise density^2 / T.
+        const Linearized Z = zero_rate_model(x_, rest_w_sum_ / rest_w_time_s_,
+                                             cfg_.imu.gyroscope_noise_density / std::sqrt(rest_w_time_s_));
+        Eigen::VectorXd r(6);
+        r << G.r, Z.r;
+        Eigen::MatrixXd H(6, 15);
+        H << G.H, Z.H;
+        Eigen::MatrixXd R = Eigen::MatrixXd::Zero(6, 6);
+        R.topLeftCorner(3, 3) = G.R;
+        R.bottomRightCorner(3, 3) = Z.R;
+        update(r, H, R, Stream::Gravity);
+        rest_w_sum_.setZero();
+        rest_w_time_s_ = 0.0;
+      } else {
+        update(G.r, G.H, G.R, Stream::Gravity);
+      }
     } else {
       counters_.count(Stream::Gravity, Reason::Dynamic);
     }
@@ -226,7 +259,7 @@ std::string Ekf::health_reason() const {
   char buf[160];
   switch (health()) {
     case EkfHealth::Initialising:
-      return initialised_ ? "heading not yet initialised (waiting for straight motion)" : "no fix yet";
+      return initialised_ ? "heading not yet initialised (waiting for the track to pin it)" : "no fix yet";
     case EkfHealth::Ok:
       return "";
     case EkfHealth::Coasting:
@@ -245,89 +278,89 @@ std::string Ekf::health_reason() const {
 }
 
 void Ekf::try_heading_init(const PositionFix& fix) {
-  // Heading from the direction of travel: while the wheels say "moving
-  // forward", collect base positions; the least-squares velocity direction of
-  // that track is the heading, taken once its own sigma is below
+  // Heading from the dead-reckoned track: the wheels' distance along the
+  // gyro heading gives the track's shape, dr_k, up to the start point p0 and
+  // the unknown yaw theta of the gyro heading's origin; the fixes give
+  // p_k = p0 + R(theta) dr_k + noise. Linear in (p0, a, b) with
+  // R = [a -b; b a]: weighted least squares, the heading now is
+  // gyro heading + atan2(b, a), taken once its sigma is below
   // heading_init_max_sigma_rad (docs/estimation.md, "Heading initialisation").
-  if (odom_vx_ < cfg_.heading_min_speed_mps) {
-    heading_track_.clear();
-    return;
-  }
-  const Eigen::Vector3d p_B = fix.p_inW - lever_W(fix, x_.R_BtoW, cfg_.p_AinB);
+  // A straight track is the special case; a turning one keeps every fix.
   const double max_sig = cfg_.heading_init_max_sigma_rad;
-  heading_track_.push_back({time::to_sec(fix.stamp_ns), p_B.head<2>(), odom_distance_m_,
-                            0.5 * fix.cov.topLeftCorner<2, 2>().trace(), gyro_heading_rad_});
-  // A straight-line fit needs a straight track: keep only the fixes since the
-  // (gyro) heading turned by less than heading_init_max_sigma_rad.
-  while (std::fabs(heading_track_.back().psi - heading_track_.front().psi) > max_sig) heading_track_.pop_front();
-  if (heading_track_.size() < 4) return;
-  // Weighted least squares, each fix by its reported variance: the track of a
-  // receiver whose fixes range from decimetres (LoS) to tens of metres (NLoS
-  // ranges de-weighted, nav/nlos_weighting.hpp) is set by its good fixes.
-  // With equal variances this is the plain fit.
-  const double n = static_cast<double>(heading_track_.size());
-  double sw = 0.0, tm = 0.0, sm = 0.0;
-  Eigen::Vector2d pm = Eigen::Vector2d::Zero();
+  const double t_now = time::to_sec(fix.stamp_ns);
+  // The track's span is bounded by the gyro's z bias: its uncertainty turns
+  // the dead-reckoned shape by sigma_bg * T over a span T; keep that below a
+  // third of the target, and at most kMaxHeadingTrackS.
+  const double sig_bgz = std::sqrt(std::max(P_(kBg + 2, kBg + 2), 1e-16));
+  const double span = std::min(kMaxHeadingTrackS, max_sig / (3.0 * sig_bgz));
+  while (!heading_track_.empty() && t_now - heading_track_.front().t > span) heading_track_.pop_front();
+  if (std::fabs(odom_vx_) < cfg_.heading_min_speed_mps) return;  // fixes at rest add no shape
+  // The point the fix is of, dead-reckoned: the base's track, plus the lever
+  // arm turned by the gyro heading for an antenna fix (the same unknown yaw
+  // turns both; a level robot).
+  Eigen::Vector2d d = dr_xy_;
+  if (fix.point == FixPoint::Antenna) d += Eigen::Rotation2Dd(gyro_heading_rad_) * cfg_.p_AinB.head<2>();
+  heading_track_.push_back({t_now, fix.p_inW.head<2>(), d, 0.5 * fix.cov.topLeftCorner<2, 2>().trace()});
+  if (heading_track_.size() < 6) return;
+  // Each fix weighted by its reported variance: a receiver whose fixes range
+  // from decimetres (LoS) to tens of metres (NLoS ranges de-weighted,
+  // nav/nlos_weighting.hpp) has its track set by its good fixes.
+  using Mat4 = Eigen::Matrix4d;
+  using Vec4 = Eigen::Vector4d;
+  Mat4 N = Mat4::Zero();
+  Vec4 y = Vec4::Zero();
+  const auto design = [](const Eigen::Vector2d& dr) {
+    Eigen::Matrix<double, 2, 4> A;
+    A << 1.0, 0.0, dr.x(), -dr.y(), 0.0, 1.0, dr.y(), dr.x();
+    return A;
+  };
+  double sw = 0.0;
   for (const auto& q : heading_track_) {
     const double w = 1.0 / q.var;
+    const Eigen::Matrix<double, 2, 4> A = design(q.dr);
+    N += w * A.transpose() * A;
+    y += w * A.transpose() * q.xy;
     sw += w;
-    tm += w * q.t;
-    sm += w * q.s;
-    pm += w * q.xy;
   }
   if (!(sw > 0.0) || !std::isfinite(sw)) return;
-  tm /= sw;
-  sm /= sw;
-  pm /= sw;
-  double stt = 0.0, sts = 0.0;
-  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-  for (const auto& q : heading_track_) {
-    const double w = 1.0 / q.var;
-    stt += w * (q.t - tm) * (q.t - tm);
-    sts += w * (q.t - tm) * (q.s - sm);
-    stp += w * (q.t - tm) * (q.xy - pm);
-  }
-  if (stt <= 0.0) return;
-  const Eigen::Vector2d vel = stp / stt;
-  const double yaw = std::atan2(vel.y(), vel.x());
-  // The heading error is the cross-track error of the fitted velocity over
-  // the along-track slope. That slope comes from the wheels (the same fit of
-  // the odometry distance), not from the fixes' fitted speed, which the noise
-  // inflates.
-  const double along = std::max(sts / stt, 0.05);
+  const Eigen::LDLT<Mat4> ldlt(N);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.rcond() < 1e-12) return;
+  const Vec4 u = ldlt.solve(y);
+  const Eigen::Vector2d ab = u.tail<2>();
+  const double scale = ab.norm();
+  // |(a, b)| is the wheels' scale as the fixes see it: far from 1 the track
+  // is not what the fixes followed (held fixes, slip, a wrong association).
+  if (!std::isfinite(scale) || scale < 0.5 || scale > 2.0) return;
+  const double theta = std::atan2(ab.y(), ab.x());
   // Noise level: the reported one, or the fit residuals' when larger (a
   // covariance that claims too little: the whitened residuals' chi^2 per
   // degree of freedom scales it). Residuals correlated in time (a fix held
-  // over several epochs, a filtered input) carry fewer independent samples:
-  // AR(1) effective sample size, factor (1 - rho) / (1 + rho).
-  double ss = 0.0, s1 = 0.0;
+  // over several epochs, a filtered input, an NLoS bias that persists) carry
+  // fewer independent samples: AR(1) effective sample size, (1 - rho) / (1 + rho).
+  const double n = static_cast<double>(heading_track_.size());
+  double ss = 0.0, s1 = 0.0, t_mean = 0.0;
   Eigen::Vector2d r_prev = Eigen::Vector2d::Zero();
   bool first = true;
   for (const auto& q : heading_track_) {
-    const Eigen::Vector2d r = (q.xy - pm - vel * (q.t - tm)) / std::sqrt(q.var);  // whitened
+    const Eigen::Vector2d r = (q.xy - design(q.dr) * u) / std::sqrt(q.var);  // whitened
     ss += r.squaredNorm();
     if (!first) s1 += r.dot(r_prev);
     r_prev = r;
     first = false;
+    t_mean += q.t / (q.var * sw);
   }
-  const double scale = std::max(1.0, ss / (2.0 * (n - 2.0)));
+  const double chi2_scale = std::max(1.0, ss / (2.0 * n - 4.0));
   const double rho = ss > 0.0 ? std::clamp(s1 / ss, 0.0, 0.99) : 0.0;
   const double n_eff_factor = (1.0 - rho) / (1.0 + rho);
-  // And the fitted speed must agree with the wheels: its along-track error,
-  // beyond the odometry's own sigma, is one direct sample of the velocity
-  // error (a fix that is held, or lags, while the robot moves shows up here
-  // and not in the residuals).
-  const double dv = vel.norm() - along;
-  const double sig_vel =
-      std::max(std::sqrt(scale / (stt * n_eff_factor)), std::sqrt(std::max(0.0, dv * dv - odom_sigma_ * odom_sigma_)));
-  const double sig_noise = sig_vel / along;
-  // The regression gives about the mean heading of the track; the heading
-  // now differs from it by what the gyro turned since.
-  double psi_mean = 0.0;
-  for (const auto& q : heading_track_) psi_mean += q.psi / (q.var * sw);
-  const double turn = std::fabs(heading_track_.back().psi - psi_mean);
-  const double s_fit = std::sqrt(sig_noise * sig_noise + turn * turn);
+  const Mat4 C = ldlt.solve(Mat4::Identity()) * (chi2_scale / n_eff_factor);
+  const Eigen::Vector2d perp(-ab.y() / scale, ab.x() / scale);
+  const double sig_noise = std::sqrt(std::max(0.0, perp.dot(C.bottomRightCorner<2, 2>() * perp))) / scale;
+  // theta is about the gyro heading's offset at the track's (weighted) mean
+  // time; the heading now carries the gyro z bias's drift since then.
+  const double drift = sig_bgz * (t_now - t_mean);
+  const double s_fit = std::sqrt(sig_noise * sig_noise + drift * drift);
   if (s_fit > max_sig) return;
+  const double yaw = gyro_heading_rad_ + theta;
   const double s_y = std::max(cfg_.heading_min_sigma_rad, s_fit);
   const Eigen::Vector2d rp = so3::roll_pitch_of(x_.R_BtoW);
   x_.R_BtoW = so3::from_rpy(rp.x(), rp.y(), yaw);
@@ -451,9 +484,11 @@ void Ekf::apply_pending_odom() {
 
 void Ekf::apply_odom(const nav::OdomSample& odom) {
   if (last_odom_apply_ns_ >= 0 && odom.stamp_ns > last_odom_apply_ns_)
-    odom_distance_m_ += 0.5 * (odom_vx_ + odom.v_B.x()) * time::to_sec(odom.stamp_ns - last_odom_apply_ns_);
+    dr_xy_ += 0.5 * (odom_vx_ + odom.v_B.x()) * time::to_sec(odom.stamp_ns - last_odom_apply_ns_) *
+              Eigen::Vector2d(std::cos(gyro_heading_rad_), std::sin(gyro_heading_rad_));
   last_odom_apply_ns_ = odom.stamp_ns;
   odom_vx_ = odom.v_B.x();
+  odom_wz_ = odom.w_B.z();
   odom_sigma_ = odom.v_sigma_mps * cfg_.odom_sigma_scale;
   if (!initialised_ || !cfg_.use_odometry) {
     counters_.count(Stream::Odom, Reason::NotInitialised);

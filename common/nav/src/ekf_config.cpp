@@ -31,6 +31,9 @@ EkfConfig parse_ekf_config(const config::Node& root) {
   c.gravity_max_rate_radps = s.number("gravity_max_rate_radps", 1e-3, 10.0, c.gravity_max_rate_radps, "rad/s");
   c.gravity_period_s = s.number("gravity_period_s", 0.0, 10.0, c.gravity_period_s, "s");
   c.gravity_max_speed_mps = s.number("gravity_max_speed_mps", 0.0, 100.0, c.gravity_max_speed_mps, "m/s");
+  c.use_zero_rate = s.flag("use_zero_rate", c.use_zero_rate);
+  c.zero_rate_max_odom_rate_radps =
+      s.number("zero_rate_max_odom_rate_radps", 0.0, 10.0, c.zero_rate_max_odom_rate_radps, "rad/s");
   c.level_samples = static_cast<int>(s.integer("level_samples", 1, 100000, c.level_samples));
   c.heading_init_max_sigma_rad = s.number("heading_init_max_sigma_rad", 1e-3, 3.0, c.heading_init_max_sigma_rad, "rad");
   c.heading_min_speed_mps = s.number("heading_min_speed_mps", 0.01, 10.0, c.heading_min_speed_mps, "m/s");

@@ -51,4 +51,13 @@ Linearized gravity_model(const NavState& x, const Eigen::Vector3d& f_B, double s
   return out;
 }
 
+Linearized zero_rate_model(const NavState& x, const Eigen::Vector3d& w_B, double sigma_radps) {
+  Linearized out;
+  out.r = w_B - x.b_g;
+  out.H = Eigen::MatrixXd::Zero(3, 15);
+  out.H.block<3, 3>(0, kBg).setIdentity();
+  out.R = Eigen::Matrix3d::Identity() * sigma_radps * sigma_radps;
+  return out;
+}
+
 }  // namespace nr5g::nav

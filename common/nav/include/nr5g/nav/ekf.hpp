@@ -113,21 +113,25 @@ class Ekf {
   };
   std::deque<Rejected> rejected_;  ///< the current run of consecutive gated fixes
   double odom_vx_ = 0.0;
+  double odom_wz_ = 0.0;
+  /// Gyro integral and time while the wheels say still (the zero-rate update).
+  Eigen::Vector3d rest_w_sum_ = Eigen::Vector3d::Zero();
+  double rest_w_time_s_ = 0.0;
   double odom_sigma_ = 0.05;
   /// Odometry stamped after the filter's time (it arrived before the IMU
   /// samples of its time): applied when the prediction reaches its stamp.
   std::deque<nav::OdomSample> pending_odom_;
-  /// Wheel-odometry distance (integral of v_x), for the heading fit.
-  double odom_distance_m_ = 0.0;
+  /// Dead-reckoned base track (integral of v_x along the gyro heading), for
+  /// the heading fit: the true track is p0 + R(theta) * dr in W.
+  Eigen::Vector2d dr_xy_ = Eigen::Vector2d::Zero();
   time::Ns last_odom_apply_ns_ = -1;
   /// Integral of the bias-corrected body z rate (relative heading).
   double gyro_heading_rad_ = 0.0;
   struct Pt {
     double t;
     Eigen::Vector2d xy;
-    double s;    ///< odometry distance at the fix
-    double var;  ///< reported variance per horizontal axis
-    double psi;  ///< gyro-integrated heading at the fix
+    Eigen::Vector2d dr;  ///< dead-reckoned position of the fix's point
+    double var;          ///< reported variance per horizontal axis
   };
   std::deque<Pt> heading_track_;
   double gate_thresh_[7] = {};

@@ -55,6 +55,13 @@ struct EkfConfig {
   /// acceleration hardly changes |f| but tilts it, and it is correlated over
   /// seconds, so using it while moving makes roll/pitch overconfident.
   double gravity_max_speed_mps = 0.05;
+  /// With the gravity update, at rest, the zero angular rate: the gyro's mean
+  /// over the still time measures its bias (the z bias sets the heading's
+  /// drift, which nothing else observes before the heading is known). At rest
+  /// means the wheels' speed below gravity_max_speed_mps and their yaw rate
+  /// below zero_rate_max_odom_rate_radps (a turn on the spot is not rest).
+  bool use_zero_rate = true;
+  double zero_rate_max_odom_rate_radps = 0.02;
   // Initialisation
   int level_samples = 20;  ///< IMU samples averaged for the initial roll/pitch
   /// yaw from the motion once that fit's sigma (noise from the reported

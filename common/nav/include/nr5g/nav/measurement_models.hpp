@@ -35,4 +35,8 @@ Linearized body_velocity_model(const NavState& x, const Eigen::Vector3d& v_B, do
 /// Observes roll and pitch (and the horizontal accelerometer bias), not yaw.
 Linearized gravity_model(const NavState& x, const Eigen::Vector3d& f_B, double sigma_mps2);
 
+/// Zero angular rate at rest: the gyro's mean rate w_B measures b_g
+/// (r = w_B - b_g, H = I on b_g), sigma per axis.
+Linearized zero_rate_model(const NavState& x, const Eigen::Vector3d& w_B, double sigma_radps);
+
 }  // namespace nr5g::nav
