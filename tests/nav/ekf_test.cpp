@@ -340,6 +340,52 @@ TEST(Chi2, QuantilesMatchTables) {
   EXPECT_NEAR(band.hi, 28.845 / 16, 1e-4);
 }
 
+// One synthetic run for the heading initialisation: the fixes are the truth
+// antenna plus N(0, sigma_k^2) per horizontal axis, sigma_k = sigma_of(k) for
+// the k-th fix, with that covariance reported. Returns the heading's NEES and
+// time at its initialisation (-1 if none) and its error at the end.
+struct HeadingRun {
+  double nees = -1.0;
+  double t_init_s = -1.0;
+  double err_end_rad = 0.0;
+};
+
+HeadingRun run_heading_init(uint64_t seed, double duration_s, const std::function<double(int)>& sigma_of) {
+  Ekf ekf(EkfConfig{});
+  test::SynthOptions o;
+  o.seed = seed;
+  o.duration_s = duration_s;
+  std::mt19937_64 rng(o.seed + 99);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  sim::TruthSample truth;
+  HeadingRun out;
+  int i = 0;
+  auto yaw_err = [&] {
+    const double d = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
+    return std::atan2(std::sin(d), std::cos(d));
+  };
+  test::SynthSink sink;
+  sink.truth = [&](const sim::TruthSample& t) { truth = t; };
+  sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
+  sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
+  sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
+    const double sf = sigma_of(i++);
+    PositionFix f;
+    f.stamp_ns = e.stamp_ns;
+    f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
+    f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
+    ekf.process_fix(f);
+    if (out.nees < 0.0 && ekf.heading_initialised()) {
+      const double d = yaw_err();
+      out.nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
+      out.t_init_s = time::to_sec(e.stamp_ns);
+    }
+    if (truth.stamp_ns == e.stamp_ns) out.err_end_rad = yaw_err();
+  };
+  test::run_synthetic(o, sink);
+  return out;
+}
+
 // Heading initialisation on noisy fixes (0.9 m white noise per axis, about the
 // `paper` profile's fr1 fixes, honest covariance), over seeds: the heading
 // error at initialisation must match the sigma the filter claims for it
@@ -352,44 +398,16 @@ TEST(Chi2, QuantilesMatchTables) {
 TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
   constexpr double kDeg = 0.017453292519943295;
   const int runs = 16;
-  const double sf = 0.9;
   double sum = 0.0;
   for (int k = 0; k < runs; ++k) {
-    Ekf ekf(EkfConfig{});
-    test::SynthOptions o;
-    o.seed = 300 + static_cast<uint64_t>(k);
-    o.duration_s = 30.0;
-    std::mt19937_64 rng(o.seed + 99);
-    std::normal_distribution<double> n01(0.0, 1.0);
-    sim::TruthSample truth;
-    double nees = -1.0, err_end = 0.0;
-    auto yaw_err = [&] {
-      const double d = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
-      return std::atan2(std::sin(d), std::cos(d));
-    };
-    test::SynthSink sink;
-    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-    sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
-    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
-    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
-      PositionFix f;
-      f.stamp_ns = e.stamp_ns;
-      f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
-      f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
-      ekf.process_fix(f);
-      if (nees < 0.0 && ekf.heading_initialised()) {
-        const double d = yaw_err();
-        nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
-      }
-      if (truth.stamp_ns == e.stamp_ns) err_end = yaw_err();
-    };
-    test::run_synthetic(o, sink);
-    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading";
-    std::printf("  seed %d: heading NEES at init %.2f, error at the end %.2f deg\n", static_cast<int>(o.seed), nees,
-                err_end / kDeg);
-    EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
-    EXPECT_LT(std::fabs(err_end), 5.0 * kDeg) << "seed " << o.seed;
-    sum += nees;
+    const uint64_t seed = 300 + static_cast<uint64_t>(k);
+    const HeadingRun r = run_heading_init(seed, 30.0, [](int) { return 0.9; });
+    ASSERT_GE(r.nees, 0.0) << "seed " << seed << ": no heading";
+    std::printf("  seed %d: heading NEES at init %.2f, error at the end %.2f deg\n", static_cast<int>(seed), r.nees,
+                r.err_end_rad / kDeg);
+    EXPECT_LT(r.nees, 16.0) << "seed " << seed << ": more than 4 sigma off at init";
+    EXPECT_LT(std::fabs(r.err_end_rad), 5.0 * kDeg) << "seed " << seed;
+    sum += r.nees;
   }
   const double anees = sum / runs;
   const auto [lo, hi] = anees_band_95(runs);
@@ -407,35 +425,10 @@ TEST(Ekf, HeadingInitOnNoisyFixesIsConsistentOverSeeds) {
 TEST(Ekf, HeadingInitWeighsEachFixByItsVariance) {
   const int runs = 8;
   for (int k = 0; k < runs; ++k) {
-    Ekf ekf(EkfConfig{});
-    test::SynthOptions o;
-    o.seed = 500 + static_cast<uint64_t>(k);
-    o.duration_s = 30.0;
-    std::mt19937_64 rng(o.seed + 99);
-    std::normal_distribution<double> n01(0.0, 1.0);
-    sim::TruthSample truth;
-    double nees = -1.0;
-    int i = 0;
-    test::SynthSink sink;
-    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-    sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
-    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
-    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
-      const double sf = (i++ % 2 == 0) ? 0.5 : 8.0;
-      PositionFix f;
-      f.stamp_ns = e.stamp_ns;
-      f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
-      f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
-      ekf.process_fix(f);
-      if (nees < 0.0 && ekf.heading_initialised()) {
-        const double d0 = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
-        const double d = std::atan2(std::sin(d0), std::cos(d0));
-        nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
-      }
-    };
-    test::run_synthetic(o, sink);
-    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading in 30 s";
-    EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
+    const uint64_t seed = 500 + static_cast<uint64_t>(k);
+    const HeadingRun r = run_heading_init(seed, 30.0, [](int i) { return i % 2 == 0 ? 0.5 : 8.0; });
+    ASSERT_GE(r.nees, 0.0) << "seed " << seed << ": no heading in 30 s";
+    EXPECT_LT(r.nees, 16.0) << "seed " << seed << ": more than 4 sigma off at init";
   }
 }
 
@@ -485,40 +478,15 @@ TEST(Ekf, ZeroRateAtRestLearnsTheGyroZBias) {
 // every fix through the turns. The heading must come, and be consistent.
 TEST(Ekf, HeadingInitUsesTheWholeTurningTrack) {
   const int runs = 8;
-  const double sf = 3.0;
   double sum = 0.0, latest = 0.0;
   for (int k = 0; k < runs; ++k) {
-    Ekf ekf(EkfConfig{});
-    test::SynthOptions o;
-    o.seed = 700 + static_cast<uint64_t>(k);
-    o.duration_s = 120.0;
-    std::mt19937_64 rng(o.seed + 99);
-    std::normal_distribution<double> n01(0.0, 1.0);
-    sim::TruthSample truth;
-    double nees = -1.0, t_init = -1.0;
-    test::SynthSink sink;
-    sink.truth = [&](const sim::TruthSample& t) { truth = t; };
-    sink.imu = [&](const nav::ImuSample& s) { ekf.process_imu(s); };
-    sink.odom = [&](const nav::OdomSample& s) { ekf.process_odom(s); };
-    sink.ranges = [&](const RangeEpoch& e, const Eigen::Vector3d& pA) {
-      PositionFix f;
-      f.stamp_ns = e.stamp_ns;
-      f.p_inW = pA + Eigen::Vector3d(sf * n01(rng), sf * n01(rng), 0.5 * n01(rng));
-      f.cov = Eigen::Vector3d(sf * sf, sf * sf, 0.25).asDiagonal();
-      ekf.process_fix(f);
-      if (nees < 0.0 && ekf.heading_initialised()) {
-        const double d0 = so3::yaw_of(ekf.nav().R_BtoW) - so3::yaw_of(truth.q_BtoW.toRotationMatrix());
-        const double d = std::atan2(std::sin(d0), std::cos(d0));
-        nees = d * d / ekf.covariance()(kTh + 2, kTh + 2);
-        t_init = time::to_sec(e.stamp_ns);
-      }
-    };
-    test::run_synthetic(o, sink);
-    std::printf("  seed %d: heading at %.1f s, NEES %.2f\n", static_cast<int>(o.seed), t_init, nees);
-    ASSERT_GE(nees, 0.0) << "seed " << o.seed << ": no heading in 120 s";
-    EXPECT_LT(nees, 16.0) << "seed " << o.seed << ": more than 4 sigma off at init";
-    sum += nees;
-    latest = std::max(latest, t_init);
+    const uint64_t seed = 700 + static_cast<uint64_t>(k);
+    const HeadingRun r = run_heading_init(seed, 120.0, [](int) { return 3.0; });
+    std::printf("  seed %d: heading at %.1f s, NEES %.2f\n", static_cast<int>(seed), r.t_init_s, r.nees);
+    ASSERT_GE(r.nees, 0.0) << "seed " << seed << ": no heading in 120 s";
+    EXPECT_LT(r.nees, 16.0) << "seed " << seed << ": more than 4 sigma off at init";
+    sum += r.nees;
+    latest = std::max(latest, r.t_init_s);
   }
   // Measured: every seed at 15.7-16.9 s (the robot leaves at 5 s), ANEES
   // 0.98; the straight-segment fit it replaced took 38.4-44.0 s, ANEES 0.19.
