@@ -118,7 +118,7 @@ PoseWithCov FixedLagSmoother::latest() const {
   return output_.pose();
 }
 
-std::vector<KeyframeState> FixedLagSmoother::history() const { return history_.with(window_->states()); }
+std::vector<SmoothedPose> FixedLagSmoother::history() const { return history_.with(window_->states()); }
 
 bool FixedLagSmoother::write_tum(const std::string& path) const { return history_.write_tum(path, window_->states()); }
 

@@ -60,8 +60,8 @@ class FixedLagSmoother {
   /// The newest keyframe propagated to the last IMU stamp, with covariance.
   PoseWithCov latest() const;
   bool initialised() const { return initialised_; }
-  /// All keyframes: marginalised (final) ones, then the window's current estimates.
-  std::vector<KeyframeState> history() const;
+  /// Every keyframe's pose: marginalised (final) ones, then the window's current estimates.
+  std::vector<SmoothedPose> history() const;
   /// Writes history() as TUM lines "t x y z qx qy qz qw" (t in seconds).
   bool write_tum(const std::string& path) const;
   const Counters& counters() const { return gate_.counters(); }
