@@ -13,6 +13,7 @@
 #include "nr5g/dds/service.hpp"
 #include "nr5g/dds/status.hpp"
 #include "nr5g/nav/validate.hpp"
+#include "nr5g/nav_msg/admit.hpp"
 #include "nr5g/nav_msg/convert.hpp"
 #include "nr5g/nav_msg/reasons.hpp"
 #include "nr5g/pipeline/run_config.hpp"
@@ -96,25 +97,15 @@ int main(int argc, char** argv) {
     if (hold.enabled()) progress_r = nr5g::dds::hold_for(participant, "ue_receiver", hold, release);
     auto odom_r = participant.batch_reader<nr5g::msg::WheelOdomBatch>(
         nr5g::dds::topic::kWheelOdom, [&](const nr5g::msg::WheelOdom& m, const nr5g::dds::ReceiveInfo& info) {
-          if (m.robot_id() != scenario.robot_id) return;
-          if (const auto why = nr5g::nav::invalid(nr5g::nav_msg::from_msg(m))) {
-            info.reject(nr5g::nav::to_string(*why));
-            return;
-          }
-          if (!guard.admit(odom_s, m.header().stamp_ns(), info.counters)) return;
-          hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
+          if (nr5g::nav_msg::admit_motion(guard, odom_s, scenario.robot_id, m, info))
+            hold.push(m.header().stamp_ns(), m, 1);  // after IMU of the same stamp
         });
     auto imu_r = participant.batch_reader<nr5g::msg::ImuBatch>(
         nr5g::dds::topic::kImu,
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& info) {
-          if (m.robot_id() != scenario.robot_id) return;
           // A sample the filter cannot take does not take a stamp either.
-          if (const auto why = nr5g::nav::invalid(nr5g::nav_msg::from_msg(m))) {
-            info.reject(nr5g::nav::to_string(*why));
-            return;
-          }
-          if (!guard.admit(imu_s, m.header().stamp_ns(), info.counters)) return;
-          hold.push(m.header().stamp_ns(), m);
+          if (nr5g::nav_msg::admit_motion(guard, imu_s, scenario.robot_id, m, info))
+            hold.push(m.header().stamp_ns(), m);
         },
         release);
     // The EKF's own input counters (non-finite, gated, too old, ...) in
