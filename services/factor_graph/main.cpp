@@ -186,7 +186,8 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kImu,
         [&](const nr5g::msg::Imu& m, const nr5g::dds::ReceiveInfo& info) {
           // A sample the filter cannot take does not take a stamp either.
-          if (nr5g::nav_msg::admit_motion(guard, imu_s, scenario.robot_id, m, info)) hold.push(m.header().stamp_ns(), m);
+          if (nr5g::nav_msg::admit_motion(guard, imu_s, scenario.robot_id, m, info))
+            hold.push(m.header().stamp_ns(), m);
         },
         release);
     // The smoother's own input counters (non-finite, gated, ...) in
