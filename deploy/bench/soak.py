@@ -226,7 +226,9 @@ def main():
     res["report_exit"] = rep.returncode
     with open(os.path.join(out, "report.txt"), "w") as f:
         f.write(rep.stdout)
-    lost = sum(v["lost"] for v in res["streams"].values())
+    # Only DDS topics: a derived entry (imu->localization) pairs samples of
+    # two topics, and its gaps are pairs it could not make, not losses.
+    lost = sum(v["lost"] for k, v in res["streams"].items() if k.startswith("nr5g/"))
     problems = []
     if rc != 0:
         problems.append(f"the stack exited {rc} (see {out}/launch.log)")
@@ -262,11 +264,11 @@ def main():
             return "-" if x is None or x != x else f"{x:.1f}"
         md.append(f"| {pname} | {f1(v['rss_warm_mib'])} | {f1(v['rss_end_mib'])} | {f1(v['rss_max_mib'])} | "
                   f"{f1(v['rss_growth_mib_per_h'])} | {f1(v['cpu_pct'])} | {f1(v['cpu_ms_per_scenario_s'])} |")
-    md += ["", "| stream | samples | lost | latency p50 / p99 ms |", "|---|---:|---:|---|"]
+    md += ["", "| stream | samples | lost (a pairing's: unpaired) | latency p50 / p99 / max ms |", "|---|---:|---:|---|"]
     for k, v in sorted(res["streams"].items()):
         lat = v.get("latency_ms")
         md.append(f"| {k} | {v['samples']} | {v['lost']} | "
-                  f"{'%.2f / %.2f' % (lat['p50'], lat['p99']) if lat else '-'} |")
+                  f"{'%.2f / %.2f / %.0f' % (lat['p50'], lat['p99'], lat['max']) if lat else '-'} |")
     md += ["", "verdict: " + ("clean" if not problems else "NOT clean: " + "; ".join(problems))]
     with open(os.path.join(out, "soak.json"), "w") as f:
         json.dump(res, f, indent=1)
