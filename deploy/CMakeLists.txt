@@ -9,3 +9,7 @@ target_link_libraries(nr5g_status PRIVATE nr5g::dds CLI11::CLI11 nr5g_warnings)
 
 # A Cyclone DDS subscriber for the same wire contract (docs/cyclone.md).
 add_subdirectory(cyclone)
+
+# The DDS-Security documents from the access table (`./nr5g security init`).
+add_executable(nr5g_security_xml security/xml.cpp)
+target_link_libraries(nr5g_security_xml PRIVATE nr5g::dds CLI11::CLI11 nr5g_warnings)

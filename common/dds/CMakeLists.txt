@@ -1,6 +1,7 @@
 # nr5g_dds: the typed Fast DDS layer every service shell uses.
 add_library(nr5g_dds
   src/participant.cpp
+  src/security.cpp
   src/counters.cpp
   src/status.cpp
   src/service.cpp
@@ -13,4 +14,5 @@ add_library(nr5g_dds
   src/endpoints_status.cpp)
 add_library(nr5g::dds ALIAS nr5g_dds)
 target_include_directories(nr5g_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nr5g_dds PUBLIC nr5g::common nr5g::msgs CLI11::CLI11 PRIVATE nr5g_warnings)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(nr5g_dds PUBLIC nr5g::common nr5g::msgs CLI11::CLI11 PRIVATE OpenSSL::Crypto nr5g_warnings)

@@ -8,6 +8,7 @@
 name: experiment
 description: the paper's experiment, every process on this host over DDS (loopback)
 vars:
+  security: ""                   # DDS-Security directory (./nr5g security init DIR); empty: plain DDS
   scenario: paper_fr1
   profile: default
   rate: "0"                   # 0: as fast as the lockstep allows; R > 0: wall-clock pacing at R x real time
@@ -32,6 +33,7 @@ vars:
   domain: "0"
   dds_profiles: ${source}/config/dds/local.xml
 env:
+  NR5G_SECURITY_DIR: ${security}
   NR5G_DDS_PROFILES: ${dds_profiles}
   NR5G_DOMAIN: ${domain}
 processes:

@@ -14,6 +14,7 @@
 name: mec_host
 description: MEC side of the robot + MEC deployment (gnb_emulator, pru, rem_mapper, evaluator) over UDP
 vars:
+  security: ""                   # DDS-Security directory (./nr5g security init DIR); empty: plain DDS
   scenario: paper_fr1
   profile: default
   out: results/mec
@@ -38,6 +39,7 @@ discovery_server:                # started before, stopped after the processes
   xml: ${run_dir}/dds_mec.xml
   profile: nr5g_discovery_server
 env:
+  NR5G_SECURITY_DIR: ${security}
   NR5G_DDS_PROFILES: ${run_dir}/dds_mec.xml
   NR5G_DDS_PARTICIPANT: nr5g_multihost
   NR5G_DOMAIN: ${domain}

@@ -16,6 +16,7 @@
 name: robot_host
 description: robot side of the robot + MEC deployment (robot_sim, ue_receiver, pose_fusion, factor_graph) over UDP
 vars:
+  security: ""                   # DDS-Security directory (./nr5g security init DIR); empty: plain DDS
   scenario: paper_fr1
   profile: default
   rate: "1"
@@ -39,6 +40,7 @@ files:
   - template: ${source}/config/dds/${dds}.xml
     output: ${run_dir}/dds_robot.xml
 env:
+  NR5G_SECURITY_DIR: ${security}
   NR5G_DDS_PROFILES: ${run_dir}/dds_robot.xml
   NR5G_DDS_PARTICIPANT: nr5g_multihost
   NR5G_DOMAIN: ${domain}

@@ -2,6 +2,7 @@
 name: sim
 description: robot_sim and the evaluator's recorder on this host
 vars:
+  security: ""                   # DDS-Security directory (./nr5g security init DIR); empty: plain DDS
   scenario: smoke
   profile: default
   rate: "1"
@@ -9,6 +10,7 @@ vars:
   domain: "0"
   dds_profiles: ${source}/config/dds/local.xml
 env:
+  NR5G_SECURITY_DIR: ${security}
   NR5G_DDS_PROFILES: ${dds_profiles}
   NR5G_DOMAIN: ${domain}
 processes:

@@ -10,7 +10,11 @@ add_test(NAME compose_config_valid COMMAND sh -c
   "command -v docker-compose >/dev/null || { echo 'docker-compose not installed: ./nr5g setup'; exit 77; }; docker-compose -f '${compose_file}' config -q && echo 'compose file valid'")
 add_test(NAME compose_config_rejects_broken_file COMMAND sh -c
   "command -v docker-compose >/dev/null || exit 77; sed 's/ipv4_address:/ipv4_addres:/' '${compose_file}' > '${broken_file}' && ! docker-compose -f '${broken_file}' config -q")
-set_tests_properties(compose_config_valid compose_config_rejects_broken_file PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+# The DDS-Security override (docs/deploy.md, "DDS-Security") on top of it.
+add_test(NAME compose_secure_config_valid COMMAND sh -c
+  "command -v docker-compose >/dev/null || exit 77; docker-compose -f '${compose_file}' -f '${NR5G_SOURCE_DIR}/deploy/docker-compose.secure.yml' config | grep -q 'security=/opt/nr5g-sam/security'")
+set_tests_properties(compose_config_valid compose_config_rejects_broken_file compose_secure_config_valid PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 60)
 
 add_executable(deploy_status_tests status_test.cpp)
 target_link_libraries(deploy_status_tests PRIVATE nr5g_test_support GTest::gtest_main nr5g_warnings)

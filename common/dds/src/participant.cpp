@@ -6,6 +6,8 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "nr5g/dds/security.hpp"
+
 namespace nr5g::dds {
 
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -174,8 +176,14 @@ Participant::Participant(std::string process_name, const Options& options) : pro
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no DDS participant profile '" + profile + "' in " + profiles_file_ + " (missing profile name?)");
   qos.name(process_name_);
-  participant_ =
-      factory->create_participant(static_cast<fdds::DomainId_t>(domain_), qos, &discovery_, fdds::StatusMask::none());
+  const std::string security_dir =
+      !options.security_dir.empty() ? options.security_dir : env_or("NR5G_SECURITY_DIR", "");
+  if (!security_dir.empty()) {
+    create_secure(qos, security_dir, options);
+  } else {
+    participant_ =
+        factory->create_participant(static_cast<fdds::DomainId_t>(domain_), qos, &discovery_, fdds::StatusMask::none());
+  }
   if (!participant_)
     throw DdsError("cannot create DDS participant from profile '" + profile + "' in " + profiles_file_ +
                    " (missing profile name?)");
@@ -185,6 +193,77 @@ Participant::Participant(std::string process_name, const Options& options) : pro
   if (!publisher_ || !subscriber_) throw DdsError("cannot create DDS publisher/subscriber");
   spdlog::info("DDS participant '{}' on domain {} from profile '{}' ({})", process_name_, domain_, profile,
                profiles_file_);
+}
+
+namespace {
+const char* retcode_name(const ReturnCode_t& rc) {
+  switch (rc()) {
+    case ReturnCode_t::RETCODE_OK:
+      return "RETCODE_OK";
+    case ReturnCode_t::RETCODE_ERROR:
+      return "RETCODE_ERROR";
+    case ReturnCode_t::RETCODE_UNSUPPORTED:
+      return "RETCODE_UNSUPPORTED";
+    case ReturnCode_t::RETCODE_BAD_PARAMETER:
+      return "RETCODE_BAD_PARAMETER";
+    case ReturnCode_t::RETCODE_PRECONDITION_NOT_MET:
+      return "RETCODE_PRECONDITION_NOT_MET";
+    case ReturnCode_t::RETCODE_OUT_OF_RESOURCES:
+      return "RETCODE_OUT_OF_RESOURCES";
+    case ReturnCode_t::RETCODE_NOT_ENABLED:
+      return "RETCODE_NOT_ENABLED";
+    case ReturnCode_t::RETCODE_IMMUTABLE_POLICY:
+      return "RETCODE_IMMUTABLE_POLICY";
+    case ReturnCode_t::RETCODE_INCONSISTENT_POLICY:
+      return "RETCODE_INCONSISTENT_POLICY";
+    case ReturnCode_t::RETCODE_ALREADY_DELETED:
+      return "RETCODE_ALREADY_DELETED";
+    case ReturnCode_t::RETCODE_TIMEOUT:
+      return "RETCODE_TIMEOUT";
+    case ReturnCode_t::RETCODE_NO_DATA:
+      return "RETCODE_NO_DATA";
+    case ReturnCode_t::RETCODE_ILLEGAL_OPERATION:
+      return "RETCODE_ILLEGAL_OPERATION";
+    default:
+      return "RETCODE_?";
+  }
+}
+}  // namespace
+
+void Participant::create_secure(fdds::DomainParticipantQos& qos, const std::string& dir, const Options& options) {
+  security_identity_ =
+      !options.security_identity.empty() ? options.security_identity : env_or("NR5G_SECURITY_IDENTITY", process_name_);
+  const SecurityFiles files = security_files(dir, security_identity_);
+  add_security_properties(qos, files);
+  // Created disabled, then enabled: enable() is where the security plugins
+  // validate the files, and it returns the DDS return code.
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  static std::mutex factory_mutex;
+  std::lock_guard<std::mutex> lock(factory_mutex);
+  fdds::DomainParticipantFactoryQos fq;
+  factory->get_qos(fq);
+  const bool autoenable = fq.entity_factory().autoenable_created_entities;
+  fq.entity_factory().autoenable_created_entities = false;
+  factory->set_qos(fq);
+  participant_ =
+      factory->create_participant(static_cast<fdds::DomainId_t>(domain_), qos, &discovery_, fdds::StatusMask::none());
+  fq.entity_factory().autoenable_created_entities = autoenable;
+  factory->set_qos(fq);
+  if (!participant_)
+    throw DdsError("DDS-Security: cannot create the participant of identity '" + security_identity_ + "'");
+  const ReturnCode_t rc = participant_->enable();
+  if (rc != ReturnCode_t::RETCODE_OK) {
+    factory->delete_participant(participant_);
+    participant_ = nullptr;
+    const std::string why = diagnose_security(files);
+    throw DdsError("DDS-Security refused the participant of identity '" + security_identity_ + "': enable() returned " +
+                   retcode_name(rc) + "; " +
+                   (why.empty() ? "the files pass OpenSSL's checks (" + files.certificate + ", " + files.permissions +
+                                      ", " + files.governance + "); see the Fast DDS log above"
+                                : why));
+  }
+  spdlog::info("DDS-Security on: identity '{}' ({}), permissions {}", security_identity_, files.certificate,
+               files.permissions);
 }
 
 namespace detail {
@@ -214,6 +293,13 @@ Participant::~Participant() {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+}
+
+ParticipantPrefix Participant::prefix() const {
+  ParticipantPrefix p{};
+  const auto& g = participant_->guid().guidPrefix;
+  std::copy(g.value, g.value + p.size(), p.begin());
+  return p;
 }
 
 std::shared_ptr<EndpointCounters> Participant::make_counters(const std::string& topic, bool is_writer) {
@@ -256,7 +342,11 @@ fdds::DataWriter* Participant::create_writer(const TopicSpec& spec, fdds::Topic*
   fdds::DataWriter* w = publisher_->create_datawriter_with_profile(t, spec.intent, l, fdds::StatusMask::all());
   if (!w)
     throw DdsError(std::string("cannot create DDS writer for ") + spec.name + " with QoS profile '" + spec.intent +
-                   "' (is it defined in config/dds/qos.xml?)");
+                   "' (is it defined in config/dds/qos.xml?" +
+                   (security_identity_.empty() ? std::string(")")
+                                               : "; DDS-Security is on: does identity '" + security_identity_ +
+                                                     "' have it in its publish grant, common/dds/include/nr5g/dds/"
+                                                     "access.hpp?)"));
   return w;
 }
 
@@ -264,7 +354,11 @@ fdds::DataReader* Participant::create_reader(const TopicSpec& spec, fdds::Topic*
   fdds::DataReader* r = subscriber_->create_datareader_with_profile(t, spec.intent, l, fdds::StatusMask::all());
   if (!r)
     throw DdsError(std::string("cannot create DDS reader for ") + spec.name + " with QoS profile '" + spec.intent +
-                   "' (is it defined in config/dds/qos.xml?)");
+                   "' (is it defined in config/dds/qos.xml?" +
+                   (security_identity_.empty() ? std::string(")")
+                                               : "; DDS-Security is on: does identity '" + security_identity_ +
+                                                     "' have it in its subscribe grant, common/dds/include/nr5g/dds/"
+                                                     "access.hpp?)"));
   return r;
 }
 

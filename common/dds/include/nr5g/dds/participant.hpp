@@ -59,6 +59,12 @@ struct Options {
   std::string participant_profile;
   /// DDS domain; < 0: $NR5G_DOMAIN, else 0.
   int domain = -1;
+  /// DDS-Security directory (`./nr5g security init`); empty:
+  /// $NR5G_SECURITY_DIR; both empty: no security (the plain participant).
+  std::string security_dir;
+  /// The identity in security_dir; empty: $NR5G_SECURITY_IDENTITY, else the
+  /// process name.
+  std::string security_identity;
 };
 
 /// Name of a QoS policy id, for mismatch messages.
@@ -260,7 +266,11 @@ class Participant {
   /// or nullopt if it was never discovered.
   std::optional<std::string> participant_name(const ParticipantPrefix& p) const { return discovery_.name_of(p); }
   int domain() const { return domain_; }
+  /// This participant's GUID prefix.
+  ParticipantPrefix prefix() const;
   const std::string& profiles_file() const { return profiles_file_; }
+  /// The DDS-Security identity this participant authenticated as, or "" (plain).
+  const std::string& security_identity() const { return security_identity_; }
   /// The mutex that serialises reader callbacks (lock it to touch service
   /// state from another thread, e.g. a timer).
   std::mutex& callback_mutex() { return callback_mutex_; }
@@ -277,6 +287,7 @@ class Participant {
  private:
   template <class T>
   fdds::Topic* topic_for(const std::string& name);
+  void create_secure(fdds::DomainParticipantQos& qos, const std::string& dir, const Options& options);
   std::shared_ptr<EndpointCounters> make_counters(const std::string& topic, bool is_writer);
   fdds::Topic* find_topic(const std::string& name);
   fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport& type);
@@ -286,6 +297,7 @@ class Participant {
   std::string process_name_;
   detail::DiscoveryListener discovery_;  // outlives participant_ (declared before it)
   std::string profiles_file_;
+  std::string security_identity_;
   int domain_ = 0;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
