@@ -18,7 +18,9 @@ namespace {
 
 namespace access = nr5g::dds::access;
 
-const char* kDomains = "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
+// 0-230: Cyclone DDS 0.10 refuses a governance or permissions document with
+// a domain id above 230 ("Can not parse governance file", code 137).
+const char* kDomains = "<domains><id_range><min>0</min><max>230</max></id_range></domains>";
 
 /// Discovery, liveliness and every topic's metadata and data encrypted;
 /// nobody joins without a certificate of our CA and signed permissions.

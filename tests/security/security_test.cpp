@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -52,18 +54,22 @@ void sh(const std::string& cmd) {
 
 class Security : public testing::Test {
  protected:
+  // The two directories are made once (ctest: the security_init fixture;
+  // run directly: here, if missing) and only read by the tests; each test
+  // that breaks a file does it in a copy of its own.
   static void SetUpTestSuite() {
-    root_ = testing::TempDir() + "/nr5g_security_" + std::to_string(getpid());
-    fs::remove_all(root_);
-    init(ours());
-    init(theirs());  // another CA, the same identities
+    root_ = fs::path(NR5G_SECURITY_TEST_DIR).lexically_normal().string();
+    if (!fs::exists(ours() + "/nr5g_cyclone_sub/permissions.p7s")) init(ours());
+    if (!fs::exists(theirs() + "/nr5g_cyclone_sub/permissions.p7s")) init(theirs());  // another CA
+    scratch_ = fs::path(testing::TempDir() + "/nr5g_security_" + std::to_string(getpid())).lexically_normal().string();
+    fs::create_directories(scratch_);
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static void TearDownTestSuite() { fs::remove_all(scratch_); }
   static std::string ours() { return root_ + "/ours"; }
   static std::string theirs() { return root_ + "/theirs"; }
   /// A copy of ours() to break one file in.
   static std::string copy(const std::string& name) {
-    const std::string d = root_ + "/" + name;
+    const std::string d = scratch_ + "/" + name;
     fs::remove_all(d);
     fs::copy(ours(), d, fs::copy_options::recursive);
     return d;
@@ -79,25 +85,38 @@ class Security : public testing::Test {
     o.domain = domain;
     return o;
   }
-  static std::string root_;
+  static std::string root_, scratch_;
 };
-std::string Security::root_;
+std::string Security::root_, Security::scratch_;
 
 nr5g::msg::UeFix fix(int64_t stamp_ns) {
   nr5g::msg::UeFix m;
   m.robot_id(1);
   m.header().stamp_ns(stamp_ns);
-  m.p_AinW({1.0, 2.0, 0.5});
+  m.p_AinW().x(1.0);
+  m.p_AinW().y(2.0);
+  m.p_AinW().z(0.5);
   return m;
 }
 
-/// A reader of nr5g/ue_fix that counts what it accepts.
+/// A reader of nr5g/ue_fix that counts what it accepts, by writer participant.
 struct FixCounter {
   std::atomic<int> n{0};
+  std::mutex m;
+  std::map<nr5g::dds::ParticipantPrefix, int> by_source;
   std::unique_ptr<nr5g::dds::Reader<nr5g::msg::UeFix>> r;
   explicit FixCounter(nr5g::dds::Participant& p) {
     r = p.reader<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix,
-                                   [this](const nr5g::msg::UeFix&, const nr5g::dds::ReceiveInfo&) { ++n; });
+                                   [this](const nr5g::msg::UeFix&, const nr5g::dds::ReceiveInfo& info) {
+                                     ++n;
+                                     std::lock_guard<std::mutex> lock(m);
+                                     ++by_source[info.source];
+                                   });
+  }
+  int from(const nr5g::dds::Participant& p) {
+    std::lock_guard<std::mutex> lock(m);
+    const auto it = by_source.find(p.prefix());
+    return it == by_source.end() ? 0 : it->second;
   }
 };
 
@@ -142,15 +161,19 @@ TEST_F(Security, StrangersNeitherDiscoverNorReadNorWrite) {
   FixCounter ours_counter(pf);
   auto w = rx.writer<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix);
 
+  // The stranger: no DDS-Security at all, reads and writes ue_fix.
   nr5g::dds::Participant stranger("ue_receiver", plain(202));
-  nr5g::dds::Participant other_ca("ue_receiver", secure(202, theirs()));
-  FixCounter stranger_counter(stranger), other_counter(other_ca);
+  FixCounter stranger_counter(stranger);
   auto sw = stranger.writer<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix);
-  auto ow = other_ca.writer<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix);
+  // Certificates of another CA, the same identities and grants.
+  nr5g::dds::Participant other_rx("ue_receiver", secure(202, theirs()));
+  nr5g::dds::Participant other_pf("pose_fusion", secure(202, theirs()));
+  FixCounter other_counter(other_pf);
+  auto ow = other_rx.writer<nr5g::msg::UeFix>(nr5g::dds::topic::kUeFix);
 
-  ASSERT_TRUE(nr5g::test::eventually([&] { return w->matched() == 1 && ours_counter.r->matched() == 1; }, 10s));
-  // Discovery runs at 100 ms for 5 announcements, then every second: 3 s is
-  // three announcements after the initial burst.
+  ASSERT_TRUE(nr5g::test::eventually([&] { return w->matched() >= 1 && ours_counter.r->matched() >= 1; }, 10s));
+  // Discovery announces at 100 ms five times, then every second: 3 s covers
+  // the burst and two more announcements of everyone.
   const auto until = std::chrono::steady_clock::now() + 3s;
   int64_t stamp = 0;
   while (std::chrono::steady_clock::now() < until) {
@@ -161,20 +184,26 @@ TEST_F(Security, StrangersNeitherDiscoverNorReadNorWrite) {
     ow->write(c);
     std::this_thread::sleep_for(40ms);
   }
+  // Ours: matched only each other, received only from each other.
   EXPECT_GT(ours_counter.n.load(), 10);
+  EXPECT_EQ(ours_counter.from(rx), ours_counter.n.load());
   EXPECT_EQ(w->matched(), 1);               // pose_fusion only
   EXPECT_EQ(ours_counter.r->matched(), 1);  // ue_receiver only
-  EXPECT_EQ(stranger_counter.r->matched(), 0);
-  EXPECT_EQ(stranger_counter.n.load(), 0);
-  EXPECT_EQ(other_counter.r->matched(), 0);
-  EXPECT_EQ(other_counter.n.load(), 0);
-  EXPECT_EQ(sw->matched(), 0);
-  EXPECT_EQ(ow->matched(), 0);
+  // The stranger and the other CA: only their own writers reach their readers
+  // (the control that they do read and write), nothing of ours.
+  EXPECT_GT(stranger_counter.from(stranger), 10);
+  EXPECT_EQ(stranger_counter.from(rx), 0);
+  EXPECT_EQ(stranger_counter.r->matched(), 1);  // its own writer
+  EXPECT_EQ(sw->matched(), 1);                  // its own reader
+  EXPECT_GT(other_counter.from(other_rx), 10);
+  EXPECT_EQ(other_counter.from(rx), 0);
+  EXPECT_EQ(other_counter.r->matched(), 1);  // the other CA's own writer
+  EXPECT_EQ(ow->matched(), 1);
   // SPDP (the participant announcement) is not protected by DDS-Security:
   // a stranger may see that a participant exists, never its endpoints.
   std::printf("[ security ] stranger %s ue_receiver's SPDP announcement; other CA %s it\n",
               stranger.participant_name(rx.prefix()) ? "saw" : "did not see",
-              other_ca.participant_name(rx.prefix()) ? "saw" : "did not see");
+              other_pf.participant_name(rx.prefix()) ? "saw" : "did not see");
 }
 
 // rem_mapper's identity (authenticated, our CA) has no nr5g/ue_fix in its
@@ -291,13 +320,17 @@ TEST_F(Security, MissingKeyIsNamed) {
 // Through the launcher: the sim stack (robot_sim + evaluator) with
 // --set security=DIR runs the smoke scenario to its end and records the whole
 // ground truth; a stranger on the domain discovers nothing, reads nothing, and
-// the evaluator records none of the stranger's ground truth rows.
+// the evaluator records none of the stranger's ground truth rows. (The
+// stranger is even named robot_sim, which the evaluator's writer filter
+// alone would let through.)
 TEST_F(Security, SecureSimStackThroughLauncherIgnoresStranger) {
-  const std::string out_dir = root_ + "/sim_out";
+  const std::string out_dir = scratch_ + "/sim_out";
   nr5g::dds::Participant stranger("robot_sim", plain(205));
   std::atomic<int> read{0};
   auto r = stranger.batch_reader<nr5g::msg::GroundTruthBatch>(
-      nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth&, const nr5g::dds::ReceiveInfo&) { ++read; });
+      nr5g::dds::topic::kGroundTruth, [&](const nr5g::msg::GroundTruth&, const nr5g::dds::ReceiveInfo& info) {
+        if (info.source != stranger.prefix()) ++read;  // its own writer's samples do not count
+      });
   auto w = stranger.batch_writer<nr5g::msg::GroundTruthBatch>(nr5g::dds::topic::kGroundTruth);
   std::atomic<bool> stop{false};
   std::thread spam([&] {
@@ -305,8 +338,10 @@ TEST_F(Security, SecureSimStackThroughLauncherIgnoresStranger) {
     while (!stop) {
       nr5g::msg::GroundTruth g;
       g.header().stamp_ns(stamp += 5'000'000);
-      g.p_BinW({100.0, 100.0, 100.0});
-      g.q_BtoW({1.0, 0.0, 0.0, 0.0});
+      g.p_BinW().x(100.0);
+      g.p_BinW().y(100.0);
+      g.p_BinW().z(100.0);
+      g.q_BtoW().w(1.0);
       w->add(g);
       w->publish();
       std::this_thread::sleep_for(5ms);
@@ -330,8 +365,20 @@ TEST_F(Security, SecureSimStackThroughLauncherIgnoresStranger) {
   EXPECT_EQ(lines, 12001u) << out;  // smoke: 0 .. 60 s at 200 Hz
   EXPECT_EQ(foreign, 0u);
   EXPECT_EQ(read.load(), 0);
-  EXPECT_EQ(r->matched(), 0);
-  EXPECT_EQ(w->matched(), 0);
+  EXPECT_EQ(r->matched(), 1);  // its own writer only
+  EXPECT_EQ(w->matched(), 1);  // its own reader only
 }
 
+}  // namespace
+
+namespace {
+// docs/topics.md carries the access table as nr5g_security_xml prints it.
+TEST(SecurityDocs, TopicsDocHasTheAccessTable) {
+  const auto [code, table] = nr5g::test::run({nr5g::test::bin("nr5g_security_xml"), "--table"}, {}, 10s);
+  ASSERT_EQ(code, 0) << table;
+  ASSERT_GT(table.size(), 200u);
+  EXPECT_NE(slurp(std::string(NR5G_SOURCE_DIR) + "/docs/topics.md").find(table), std::string::npos)
+      << "docs/topics.md, \"Who may publish and subscribe what\": paste `nr5g_security_xml --table`:\n"
+      << table;
+}
 }  // namespace

@@ -114,13 +114,13 @@ void add_security_properties(eprosima::fastdds::dds::DomainParticipantQos& qos, 
   auto& p = qos.properties().properties();
   const auto add = [&p](const char* name, const std::string& value) { p.emplace_back(name, value); };
   add("dds.sec.auth.plugin", "builtin.PKI-DH");
-  add("dds.sec.auth.builtin.PKI-DH.identity_ca", "file:" + f.ca);
-  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file:" + f.certificate);
-  add("dds.sec.auth.builtin.PKI-DH.private_key", "file:" + f.private_key);
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + f.ca);
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + f.certificate);
+  add("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + f.private_key);
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
-  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file:" + f.ca);
-  add("dds.sec.access.builtin.Access-Permissions.governance", "file:" + f.governance);
-  add("dds.sec.access.builtin.Access-Permissions.permissions", "file:" + f.permissions);
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + f.ca);
+  add("dds.sec.access.builtin.Access-Permissions.governance", "file://" + f.governance);
+  add("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + f.permissions);
   add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
