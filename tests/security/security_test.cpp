@@ -9,11 +9,14 @@
 //     error naming the file and the DDS return code;
 //   - through the launcher: the sim stack with --set security=DIR records its
 //     ground truth while a stranger on the domain sees nothing of it.
+#include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <regex>
 #include <sstream>
@@ -21,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include "netns.hpp"
 #include "nr5g/dds/access.hpp"
 #include "nr5g/dds/participant.hpp"
 #include "process.hpp"
@@ -381,4 +385,92 @@ TEST(SecurityDocs, TopicsDocHasTheAccessTable) {
       << "docs/topics.md, \"Who may publish and subscribe what\": paste `nr5g_security_xml --table`:\n"
       << table;
 }
+}  // namespace
+
+namespace {
+
+/// Cyclone 0.10 binds its sockets to 0.0.0.0 (tests/cyclone): as root every
+/// process of these tests runs in a namespace that has nothing but loopback.
+struct Sandbox {
+  std::unique_ptr<nr5g::test::LoopbackNetns> ns;
+  explicit Sandbox(const std::string& tag) {
+    if (nr5g::test::can_create_netns()) ns = std::make_unique<nr5g::test::LoopbackNetns>(tag);
+  }
+  std::vector<std::string> wrap(std::vector<std::string> argv) const {
+    if (!ns) return argv;
+    auto v = nr5g::test::NetnsPair::exec_in(ns->name());
+    v.insert(v.end(), argv.begin(), argv.end());
+    return v;
+  }
+};
+
+std::string security_dir() { return fs::path(NR5G_SECURITY_TEST_DIR).lexically_normal().string() + "/ours"; }
+
+/// How many samples nr5g_cyclone_sub says it received.
+long received(const std::string& out) {
+  std::smatch m;
+  return std::regex_search(out, m, std::regex("received ([0-9]+) sample")) ? std::stol(m[1]) : -1;
+}
+
+struct CycloneRun {
+  std::string cyclone_out;   // nr5g_cyclone_sub's output
+  std::size_t recorded = 0;  // ground_truth.tum rows the secure evaluator wrote (the control)
+  std::string stack_out;
+};
+
+/// The Cyclone tool with `config` reading nr5g/ground_truth while the secure
+/// sim stack (robot_sim + evaluator, --set security=DIR) runs smoke at 20x.
+CycloneRun cyclone_against_secure_sim(const std::string& tag, int domain, const std::string& config) {
+  const Sandbox box(tag);
+  if (box.ns) {
+    EXPECT_TRUE(box.ns->ok()) << box.ns->error();
+  }
+  const std::string out_dir = testing::TempDir() + "/nr5g_sec_cyclone_" + tag + std::to_string(getpid());
+  fs::remove_all(out_dir);
+  nr5g::test::Process sub(box.wrap({nr5g::test::bin("nr5g_cyclone_sub"), "--topic", "nr5g/ground_truth", "--domain",
+                                    std::to_string(domain), "--config", config, "--timeout", "60"}));
+  std::this_thread::sleep_for(500ms);
+  CycloneRun r;
+  const auto [code, out] = nr5g::test::run(
+      box.wrap({nr5g::test::bin("nr5g_launch"), std::string(NR5G_SOURCE_DIR) + "/deploy/stacks/sim.yaml", "--set",
+                "scenario=smoke", "--set", "rate=20", "--set", "out=" + out_dir, "--set",
+                "domain=" + std::to_string(domain), "--set", "security=" + security_dir()}),
+      {}, 90s);
+  EXPECT_EQ(code, 0) << out;
+  r.stack_out = out;
+  sub.signal(SIGINT);
+  sub.wait(10s);
+  r.cyclone_out = sub.output();
+  std::ifstream in(out_dir + "/smoke/ground_truth.tum");
+  for (std::string line; std::getline(in, line);) ++r.recorded;
+  fs::remove_all(out_dir);
+  return r;
+}
+
+// The stranger of issue 18 was an unconfigured Cyclone participant: against
+// the secure sim stack it reads nothing, while the stack's own evaluator
+// records the whole ground truth.
+TEST(SecurityCyclone, PlainCycloneReadsNothingFromSecureStack) {
+  const auto r = cyclone_against_secure_sim("scp", 206, std::string(NR5G_SOURCE_DIR) + "/config/dds/cyclone_local.xml");
+  EXPECT_EQ(r.recorded, 12001u) << r.stack_out;  // the control: the stack did publish
+  EXPECT_EQ(received(r.cyclone_out), 0) << r.cyclone_out;
+}
+
+// Fast DDS 2.9.1 <-> Cyclone 0.10.2 with DDS-Security: Cyclone creates its
+// secure participant with its own identity (nr5g_cyclone_sub), but the
+// authentication handshake fails: Fast DDS initiates with the
+// DH+MODP-2048-256 key agreement and sends its public key as raw big-endian
+// bytes, Cyclone expects an ASN.1 integer ("Failed to convert octet sequence
+// to ASN1 integer"; eProsima/Fast-DDS#3802, eclipse-cyclonedds#1547). Fast
+// DDS 2.9 has no property to prefer ECDH. This test records that limitation;
+// if it fails because Cyclone received samples, the versions interoperate:
+// update docs/deploy.md ("Cyclone DDS with security").
+TEST(SecurityCyclone, KnownLimitationSecuredCycloneFailsTheHandshake) {
+  const auto r = cyclone_against_secure_sim("scs", 208, security_dir() + "/cyclone_secure.xml");
+  EXPECT_EQ(r.cyclone_out.find("cannot create participant"), std::string::npos) << r.cyclone_out;  // config valid
+  EXPECT_EQ(r.recorded, 12001u) << r.stack_out;
+  EXPECT_EQ(received(r.cyclone_out), 0) << r.cyclone_out;
+  EXPECT_NE(r.cyclone_out.find("Failed to convert octet sequence to ASN1 integer"), std::string::npos) << r.cyclone_out;
+}
+
 }  // namespace
