@@ -47,6 +47,9 @@ if [ ! -f "$dir/ca.pem" ] || [ ! -f "$dir/ca.key" ]; then
   (umask 077; ossl ecparam -name prime256v1 -genkey -noout -out "$dir/ca.key")
   ossl req -new -x509 -sha256 -key "$dir/ca.key" -subj "/O=nr5g-sam/CN=nr5g-sam CA" -days "$days" -out "$dir/ca.pem"
   say "CA: $dir/ca.pem ($days days)"; made=1
+  # A new CA: whatever was signed by an earlier one is re-made below.
+  rm -f "$dir/governance.p7s"
+  for id in $("$xml_tool" --list); do rm -f "$dir/$id/cert.pem" "$dir/$id/permissions.p7s"; done
 fi
 
 iso() { date -u -d "$1" +%Y-%m-%dT%H:%M:%S; }
