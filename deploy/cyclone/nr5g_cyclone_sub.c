@@ -255,7 +255,8 @@ int main(int argc, char **argv) {
   }
   const dds_entity_t participant = dds_create_participant(did, NULL, NULL);
   if (participant < 0) {
-    fprintf(stderr, "nr5g_cyclone_sub: cannot create participant with config %s: %s (DDS-Security: see the log above)\n", cfg, dds_strretcode(participant));
+    fprintf(stderr, "nr5g_cyclone_sub: cannot create participant with config %s: %s (DDS-Security: see the log above)\n",
+            cfg, dds_strretcode(participant));
     return 3;
   }
   const dds_entity_t topic = dds_create_topic(participant, t->desc, t->name, NULL, NULL);
