@@ -35,6 +35,20 @@ if(NR5G_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer harnesses (./nr5g fuzz: clang, build-fuzz/, tests/fuzz): every
+# library instrumented for coverage (fuzzer-no-link) under ASan + UBSan;
+# the harness binaries add -fsanitize=fuzzer at link (tests/fuzz/CMakeLists.txt).
+option(NR5G_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+if(NR5G_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NR5G_FUZZ needs clang (CXX=clang++ CC=clang; ./nr5g fuzz sets them)")
+  endif()
+  # EIGEN_MALLOC_ALREADY_ALIGNED: as in NR5G_SANITIZE (Ceres is not instrumented).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Every dependency comes from Debian's packages (./nr5g setup installs them).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
