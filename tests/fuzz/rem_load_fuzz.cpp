@@ -1,6 +1,6 @@
 // Harness rem_load: the REM persistence loader (RadioMap::load, what
 // rem_mapper runs at start on --map) on any file content, against the smoke
-// world's map. Invariants: a refused file leaves the map as it was
+// world's map (one, reset between inputs). Invariants: a refused file leaves the map as it was
 // (version, measured cells); an accepted one holds only finite means and
 // variances, and saving it and loading the bytes again gives the same bytes.
 #include <unistd.h>
@@ -26,15 +26,23 @@ std::string tmp_file(const char* name) {
 NR5G_FUZZ_TARGET(rem_load) {
   using namespace nr5g;
   const auto& run = fuzz::run_config("smoke", "default");
-  rem_mapper::RadioMap map(run.rem, run.radio, run.cells);
+  // One map for every input (building one takes about a second): after an
+  // accepted file it is reset by loading the empty map's own file.
+  static rem_mapper::RadioMap map(run.rem, run.radio, run.cells);
+  static const std::string empty_path = [] {
+    const std::string p = tmp_file("empty.rem");
+    std::ofstream(p, std::ios::binary | std::ios::trunc) << map.serialize();
+    return p;
+  }();
   const uint64_t version = map.version();
+  const std::size_t cells = map.measured_cells();
   const std::string path = tmp_file("in.rem");
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   std::string error;
   if (!map.load(path, &error)) {
     NR5G_FUZZ_REQUIRE(!error.empty());
-    NR5G_FUZZ_REQUIRE(map.version() == version && map.measured_cells() == 0);
+    NR5G_FUZZ_REQUIRE(map.version() == version && map.measured_cells() == cells);
     return 0;
   }
   const auto g = map.grid();
@@ -49,8 +57,8 @@ NR5G_FUZZ_TARGET(rem_load) {
   const std::string bytes = map.serialize();
   const std::string again_path = tmp_file("again.rem");
   std::ofstream(again_path, std::ios::binary | std::ios::trunc) << bytes;
-  rem_mapper::RadioMap again(run.rem, run.radio, run.cells);
-  NR5G_FUZZ_REQUIRE(again.load(again_path, &error));
-  NR5G_FUZZ_REQUIRE(again.serialize() == bytes);
+  NR5G_FUZZ_REQUIRE(map.load(again_path, &error));
+  NR5G_FUZZ_REQUIRE(map.serialize() == bytes);
+  NR5G_FUZZ_REQUIRE(map.load(empty_path, &error) && map.measured_cells() == 0);
   return 0;
 }

@@ -247,8 +247,8 @@ McReport evaluate_drops(const McConfig& cfg, const std::vector<DropInput>& input
   // An estimate some drops have and others not: the missing ones lost it.
   for (auto& d : r.drops) {
     if (d.estimates.empty()) continue;
-    for (const auto& [name, pool] : pools) {
-      (void)pool;
+    for (const auto& entry : pools) {
+      const std::string& name = entry.first;  // not a structured binding: C++17 lambdas cannot capture one (clang)
       const bool has =
           std::any_of(d.estimates.begin(), d.estimates.end(), [&](const DropEstimate& e) { return e.name == name; });
       if (!has) d.problems.push_back("no " + name + ".tum (other drops have it)");

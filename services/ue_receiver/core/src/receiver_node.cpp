@@ -1,7 +1,9 @@
 #include "nr5g/ue_receiver/receiver_node.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 namespace nr5g::ue_receiver {
@@ -31,6 +33,19 @@ void ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
 }
 
 void ReceiverNode::prs(const radio::PrsObservation& obs) {
+  // An epoch is stamped index x period (process()), so the index must be
+  // the epoch the observation's (guarded) stamp lies in, give or take one:
+  // else one sample with a plausible stamp and an absurd index would
+  // publish an epoch far in the future (or overflow the product). Found by
+  // the fuzz harness ue_receiver (docs/results/2026-12-18-fuzzing.md).
+  if (obs.epoch_index < 0 || obs.stamp_ns < 0 || obs.stamp_ns > INT64_MAX - 2 * period_ns_ ||
+      std::abs(obs.stamp_ns / period_ns_ - obs.epoch_index) > 1) {
+    if (sink_.reject)
+      sink_.reject(RejectKind::Prs, RejectReason::EpochMismatch,
+                   "PRS of gNB " + std::to_string(obs.gnb_id) + " (epoch " + std::to_string(obs.epoch_index) +
+                       " stamped " + std::to_string(obs.stamp_ns) + " ns)");
+    return;
+  }
   auto out = assembler_.add(obs);
   for (const auto& o : out.late) {
     const int64_t now = clock_ns_ < 0 ? o.stamp_ns : clock_ns_ + period_ns_;

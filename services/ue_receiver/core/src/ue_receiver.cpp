@@ -27,6 +27,8 @@ const char* to_string(RejectReason r) {
       return "too_few_gnbs";
     case RejectReason::SolverFailed:
       return "solver_failed";
+    case RejectReason::EpochMismatch:
+      return "epoch_mismatch";
     case RejectReason::Count:
       break;
   }

@@ -27,15 +27,16 @@ namespace nr5g::ue_receiver {
 
 enum class RejectReason : uint8_t {
   None = 0,
-  NonFinite,     // NaN/inf in REs, ToA, σ or RSSI
-  Stale,         // older than gate.max_age
-  Duplicate,     // not newer than the last accepted sample of that gNB
-  Future,        // later than now + gate.max_future
-  UnknownGnb,    // not in the cell table
-  BadLayout,     // RE count does not match the cell's PRS resource
-  LowSnr,        // estimated output SNR below toa.min_snr_db (no detection)
-  TooFewGnbs,    // fewer than min_gnbs usable ranges in the epoch
-  SolverFailed,  // the solver returned no usable solution
+  NonFinite,      // NaN/inf in REs, ToA, σ or RSSI
+  Stale,          // older than gate.max_age
+  Duplicate,      // not newer than the last accepted sample of that gNB
+  Future,         // later than now + gate.max_future
+  UnknownGnb,     // not in the cell table
+  BadLayout,      // RE count does not match the cell's PRS resource
+  LowSnr,         // estimated output SNR below toa.min_snr_db (no detection)
+  TooFewGnbs,     // fewer than min_gnbs usable ranges in the epoch
+  SolverFailed,   // the solver returned no usable solution
+  EpochMismatch,  // the epoch index disagrees with the stamp (ReceiverNode: index x period is the epoch's stamp)
   Count
 };
 const char* to_string(RejectReason r);
