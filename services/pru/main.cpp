@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
     nr5g::pru::PruNode node(run.radio, run.rx, run.pru, run.epoch_ns(), sink);
 
     auto cell_r = participant.reader<nr5g::msg::CellInfo>(
-        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& c, const nr5g::dds::ReceiveInfo&) {
-          node.cell(nr5g::radio_msg::from_msg(c), c.n_cells());
+        nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& c, const nr5g::dds::ReceiveInfo& info) {
+          if (!node.cell(nr5g::radio_msg::from_msg(c), c.n_cells())) info.reject("bad_prs_id");
         });
     if (!service.wait_until(participant, [&] { return node.cells().complete(); }) && !nr5g::shutdown_requested()) {
       std::lock_guard<std::mutex> lock(participant.callback_mutex());

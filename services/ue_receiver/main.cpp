@@ -107,7 +107,11 @@ int main(int argc, char** argv) {
         nr5g::dds::topic::kCellInfo, [&](const nr5g::msg::CellInfo& m, const nr5g::dds::ReceiveInfo& info) {
           const auto c = nr5g::radio_msg::from_msg(m);
           if (!nr5g::dds::admit_cell(cell_guard, c.gnb_id, c.p_GinW, m.version(), info.counters)) return;
-          node.cell(c, m.n_cells());
+          if (!node.cell(c, m.n_cells())) {
+            info.reject("bad_prs_id");
+            spdlog::error("nr5g/cell_info: REFUSED gNB {}: PRS n_ID {} outside 0..4095", c.gnb_id, c.n_id);
+            return;
+          }
           if (prs_streams.count(c.gnb_id) == 0)
             prs_streams[c.gnb_id] =
                 guard.stream(std::string(nr5g::dds::topic::kPrs.name) + " gNB " + std::to_string(c.gnb_id));

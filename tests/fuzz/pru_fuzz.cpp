@@ -17,7 +17,7 @@ NR5G_FUZZ_TARGET(pru) {
   };
   pru::PruNode node(run.radio, run.rx, run.pru, run.epoch_ns(), sink);
   fuzz::Bus bus;
-  bus.cell_info = [&](const msg::CellInfo& c) { node.cell(radio_msg::from_msg(c), c.n_cells()); };
+  bus.cell_info = [&](const msg::CellInfo& c) { (void)node.cell(radio_msg::from_msg(c), c.n_cells()); };
   bus.prs = [&](const msg::PrsObservation& p) {
     // The seeds carry the robot's PRS: any robot id is taken as the PRU's
     // here (the shell filters on run.pru.id; the handler is the same).

@@ -39,7 +39,7 @@ NR5G_FUZZ_TARGET(ue_receiver) {
   bus.cell_info = [&](const msg::CellInfo& m) {
     const auto c = radio_msg::from_msg(m);
     if (!dds::admit_cell(cell_guard, c.gnb_id, c.p_GinW, m.version(), nullptr)) return;
-    node.cell(c, m.n_cells());
+    if (!node.cell(c, m.n_cells())) return;
     if (prs_streams.count(c.gnb_id) == 0)
       prs_streams[c.gnb_id] = guard.stream("nr5g/prs gNB " + std::to_string(c.gnb_id));
   };

@@ -26,10 +26,15 @@ void ReceiverNode::pru_corrections(const radio::PruCorrections& set) {
       sink_.pru_refused(r.why, "PRU " + std::to_string(set.pru_id) + " correction of gNB " + std::to_string(r.gnb_id));
 }
 
-void ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
+bool ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
+  // A fuzz finding (docs/results/2026-12-18-fuzzing.md): a cell_info with
+  // prs_id > 4095 was learnt, and then every epoch holding that gNB threw
+  // in prs_c_init (std::invalid_argument), losing the whole epoch.
+  if (c.n_id > 4095) return false;  // n_ID^PRS is 0..4095 (TS 38.211 7.4.1.7.2)
   cells_.learn(c, announced);
   receiver_.set_cells(cells_.list());
   assembler_.set_expected(cells_.known());
+  return true;
 }
 
 void ReceiverNode::prs(const radio::PrsObservation& obs) {

@@ -26,7 +26,8 @@ class PruNode {
   PruNode(const radio::RadioConfig& radio, const ue_receiver::UeReceiverConfig& rx, const PruConfig& cfg,
           int64_t epoch_period_ns, Sink sink);
 
-  void cell(const radio::CellConfig& c, uint32_t announced);
+  /// Learns a cell; false (not learnt) when its PRS n_ID is outside 0..4095.
+  bool cell(const radio::CellConfig& c, uint32_t announced);
   const radio::CellTable& cells() const { return cells_; }
   /// One of the PRU's observations (robot_id: the PRU's id); complete epochs are handled.
   void prs(const radio::PrsObservation& obs);

@@ -48,7 +48,9 @@ class ReceiverNode {
                Sink sink);
 
   /// A cell announcement: the cell and how many the network announces in all.
-  void cell(const radio::CellConfig& c, uint32_t announced);
+  /// Learns a cell; false (not learnt) when its PRS n_ID is outside
+  /// 0..4095 (every epoch with it would throw building the reference).
+  bool cell(const radio::CellConfig& c, uint32_t announced);
   /// The cells learnt so far; complete(): no epoch is lost to "unknown gNB".
   const radio::CellTable& cells() const { return cells_; }
 
