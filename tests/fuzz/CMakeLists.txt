@@ -68,9 +68,8 @@ else()
       get_filename_component(abs ${s} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
       list(APPEND paths ${abs})
     endforeach()
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
-      list(APPEND paths ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
-    endif()
+    # Always passed (a harness without findings has none yet: skipped).
+    list(APPEND paths ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
     add_test(NAME FuzzReplay.${h} COMMAND nr5g_fuzz_replay ${h} ${paths})
   endforeach()
   # Regenerates corpus/bus and corpus/rem_load (docs/testing.md): not built by default.

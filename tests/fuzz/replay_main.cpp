@@ -28,8 +28,7 @@ int main(int argc, char** argv) {
     } else if (fs::exists(p)) {
       files.push_back(p);
     } else {
-      std::fprintf(stderr, "%s: no such file or directory\n", argv[i]);
-      return 2;
+      std::printf("%s: none (no such file or directory)\n", argv[i]);
     }
   }
   std::sort(files.begin(), files.end());

@@ -17,11 +17,14 @@ NR5G_FUZZ_TARGET(ue_receiver) {
   const auto& run = fuzz::run_config((size & 1) ? "rma_fr1_pru" : "smoke", "default");
   const uint32_t robot = run.scenario.robot_id;
   int64_t last_epoch_ns = INT64_MIN;
+  int64_t newest_admitted_ns = INT64_MIN;  // the newest PRS stamp the shell's guard let through
   ue_receiver::ReceiverNode::Sink sink;
   sink.reject = [](ue_receiver::RejectKind, ue_receiver::RejectReason, const std::string&) {};
   sink.pru_refused = [](ue_receiver::PruRefusal, const std::string&) {};
   sink.epoch = [&](const ue_receiver::ReceiverEpoch& e) {
     NR5G_FUZZ_REQUIRE(e.stamp_ns > last_epoch_ns);
+    // An epoch is never stamped beyond the checked stamps (by more than an epoch).
+    NR5G_FUZZ_REQUIRE(e.stamp_ns >= 0 && e.stamp_ns - 2 * run.epoch_ns() <= newest_admitted_ns);
     last_epoch_ns = e.stamp_ns;
     for (const auto& g : e.measurements.gnbs)
       if (g.flags & radio::kMeasRangeValid)
@@ -49,6 +52,8 @@ NR5G_FUZZ_TARGET(ue_receiver) {
     if (const auto it = prs_streams.find(m.gnb_id());
         it != prs_streams.end() && !guard.admit(it->second, m.header().stamp_ns(), nullptr))
       return;
+    else if (it != prs_streams.end())
+      newest_admitted_ns = std::max(newest_admitted_ns, m.header().stamp_ns());
     node.prs(radio_msg::from_msg(m));
   };
   bus.control = [&](const uint8_t* b, std::size_t n) {

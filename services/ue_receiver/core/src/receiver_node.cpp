@@ -71,6 +71,20 @@ void ReceiverNode::handle(const EpochAssembler::Output& out) {
 }
 
 void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
+  // An epoch heard only from unknown gNBs is no epoch: their stamps passed
+  // no guard (the shell has a stamp stream per known gNB only), and its
+  // output would carry such a stamp into nr5g/ue_measurements and the
+  // lockstep progress. A fuzz finding (docs/results/2026-12-18-fuzzing.md).
+  const auto& known = cells_.list();
+  if (std::none_of(obs.begin(), obs.end(), [&](const radio::PrsObservation& o) {
+        return std::any_of(known.begin(), known.end(),
+                           [&](const radio::CellConfig& c) { return c.gnb_id == o.gnb_id; });
+      })) {
+    if (sink_.reject)
+      for (const auto& o : obs)
+        sink_.reject(RejectKind::Prs, RejectReason::UnknownGnb, "PRS of gNB " + std::to_string(o.gnb_id));
+    return;
+  }
   ReceiverEpoch out;
   out.epoch_index = obs.front().epoch_index;
   out.stamp_ns = out.epoch_index * period_ns_;
