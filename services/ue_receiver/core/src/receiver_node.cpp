@@ -1,7 +1,9 @@
 #include "nr5g/ue_receiver/receiver_node.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 namespace nr5g::ue_receiver {
@@ -24,13 +26,31 @@ void ReceiverNode::pru_corrections(const radio::PruCorrections& set) {
       sink_.pru_refused(r.why, "PRU " + std::to_string(set.pru_id) + " correction of gNB " + std::to_string(r.gnb_id));
 }
 
-void ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
+bool ReceiverNode::cell(const radio::CellConfig& c, uint32_t announced) {
+  // A fuzz finding (docs/results/2026-12-18-fuzzing.md): a cell_info with
+  // prs_id > 4095 was learnt, and then every epoch holding that gNB threw
+  // in prs_c_init (std::invalid_argument), losing the whole epoch.
+  if (c.n_id > 4095) return false;  // n_ID^PRS is 0..4095 (TS 38.211 7.4.1.7.2)
   cells_.learn(c, announced);
   receiver_.set_cells(cells_.list());
   assembler_.set_expected(cells_.known());
+  return true;
 }
 
 void ReceiverNode::prs(const radio::PrsObservation& obs) {
+  // An epoch is stamped index x period (process()), so the index must be
+  // the epoch the observation's (guarded) stamp lies in, give or take one:
+  // else one sample with a plausible stamp and an absurd index would
+  // publish an epoch far in the future (or overflow the product). Found by
+  // the fuzz harness ue_receiver (docs/results/2026-12-18-fuzzing.md).
+  if (obs.epoch_index < 0 || obs.stamp_ns < 0 || obs.stamp_ns > INT64_MAX - 2 * period_ns_ ||
+      std::abs(obs.stamp_ns / period_ns_ - obs.epoch_index) > 1) {
+    if (sink_.reject)
+      sink_.reject(RejectKind::Prs, RejectReason::EpochMismatch,
+                   "PRS of gNB " + std::to_string(obs.gnb_id) + " (epoch " + std::to_string(obs.epoch_index) +
+                       " stamped " + std::to_string(obs.stamp_ns) + " ns)");
+    return;
+  }
   auto out = assembler_.add(obs);
   for (const auto& o : out.late) {
     const int64_t now = clock_ns_ < 0 ? o.stamp_ns : clock_ns_ + period_ns_;
@@ -51,6 +71,20 @@ void ReceiverNode::handle(const EpochAssembler::Output& out) {
 }
 
 void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
+  // An epoch heard only from unknown gNBs is no epoch: their stamps passed
+  // no guard (the shell has a stamp stream per known gNB only), and its
+  // output would carry such a stamp into nr5g/ue_measurements and the
+  // lockstep progress. A fuzz finding (docs/results/2026-12-18-fuzzing.md).
+  const auto& known = cells_.list();
+  if (std::none_of(obs.begin(), obs.end(), [&](const radio::PrsObservation& o) {
+        return std::any_of(known.begin(), known.end(),
+                           [&](const radio::CellConfig& c) { return c.gnb_id == o.gnb_id; });
+      })) {
+    if (sink_.reject)
+      for (const auto& o : obs)
+        sink_.reject(RejectKind::Prs, RejectReason::UnknownGnb, "PRS of gNB " + std::to_string(o.gnb_id));
+    return;
+  }
   ReceiverEpoch out;
   out.epoch_index = obs.front().epoch_index;
   out.stamp_ns = out.epoch_index * period_ns_;
