@@ -80,9 +80,13 @@ void ReceiverNode::process(const std::vector<radio::PrsObservation>& obs) {
         return std::any_of(known.begin(), known.end(),
                            [&](const radio::CellConfig& c) { return c.gnb_id == o.gnb_id; });
       })) {
-    if (sink_.reject)
-      for (const auto& o : obs)
-        sink_.reject(RejectKind::Prs, RejectReason::UnknownGnb, "PRS of gNB " + std::to_string(o.gnb_id));
+    // Each still goes through the receiver, which refuses it as unknown_gnb
+    // at its first check and counts it with its other rejects (the exit
+    // summary, UeReceiver::rejects).
+    for (const auto& o : obs) {
+      const RangeResult r = receiver_.measure(o, o.stamp_ns);
+      if (sink_.reject) sink_.reject(RejectKind::Prs, r.reason, "PRS of gNB " + std::to_string(o.gnb_id));
+    }
     return;
   }
   ReceiverEpoch out;
